@@ -1,0 +1,2 @@
+//! Criterion benches of every pathbench planner (see `benches/`), and the seeded fixtures they
+//! share, built outside the timed loops.

@@ -1,0 +1,10 @@
+//! The planners pathbench evaluates, behind one object-safe [`Planner`] trait.
+//!
+//! - [`planner`]: the [`Planner`] / [`Prepared`] traits, [`Outcome`] and work [`Counters`].
+//!
+//! Algorithms are plain functions over plain data (grids, point lists); the trait objects only
+//! wrap them so the harness can hold a list of planners.
+
+pub mod planner;
+
+pub use planner::{Counters, Outcome, Planner, Prepared, QueryResult};

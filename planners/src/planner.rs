@@ -1,0 +1,58 @@
+//! The [`Planner`] trait every planner implements, and what a query returns.
+
+use scenarios::{Point, World};
+
+/// Deterministic work counters of one query. Each planner documents what its counters mean;
+/// a counter a planner does not use stays 0.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct Counters {
+    /// Search-node expansions (A*, Dijkstra), descent steps (potential field), or what the
+    /// planner's module doc defines.
+    pub expansions: u64,
+    /// Segment (line-of-sight) checks made.
+    pub segment_checks: u64,
+    /// Obstacle regions dealt with (paper Fig. 15).
+    pub obstacles_handled: u64,
+    /// Corner points evaluated (paper Table II, Operations 2 and 3).
+    pub corner_points: u64,
+    /// Grid cells walked by segment checks (paper Table II, Operation 1).
+    pub cells_walked: u64,
+}
+
+/// What a query ends with.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Outcome {
+    /// A path: waypoints from the query's start to its goal, both included.
+    Path(Vec<Point>),
+    /// The planner proves (or, for a complete grid planner, finds) that no path exists.
+    NoPath,
+    /// The planner gave up; the reason is a stable snake_case name such as `local_minimum`.
+    Failed(&'static str),
+}
+
+/// The result of one query: its outcome and the work it took.
+#[derive(Debug, Clone, PartialEq)]
+pub struct QueryResult {
+    /// The outcome.
+    pub outcome: Outcome,
+    /// The work counters.
+    pub counters: Counters,
+}
+
+/// A planner: a name and a `prepare` step run once per world (the paper's "environment
+/// modelling"), which returns the prepared state that answers queries. Prepare and query are
+/// separate calls, so a harness can time them apart. Object-safe: a harness holds a
+/// `Vec<Box<dyn Planner>>`.
+pub trait Planner: Send + Sync {
+    /// The planner's stable name, as used on the command line and in records.
+    fn name(&self) -> &'static str;
+
+    /// Builds whatever the planner needs for `world` (grid, height map, graph, field).
+    fn prepare(&self, world: &World) -> Box<dyn Prepared>;
+}
+
+/// A planner prepared for one world. `query` may reuse internal buffers, hence `&mut self`.
+pub trait Prepared: Send {
+    /// Plans from `start` to `goal`, both free points of the world.
+    fn query(&mut self, start: Point, goal: Point) -> QueryResult;
+}

@@ -1,0 +1,1 @@
+//! Contour tracing: from an occupancy grid back to polygon obstacles (holes included).

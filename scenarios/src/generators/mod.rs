@@ -1,0 +1,1 @@
+//! Seeded scenario generators, one family per module.

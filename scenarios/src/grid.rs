@@ -1,0 +1,148 @@
+//! The occupancy grid: cell `(i, j)` covers `[i c, (i+1) c] x [j c, (j+1) c]`, `i` the column
+//! (x) and `j` the row (y, up). Cells are stored row by row, `index = j * cols + i`.
+
+use crate::math::Point;
+
+/// A boolean occupancy grid over the workspace.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Grid {
+    cols: usize,
+    rows: usize,
+    cell_size_bits: u64,
+    blocked: Vec<bool>,
+}
+
+impl Grid {
+    /// An all-free grid of `cols x rows` cells of side `cell_size` (positive, finite).
+    pub fn new(cols: usize, rows: usize, cell_size: f64) -> Self {
+        Grid {
+            cols,
+            rows,
+            cell_size_bits: cell_size.to_bits(),
+            blocked: vec![false; cols * rows],
+        }
+    }
+
+    /// Number of columns (cells along x).
+    pub fn cols(&self) -> usize {
+        self.cols
+    }
+
+    /// Number of rows (cells along y).
+    pub fn rows(&self) -> usize {
+        self.rows
+    }
+
+    /// The side of a cell in world units.
+    pub fn cell_size(&self) -> f64 {
+        f64::from_bits(self.cell_size_bits)
+    }
+
+    /// The flat index of cell `(i, j)`; the caller guarantees it is in bounds.
+    pub fn index(&self, i: usize, j: usize) -> usize {
+        j * self.cols + i
+    }
+
+    /// True when `(i, j)` (signed, so neighbours can be asked for freely) is a cell of the grid.
+    pub fn in_bounds(&self, i: i64, j: i64) -> bool {
+        i >= 0 && j >= 0 && (i as u64) < self.cols as u64 && (j as u64) < self.rows as u64
+    }
+
+    /// True when `(i, j)` is blocked; cells outside the grid count as blocked.
+    pub fn is_blocked(&self, i: i64, j: i64) -> bool {
+        !self.in_bounds(i, j) || self.blocked[self.index(i as usize, j as usize)]
+    }
+
+    /// Marks cell `(i, j)` (in bounds) blocked or free.
+    pub fn set_blocked(&mut self, i: usize, j: usize, blocked: bool) {
+        let k = self.index(i, j);
+        self.blocked[k] = blocked;
+    }
+
+    /// The cells row by row; `true` is blocked.
+    pub fn cells(&self) -> &[bool] {
+        &self.blocked
+    }
+
+    /// How many cells are blocked.
+    pub fn blocked_count(&self) -> usize {
+        self.blocked.iter().filter(|&&b| b).count()
+    }
+
+    /// The centre of cell `(i, j)` in world coordinates.
+    pub fn cell_centre(&self, i: usize, j: usize) -> Point {
+        let c = self.cell_size();
+        Point::new((i as f64 + 0.5) * c, (j as f64 + 0.5) * c)
+    }
+
+    /// The cells whose closed square contains `p` (one to four of them), free ones first. Points
+    /// outside the grid give none.
+    pub fn cells_containing(&self, p: Point) -> Vec<(usize, usize)> {
+        let c = self.cell_size();
+        let (fx, fy) = (p.x / c, p.y / c);
+        let xs = candidates(fx, self.cols);
+        let ys = candidates(fy, self.rows);
+        let mut out: Vec<(usize, usize)> = ys
+            .iter()
+            .flat_map(|&j| xs.iter().map(move |&i| (i, j)))
+            .collect();
+        out.sort_by_key(|&(i, j)| self.blocked[self.index(i, j)]);
+        out
+    }
+
+    /// The free cell whose closed square contains `p`, preferring the one `p` is strictly inside.
+    pub fn free_cell_of(&self, p: Point) -> Option<(usize, usize)> {
+        self.cells_containing(p)
+            .into_iter()
+            .find(|&(i, j)| !self.blocked[self.index(i, j)])
+    }
+}
+
+/// The cell indices along one axis whose closed interval contains the coordinate `f` (in cells).
+fn candidates(f: f64, n: usize) -> Vec<usize> {
+    if !(f >= 0.0 && f <= n as f64) {
+        return Vec::new();
+    }
+    let k = f.floor();
+    let mut out = Vec::with_capacity(2);
+    if (k as usize) < n {
+        out.push(k as usize);
+    }
+    if f == k && k >= 1.0 {
+        out.push(k as usize - 1);
+    }
+    out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn outside_counts_as_blocked() {
+        let g = Grid::new(3, 2, 1.0);
+        assert!(g.is_blocked(-1, 0));
+        assert!(g.is_blocked(3, 0));
+        assert!(g.is_blocked(0, 2));
+        assert!(!g.is_blocked(2, 1));
+    }
+
+    #[test]
+    fn cells_containing_a_corner_point() {
+        let mut g = Grid::new(3, 3, 2.0);
+        g.set_blocked(1, 1, true);
+        let cells = g.cells_containing(Point::new(2.0, 2.0));
+        assert_eq!(cells.len(), 4);
+        assert_eq!(cells.last(), Some(&(1, 1)));
+        assert_eq!(g.free_cell_of(Point::new(3.0, 3.0)), None);
+        assert_eq!(g.free_cell_of(Point::new(1.0, 1.0)), Some((0, 0)));
+        assert!(g.cells_containing(Point::new(6.5, 1.0)).is_empty());
+        assert_eq!(g.cells_containing(Point::new(6.0, 1.0)), vec![(2, 0)]);
+    }
+
+    #[test]
+    fn centre() {
+        let g = Grid::new(4, 4, 0.5);
+        assert_eq!(g.cell_centre(1, 2), Point::new(0.75, 1.25));
+    }
+}

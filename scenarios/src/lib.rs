@@ -1,0 +1,34 @@
+//! The world every pathbench planner runs in, and where worlds come from.
+//!
+//! - [`math`]: point and vector aliases (nalgebra), orientation and segment predicates.
+//! - [`obstacle`]: simple polygon obstacles with optional holes, validated and normalised
+//!   (outer ring counter-clockwise, holes clockwise).
+//! - [`world`]: the workspace `[0, W] x [0, H]`, its obstacles and cell size ([`World`]), the
+//!   start/goal [`Query`] and the [`Scenario`] that bundles them; validation errors name the
+//!   obstacle or query at fault.
+//! - [`grid`]: the occupancy [`Grid`] (cell `(i, j)` covers `[i c, (i+1) c] x [j c, (j+1) c]`).
+//! - [`rasterise`]: conservative rasterisation of a world onto its grid (paper Fig. 6).
+//! - [`contour`]: contour tracing from a grid back to polygons, holes included.
+//! - [`generators`]: seeded scenario families (the paper's Fig. 1, Fig. 13 and Fig. 14 maps).
+//! - [`json`]: the scenario JSON format of DESIGN.md, read and written.
+//! - [`movingai`]: MovingAI `.map` and `.scen` benchmark files.
+//!
+//! World conventions (DESIGN.md): y points up; obstacles may overlap one another and reach past
+//! the border; free space is the closed workspace minus the obstacles' interiors, and a path may
+//! not pass through a point where two obstacles (or an obstacle and the border) touch.
+
+pub mod contour;
+pub mod generators;
+pub mod grid;
+pub mod json;
+pub mod math;
+pub mod movingai;
+pub mod obstacle;
+pub mod rasterise;
+pub mod world;
+
+pub use grid::Grid;
+pub use math::{Point, Vector};
+pub use obstacle::{Obstacle, PolygonError};
+pub use rasterise::rasterise;
+pub use world::{Query, Scenario, World, WorldError};

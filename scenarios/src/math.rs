@@ -1,0 +1,142 @@
+//! Geometry aliases and the few exact predicates every crate shares.
+
+/// A point of the workspace, in world units, y up.
+pub type Point = nalgebra::Point2<f64>;
+/// A displacement between two points.
+pub type Vector = nalgebra::Vector2<f64>;
+
+/// Twice the signed area of the triangle `a b c`: positive when `c` lies to the left of the
+/// directed line `a -> b` (counter-clockwise turn), negative to the right, zero when collinear.
+pub fn orient(a: Point, b: Point, c: Point) -> f64 {
+    (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x)
+}
+
+/// Twice the signed area of a closed ring (shoelace formula); positive for counter-clockwise.
+pub fn signed_area2(ring: &[Point]) -> f64 {
+    let n = ring.len();
+    (0..n)
+        .map(|k| {
+            let (a, b) = (ring[k], ring[(k + 1) % n]);
+            a.x * b.y - b.x * a.y
+        })
+        .sum()
+}
+
+/// True when `p` lies on the closed segment `a b` (exact collinearity, then a box test).
+pub fn on_segment(p: Point, a: Point, b: Point) -> bool {
+    orient(a, b, p) == 0.0
+        && p.x >= a.x.min(b.x)
+        && p.x <= a.x.max(b.x)
+        && p.y >= a.y.min(b.y)
+        && p.y <= a.y.max(b.y)
+}
+
+/// True when the closed segments `a b` and `c d` share at least one point.
+pub fn segments_intersect(a: Point, b: Point, c: Point, d: Point) -> bool {
+    let (d1, d2) = (orient(c, d, a), orient(c, d, b));
+    let (d3, d4) = (orient(a, b, c), orient(a, b, d));
+    if ((d1 > 0.0 && d2 < 0.0) || (d1 < 0.0 && d2 > 0.0))
+        && ((d3 > 0.0 && d4 < 0.0) || (d3 < 0.0 && d4 > 0.0))
+    {
+        return true;
+    }
+    on_segment(a, c, d) || on_segment(b, c, d) || on_segment(c, a, b) || on_segment(d, a, b)
+}
+
+/// True when the segments `a b` and `c d` cross at a single point interior to both.
+pub fn segments_cross_properly(a: Point, b: Point, c: Point, d: Point) -> bool {
+    let (d1, d2) = (orient(c, d, a), orient(c, d, b));
+    let (d3, d4) = (orient(a, b, c), orient(a, b, d));
+    d1 * d2 < 0.0 && d3 * d4 < 0.0
+}
+
+/// Where a point lies relative to a closed region.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Location {
+    /// Strictly inside.
+    Inside,
+    /// On the boundary.
+    Boundary,
+    /// Strictly outside.
+    Outside,
+}
+
+/// Locates `p` against the closed ring `ring` (either orientation) by ray crossing.
+pub fn locate_in_ring(p: Point, ring: &[Point]) -> Location {
+    let n = ring.len();
+    let mut inside = false;
+    for k in 0..n {
+        let (a, b) = (ring[k], ring[(k + 1) % n]);
+        if on_segment(p, a, b) {
+            return Location::Boundary;
+        }
+        if (a.y > p.y) != (b.y > p.y) {
+            let x = a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y);
+            if x > p.x {
+                inside = !inside;
+            }
+        }
+    }
+    if inside {
+        Location::Inside
+    } else {
+        Location::Outside
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn orient_signs() {
+        let (a, b) = (Point::new(0.0, 0.0), Point::new(1.0, 0.0));
+        assert!(orient(a, b, Point::new(0.5, 1.0)) > 0.0);
+        assert!(orient(a, b, Point::new(0.5, -1.0)) < 0.0);
+        assert_eq!(orient(a, b, Point::new(2.0, 0.0)), 0.0);
+    }
+
+    #[test]
+    fn touching_segments_intersect_but_do_not_cross() {
+        let p = |x, y| Point::new(x, y);
+        assert!(segments_intersect(
+            p(0., 0.),
+            p(1., 0.),
+            p(1., 0.),
+            p(1., 1.)
+        ));
+        assert!(!segments_cross_properly(
+            p(0., 0.),
+            p(1., 0.),
+            p(1., 0.),
+            p(1., 1.)
+        ));
+        assert!(segments_cross_properly(
+            p(0., 0.),
+            p(2., 2.),
+            p(0., 2.),
+            p(2., 0.)
+        ));
+        assert!(!segments_intersect(
+            p(0., 0.),
+            p(1., 0.),
+            p(0., 1.),
+            p(1., 1.)
+        ));
+    }
+
+    #[test]
+    fn ring_location() {
+        let sq = [
+            Point::new(0., 0.),
+            Point::new(2., 0.),
+            Point::new(2., 2.),
+            Point::new(0., 2.),
+        ];
+        assert_eq!(locate_in_ring(Point::new(1., 1.), &sq), Location::Inside);
+        assert_eq!(locate_in_ring(Point::new(2., 1.), &sq), Location::Boundary);
+        assert_eq!(locate_in_ring(Point::new(0., 0.), &sq), Location::Boundary);
+        assert_eq!(locate_in_ring(Point::new(3., 1.), &sq), Location::Outside);
+        assert!((signed_area2(&sq) - 8.0).abs() < 1e-12);
+    }
+}

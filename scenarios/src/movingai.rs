@@ -1,0 +1,1 @@
+//! MovingAI `.map` and `.scen` benchmark files.
