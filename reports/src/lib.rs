@@ -1,2 +1,9 @@
-//! Reports of pathbench runs: summaries and statistics, plots, the HTML report and the baseline
-//! comparison. (Filled in by the reports and CI issues.)
+//! Reports of pathbench runs.
+//!
+//! - [`record`]: the `runs.csv` record ([`RunRecord`]) and its [`Status`], written by the
+//!   harness and read by every report; [`read_runs`] checks the header and names the line and
+//!   field of a bad row.
+
+pub mod record;
+
+pub use record::{COLUMNS, RecordError, RunRecord, Status, read_runs};

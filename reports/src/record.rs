@@ -1,0 +1,329 @@
+//! The records a run writes and every report reads: one [`RunRecord`] per (scenario, query,
+//! planner), one row of `runs.csv`. The column names and order are the file format.
+
+use serde::{Deserialize, Serialize};
+
+/// The outcome of one planner run, as recorded.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Status {
+    /// A path the exact validator accepts.
+    Ok,
+    /// The planner says no path exists, and the exact planner agrees or was not run.
+    NoPath,
+    /// The planner gave up; `reason` names why.
+    Failed,
+    /// The planner returned a path the exact validator rejects; `reason` says where.
+    Invalid,
+    /// The run exceeded the per-run time limit.
+    Timeout,
+    /// The planner panicked; the panic message is the `reason`.
+    Panic,
+    /// The exact planner proves no path exists (every planner's record says so).
+    Unsolvable,
+}
+
+impl Status {
+    /// Every status, in report order.
+    pub const ALL: [Status; 7] = [
+        Status::Ok,
+        Status::NoPath,
+        Status::Failed,
+        Status::Invalid,
+        Status::Timeout,
+        Status::Panic,
+        Status::Unsolvable,
+    ];
+
+    /// The name written in `runs.csv`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Status::Ok => "ok",
+            Status::NoPath => "no_path",
+            Status::Failed => "failed",
+            Status::Invalid => "invalid",
+            Status::Timeout => "timeout",
+            Status::Panic => "panic",
+            Status::Unsolvable => "unsolvable",
+        }
+    }
+}
+
+/// One row of `runs.csv`. Optional numbers are empty cells when they do not apply (no path, no
+/// exact optimum).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct RunRecord {
+    /// Scenario id (its file is `scenarios/<id>.json`).
+    pub scenario: String,
+    /// Generator family, `file` or `movingai`.
+    pub family: String,
+    /// Number of obstacles the scenario was generated with (or holds).
+    pub obstacles: usize,
+    /// Grid cell size.
+    pub cell_size: f64,
+    /// Generator seed.
+    pub seed: u64,
+    /// Query index within the scenario.
+    pub query: usize,
+    /// Planner name.
+    pub planner: String,
+    /// Outcome.
+    pub status: Status,
+    /// Why a run failed, was invalid, timed out or panicked; empty otherwise.
+    pub reason: String,
+    /// Euclidean length of the returned path.
+    pub length: Option<f64>,
+    /// The exact optimum from `visgraph`.
+    pub optimal: Option<f64>,
+    /// `length / optimal` (1 when both are 0).
+    pub ratio: Option<f64>,
+    /// Number of waypoints in the path (0 without a path).
+    pub waypoints: usize,
+    /// Total absolute turning angle along the path, radians.
+    pub turning: Option<f64>,
+    /// Smallest distance from the path to an obstacle or the workspace border.
+    pub clearance: Option<f64>,
+    /// Prepare (environment modelling) time, median over repeats, nanoseconds.
+    pub model_ns: u64,
+    /// Query time, median over repeats, nanoseconds.
+    pub query_ns: u64,
+    /// Prepare time, mean over repeats (the paper averaged), nanoseconds.
+    pub model_mean_ns: u64,
+    /// Query time, mean over repeats, nanoseconds.
+    pub query_mean_ns: u64,
+    /// Timing repeats after the warm-up.
+    pub repeats: u32,
+    /// The planner's expansions counter.
+    pub expansions: u64,
+    /// Segment checks.
+    pub segment_checks: u64,
+    /// Obstacle regions dealt with (paper Fig. 15).
+    pub obstacles_handled: u64,
+    /// Corner points evaluated.
+    pub corner_points: u64,
+    /// Grid cells walked by segment checks.
+    pub cells_walked: u64,
+    /// Peak heap bytes allocated during one query, above what was live when it began.
+    pub peak_bytes: u64,
+    /// The optimal octile length a MovingAI `.scen` file gives for this query, if any.
+    pub scen_optimal: Option<f64>,
+}
+
+impl RunRecord {
+    /// The key that identifies a run within a sweep: `(scenario, query, planner)`.
+    pub fn key(&self) -> (String, usize, String) {
+        (self.scenario.clone(), self.query, self.planner.clone())
+    }
+}
+
+/// The `runs.csv` column names, in order.
+pub const COLUMNS: [&str; 27] = [
+    "scenario",
+    "family",
+    "obstacles",
+    "cell_size",
+    "seed",
+    "query",
+    "planner",
+    "status",
+    "reason",
+    "length",
+    "optimal",
+    "ratio",
+    "waypoints",
+    "turning",
+    "clearance",
+    "model_ns",
+    "query_ns",
+    "model_mean_ns",
+    "query_mean_ns",
+    "repeats",
+    "expansions",
+    "segment_checks",
+    "obstacles_handled",
+    "corner_points",
+    "cells_walked",
+    "peak_bytes",
+    "scen_optimal",
+];
+
+/// Why `runs.csv` could not be read.
+#[derive(Debug, thiserror::Error)]
+pub enum RecordError {
+    /// The file could not be opened or read.
+    #[error("{file}: {source}")]
+    Io {
+        /// The file.
+        file: String,
+        /// The I/O error.
+        source: std::io::Error,
+    },
+    /// The header is not the `runs.csv` header.
+    #[error("{file}:1: header: expected the columns {expected}, found {found}")]
+    Header {
+        /// The file.
+        file: String,
+        /// The expected columns, comma-separated.
+        expected: String,
+        /// The columns found.
+        found: String,
+    },
+    /// A row does not parse.
+    #[error("{file}:{line}: {field}: {message}")]
+    Row {
+        /// The file.
+        file: String,
+        /// The 1-based line.
+        line: u64,
+        /// The column at fault (or `row`).
+        field: String,
+        /// What is wrong.
+        message: String,
+    },
+}
+
+/// Reads every record of a `runs.csv` file, checking the header.
+pub fn read_runs(path: &std::path::Path) -> Result<Vec<RunRecord>, RecordError> {
+    let file = path.display().to_string();
+    let mut reader = csv::Reader::from_path(path).map_err(|e| io_or_row(&file, e))?;
+    let header = reader.headers().map_err(|e| io_or_row(&file, e))?.clone();
+    if header.iter().ne(COLUMNS.iter().copied()) {
+        return Err(RecordError::Header {
+            file,
+            expected: COLUMNS.join(","),
+            found: header.iter().collect::<Vec<_>>().join(","),
+        });
+    }
+    let mut out = Vec::new();
+    for row in reader.records() {
+        let row = row.map_err(|e| io_or_row(&file, e))?;
+        let record = row
+            .deserialize::<RunRecord>(Some(&header))
+            .map_err(|e| locate_field(io_or_row(&file, e), &row))?;
+        out.push(record);
+    }
+    Ok(out)
+}
+
+/// serde reports some errors (an unknown status name) without a column: find the column whose
+/// value the message quotes.
+fn locate_field(err: RecordError, row: &csv::StringRecord) -> RecordError {
+    match err {
+        RecordError::Row {
+            file,
+            line,
+            field,
+            message,
+        } if field == "row" => {
+            let line = row.position().map_or(line, |p| p.line());
+            let quoted = message.split('`').nth(1).unwrap_or_default();
+            let field = row
+                .iter()
+                .position(|v| !quoted.is_empty() && v == quoted)
+                .and_then(|k| COLUMNS.get(k))
+                .map_or(field, |c| c.to_string());
+            RecordError::Row {
+                file,
+                line,
+                field,
+                message,
+            }
+        }
+        other => other,
+    }
+}
+
+fn io_or_row(file: &str, e: csv::Error) -> RecordError {
+    let line = e.position().map_or(0, |p| p.line());
+    match e.into_kind() {
+        csv::ErrorKind::Io(source) => RecordError::Io {
+            file: file.to_string(),
+            source,
+        },
+        csv::ErrorKind::Deserialize { err, .. } => RecordError::Row {
+            file: file.to_string(),
+            line,
+            field: err
+                .field()
+                .and_then(|k| COLUMNS.get(k as usize))
+                .map_or("row".to_string(), |c| c.to_string()),
+            message: err.kind().to_string(),
+        },
+        other => RecordError::Row {
+            file: file.to_string(),
+            line,
+            field: "row".into(),
+            message: format!("{other:?}"),
+        },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn sample() -> RunRecord {
+        RunRecord {
+            scenario: "mixed-n5-s1".into(),
+            family: "mixed".into(),
+            obstacles: 5,
+            cell_size: 1.0,
+            seed: 1,
+            query: 0,
+            planner: "astar".into(),
+            status: Status::Ok,
+            reason: String::new(),
+            length: Some(12.5),
+            optimal: Some(12.0),
+            ratio: Some(12.5 / 12.0),
+            waypoints: 3,
+            turning: Some(0.3),
+            clearance: Some(0.0),
+            model_ns: 10,
+            query_ns: 20,
+            model_mean_ns: 11,
+            query_mean_ns: 21,
+            repeats: 3,
+            expansions: 40,
+            segment_checks: 0,
+            obstacles_handled: 0,
+            corner_points: 0,
+            cells_walked: 0,
+            peak_bytes: 1024,
+            scen_optimal: None,
+        }
+    }
+
+    #[test]
+    fn round_trip_through_csv() {
+        let dir = std::env::temp_dir().join(format!("pathbench-record-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("runs.csv");
+        let mut w = csv::Writer::from_path(&path).unwrap();
+        let mut other = sample();
+        other.status = Status::Failed;
+        other.reason = "local_minimum".into();
+        other.length = None;
+        w.serialize(sample()).unwrap();
+        w.serialize(&other).unwrap();
+        w.flush().unwrap();
+        let back = read_runs(&path).unwrap();
+        assert_eq!(back, vec![sample(), other]);
+        let text = std::fs::read_to_string(&path).unwrap();
+        assert_eq!(text.lines().next().unwrap(), COLUMNS.join(","));
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn bad_row_names_line_and_field() {
+        let dir = std::env::temp_dir().join(format!("pathbench-record-bad-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("runs.csv");
+        let mut text = COLUMNS.join(",") + "\n";
+        text += "s,f,5,1,1,0,astar,flying,,1,1,1,2,0,0,1,1,1,1,1,0,0,0,0,0,0,\n";
+        std::fs::write(&path, text).unwrap();
+        let err = read_runs(&path).unwrap_err().to_string();
+        assert!(err.contains("runs.csv:2: status:"), "{err}");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}
