@@ -11,6 +11,7 @@
 //! - [`contour`]: contour tracing from a grid back to polygons, holes included.
 //! - [`generators`]: seeded scenario families (the paper's Fig. 1, Fig. 13 and Fig. 14 maps).
 //! - [`json`]: the scenario JSON format of DESIGN.md, read and written.
+//! - [`load_error`]: [`LoadError`], the error of every file reader (`FILE:LINE: FIELD: message`).
 //! - [`movingai`]: MovingAI `.map` and `.scen` benchmark files.
 //!
 //! World conventions (DESIGN.md): y points up; obstacles may overlap one another and reach past
@@ -21,6 +22,7 @@ pub mod contour;
 pub mod generators;
 pub mod grid;
 pub mod json;
+pub mod load_error;
 pub mod math;
 pub mod movingai;
 pub mod obstacle;
@@ -28,6 +30,7 @@ pub mod rasterise;
 pub mod world;
 
 pub use grid::Grid;
+pub use load_error::LoadError;
 pub use math::{Point, Vector};
 pub use obstacle::{Obstacle, PolygonError};
 pub use rasterise::rasterise;
