@@ -21,10 +21,11 @@ use std::path::Path;
 
 pub use scen::{ScenEntry, parse_scen, read_scen};
 
+use crate::contour::trace_contours;
 use crate::grid::Grid;
 use crate::load_error::{LoadError, read_text};
 use crate::math::Point;
-use crate::world::MAX_GRID_CELLS;
+use crate::world::{MAX_GRID_CELLS, World};
 
 /// A parsed MovingAI `.map`.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -93,6 +94,14 @@ impl MovingAiMap {
             }
         }
         grid
+    }
+
+    /// The world `[0, W] x [0, H]`, cell size 1, whose obstacles are the traced outlines of the
+    /// blocked cells ([`trace_contours`]); rasterising it gives back [`to_grid`](Self::to_grid).
+    pub fn to_world(&self) -> World {
+        let obstacles = trace_contours(&self.to_grid());
+        World::new(self.width as f64, self.height as f64, 1.0, obstacles)
+            .expect("parse bounds the map to MAX_GRID_CELLS cells")
     }
 }
 

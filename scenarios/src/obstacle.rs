@@ -115,6 +115,14 @@ impl Obstacle {
         })
     }
 
+    /// Builds an obstacle without validation, for rings that are correct by construction
+    /// (contour tracing). Contract: every ring is simple with at least three distinct vertices,
+    /// `outer` is counter-clockwise, every hole clockwise, inside `outer` and outside every other
+    /// hole (rings may touch at single vertices). Callers prove it with `with_holes` in tests.
+    pub(crate) fn from_rings_unchecked(outer: Vec<Point>, holes: Vec<Vec<Point>>) -> Self {
+        Obstacle { outer, holes }
+    }
+
     /// An axis-aligned rectangle `[x0, x1] x [y0, y1]`.
     pub fn rectangle(x0: f64, y0: f64, x1: f64, y1: f64) -> Result<Self, PolygonError> {
         Self::new(vec![
