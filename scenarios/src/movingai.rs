@@ -207,3 +207,24 @@ fn parse_row(text: &str, width: usize, passable: &mut Vec<bool>) -> Result<(), (
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn file_points_flip_y() {
+        assert_eq!(cell_centre(10, 0, 0), Point::new(0.5, 9.5));
+        assert_eq!(cell_centre(10, 3, 9), Point::new(3.5, 0.5));
+        assert_eq!(corner_point(10, 2.0, 10.0), Point::new(2.0, 0.0));
+    }
+
+    #[test]
+    fn blank_header_line_is_an_error() {
+        let err = MovingAiMap::parse("\ntype octile\n", "m.map").unwrap_err();
+        assert_eq!(
+            err.to_string(),
+            "m.map:1: header: expected `type`, `height`, `width` or `map`, got ``"
+        );
+    }
+}

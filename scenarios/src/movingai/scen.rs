@@ -126,3 +126,21 @@ fn parse_row(text: &str, line: usize) -> Result<ScenEntry, (&'static str, String
         optimal,
     })
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn tabs_keep_spaces_inside_map_names() {
+        let e = parse_scen("1\tmy map.map\t3\t2\t0\t1\t2\t0\t2.5\n", "s.scen").unwrap();
+        assert_eq!(e[0].map, "my map.map");
+        assert_eq!((e[0].start, e[0].goal, e[0].optimal), ((0, 1), (2, 0), 2.5));
+    }
+
+    #[test]
+    fn version_is_only_a_header_on_the_first_row() {
+        let err = parse_scen("1 m 3 2 0 1 2 0 2\nversion 1\n", "s.scen").unwrap_err();
+        assert_eq!(err.to_string(), "s.scen:2: row: expected 9 fields, found 2");
+    }
+}
