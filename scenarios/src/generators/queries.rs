@@ -1,0 +1,99 @@
+//! Query placement: start and goal drawn uniformly in the workspace shrunk by the clearance,
+//! kept only when clear of every obstacle by `min_clearance` and at least `min_separation` of
+//! the diagonal apart. A start that cannot have a far-enough goal is redrawn at once; a valid
+//! start gets up to [`GOAL_TRIES`] goals before it is redrawn; one query gets at most
+//! [`MAX_ATTEMPTS`] point draws in all.
+
+use crate::math::Point;
+use crate::obstacle::Obstacle;
+use crate::world::Query;
+
+use super::geom::{dist, near_bbox, norm, obstacle_point_distance};
+use super::{Ctx, GenError, GenParams, MAX_ATTEMPTS};
+
+/// Goals tried for one valid start before a new start is drawn.
+pub(crate) const GOAL_TRIES: usize = 64;
+
+/// True when `p` keeps `min_clearance` from the border and from every obstacle's edges and is
+/// outside every obstacle.
+pub(crate) fn endpoint_ok(p: Point, obstacles: &[Obstacle], params: &GenParams) -> bool {
+    let cl = params.min_clearance;
+    let in_box = p.x >= cl && p.x <= params.width - cl && p.y >= cl && p.y <= params.height - cl;
+    in_box
+        && obstacles.iter().all(|ob| {
+            if !near_bbox(ob, p, cl) {
+                return true;
+            }
+            let d = obstacle_point_distance(ob, p);
+            d > 0.0 && d >= cl
+        })
+}
+
+/// Fails at once when no two points of the clearance-shrunk workspace are far enough apart.
+pub(crate) fn check_room(ctx: &Ctx<'_>) -> Result<(), GenError> {
+    let p = ctx.p;
+    let (w, h) = (
+        p.width - 2.0 * p.min_clearance,
+        p.height - 2.0 * p.min_clearance,
+    );
+    let need = p.min_separation * norm(p.width, p.height);
+    if w < 0.0 || h < 0.0 || norm(w, h) < need {
+        return Err(ctx.impossible(format!(
+            "queries {need} apart at clearance {} do not fit in a {} x {} workspace",
+            p.min_clearance, p.width, p.height
+        )));
+    }
+    Ok(())
+}
+
+/// Places `params.queries` queries among `obstacles`.
+pub(crate) fn sample(ctx: &mut Ctx<'_>, obstacles: &[Obstacle]) -> Result<Vec<Query>, GenError> {
+    if ctx.p.queries == 0 {
+        return Ok(Vec::new());
+    }
+    check_room(ctx)?;
+    (0..ctx.p.queries)
+        .map(|k| sample_one(ctx, obstacles, k, |_| true))
+        .collect()
+}
+
+/// Places query number `k` among `obstacles`, taking only a pair `accept` agrees to.
+pub(crate) fn sample_one(
+    ctx: &mut Ctx<'_>,
+    obstacles: &[Obstacle],
+    k: usize,
+    accept: impl Fn(&Query) -> bool,
+) -> Result<Query, GenError> {
+    let p = ctx.p;
+    let cl = p.min_clearance;
+    let need = p.min_separation * norm(p.width, p.height);
+    let mut draws = 0;
+    while draws < MAX_ATTEMPTS {
+        draws += 1;
+        let start = draw_point(ctx);
+        let far_x = (start.x - cl).max(p.width - cl - start.x);
+        let far_y = (start.y - cl).max(p.height - cl - start.y);
+        if norm(far_x, far_y) < need || !endpoint_ok(start, obstacles, p) {
+            continue;
+        }
+        for _ in 0..GOAL_TRIES.min(MAX_ATTEMPTS - draws) {
+            draws += 1;
+            let goal = draw_point(ctx);
+            let q = Query { start, goal };
+            if dist(start, goal) >= need && endpoint_ok(goal, obstacles, p) && accept(&q) {
+                return Ok(q);
+            }
+        }
+    }
+    Err(ctx.placement_error(format!(
+        "query {k} (start and goal {need} apart, clearance {cl})"
+    )))
+}
+
+/// A uniform point of the workspace shrunk by the clearance.
+fn draw_point(ctx: &mut Ctx<'_>) -> Point {
+    let (p, cl) = (ctx.p, ctx.p.min_clearance);
+    let x = ctx.rng.range(cl, p.width - cl);
+    let y = ctx.rng.range(cl, p.height - cl);
+    Point::new(x, y)
+}
