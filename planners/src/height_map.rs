@@ -141,6 +141,17 @@ impl HeightMap {
         &self.corners[a as usize..b as usize]
     }
 
+    /// The index of region `r`'s first corner point among all corner points, and its corner
+    /// points (as [`HeightMap::corner_points`]).
+    pub fn corner_range(&self, r: usize) -> (usize, &[Point]) {
+        (self.regions[r].corners.0 as usize, self.corner_points(r))
+    }
+
+    /// The number of corner points of all regions together.
+    pub fn corner_count(&self) -> usize {
+        self.corners.len()
+    }
+
     /// The cell labels row by row: a region index, or [`FREE`].
     pub fn labels(&self) -> &[u32] {
         &self.label

@@ -1,0 +1,256 @@
+//! `heightmap+`: the height-map method with what it needs to stop failing, beside the faithful
+//! [`crate::heightmap`] (same model, same segment check, same counters).
+//!
+//! Changes, each aimed at one of the faithful planner's named failures:
+//! 1. **More corner points, in the paper's order of preference.** When the segment from the
+//!    current waypoint `A` to the goal `G` is blocked, the candidates are the corner points of
+//!    the regions it meets, region by region in the order met; within a region: its hull corners
+//!    on the inferior side (Eq. 2), farthest from the line first (Operation 3), so the first try
+//!    is the faithful choice; then its hull corners on the superior side, farthest first; then
+//!    its other convex boundary corners (grid vertices with exactly one blocked cell around
+//!    them, that cell in the region), inferior side first, farthest first. The last group holds
+//!    the inner corners of concave regions, the only way out of a U-shaped trap.
+//! 2. **Only visible corners, and search instead of giving up.** A candidate `c` is taken only
+//!    when `A -> c` is clear; the method then continues from `c` towards `G`. If that fails, the
+//!    next candidate is tried (depth-first search). Every corner point is visited at most once
+//!    per query, so a query makes at most one visit per corner point of the map and always
+//!    terminates; a segment-check budget ([`CHECK_BUDGET`]) bounds the work on huge maps.
+//! 3. **Shortening.** The path found is pulled tight greedily: from each kept waypoint, later
+//!    waypoints are skipped while the kept one still sees them.
+//!
+//! Not complete: a corner of a region that the line from the current waypoint to the goal does
+//! not meet is never a candidate.
+//!
+//! Failures: `no_corner` (every candidate spent or blocked), `depth_limit` (more than
+//! [`DEPTH_LIMIT`] waypoints deep), `budget`, `leaves_grid` (as in `heightmap`). `NoPath` as in
+//! `heightmap`. Counters as in `heightmap`, with `expansions` = corner points visited and
+//! `segment_checks` including the visibility tests and the shortening pass.
+
+use crate::height_model::{Marks, Model, Scan, peak_side};
+use crate::planner::{Counters, Outcome, Planner, Prepared, QueryResult};
+use crate::supercover::Occupancy;
+use scenarios::math::orient;
+use scenarios::{Point, World};
+
+/// How many waypoints deep the search may go before it fails with `depth_limit`.
+pub const DEPTH_LIMIT: u32 = 256;
+
+/// How many segment checks one query may make before it fails with `budget`.
+pub const CHECK_BUDGET: u64 = 200_000;
+
+/// The robust height-map variant, named `heightmap+`.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct HeightMapPlusPlanner;
+
+impl Planner for HeightMapPlusPlanner {
+    fn name(&self) -> &'static str {
+        "heightmap+"
+    }
+
+    fn prepare(&self, world: &World) -> Box<dyn Prepared> {
+        Box::new(PreparedHeightMapPlus::new(world))
+    }
+}
+
+/// A corner candidate: preference class, distance from the line, projection, point, id.
+type Candidate = (u32, f64, f64, Point, usize);
+
+/// `heightmap+` prepared for one world.
+#[derive(Debug, Clone)]
+pub struct PreparedHeightMapPlus {
+    model: Model,
+    /// Convex boundary corners (world units) grouped by region, and each region's range.
+    boundary: Vec<Point>,
+    ranges: Vec<(u32, u32)>,
+    scan: Scan,
+    handled: Marks,
+    used: Marks,
+    cands: Vec<Candidate>,
+    path: Vec<Point>,
+}
+
+impl PreparedHeightMapPlus {
+    /// Models `world` and lists every region's convex boundary corners.
+    pub fn new(world: &World) -> Self {
+        let model = Model::new(world);
+        let (boundary, ranges) = boundary_corners(&model);
+        PreparedHeightMapPlus {
+            model,
+            boundary,
+            ranges,
+            scan: Scan::default(),
+            handled: Marks::default(),
+            used: Marks::default(),
+            cands: Vec::new(),
+            path: Vec::new(),
+        }
+    }
+
+    /// Depth-first search from waypoint `a` towards the goal `g`: appends the waypoints after
+    /// `a` (ending with `g`) to `self.path`, or fails leaving `self.path` as it found it.
+    fn visit(
+        &mut self,
+        a: Point,
+        g: Point,
+        depth: u32,
+        k: &mut Counters,
+    ) -> Result<(), &'static str> {
+        if self.scan.check(&self.model, a, g, true, k) {
+            self.path.push(g);
+            return Ok(());
+        }
+        if self.scan.met.is_empty() {
+            return Err("leaves_grid");
+        }
+        if depth >= DEPTH_LIMIT {
+            return Err("depth_limit");
+        }
+        let base = self.cands.len();
+        for rank in 0..self.scan.met.len() {
+            let r = self.scan.met[rank] as usize;
+            self.handled.mark(r);
+            self.push_candidates(rank as u32, r, a, g, k);
+        }
+        let mut reason = "no_corner";
+        for n in base..self.cands.len() {
+            let (_, _, _, c, id) = self.cands[n];
+            if k.segment_checks >= CHECK_BUDGET {
+                reason = "budget";
+                break;
+            }
+            if c == a || self.used.is_marked(id) || !self.model.corner_is_free(c) {
+                continue;
+            }
+            if !self.scan.check(&self.model, a, c, false, k) {
+                continue;
+            }
+            self.used.mark(id);
+            k.expansions += 1;
+            self.path.push(c);
+            match self.visit(c, g, depth + 1, k) {
+                Ok(()) => {
+                    self.cands.truncate(base);
+                    return Ok(());
+                }
+                Err(why) => {
+                    self.path.pop();
+                    if why != "no_corner" {
+                        reason = why;
+                        break;
+                    }
+                }
+            }
+        }
+        self.cands.truncate(base);
+        Err(reason)
+    }
+
+    /// Appends region `r`'s candidates for the line `a -> g`, keyed by the region's rank among
+    /// the regions met, then preference class, distance (farthest first), projection.
+    fn push_candidates(&mut self, rank: u32, r: usize, a: Point, g: Point, k: &mut Counters) {
+        let peak = peak_side(&self.model, r, a, g);
+        let dir = g - a;
+        let base = self.cands.len();
+        let (first, hull) = self.model.hm.corner_range(r);
+        let (lo, hi) = self.ranges[r];
+        let offset = self.model.hm.corner_count();
+        let boundary = &self.boundary[lo as usize..hi as usize];
+        let hull_ids = hull.iter().enumerate().map(|(n, &v)| (0u32, v, first + n));
+        let extra = boundary
+            .iter()
+            .enumerate()
+            .filter(|(_, v)| !hull.contains(v))
+            .map(|(n, &v)| (2u32, v, offset + lo as usize + n));
+        for (class, v, id) in hull_ids.chain(extra) {
+            let o = orient(a, g, v);
+            let superior = u32::from(o * peak > 0.0);
+            let t = (v - a).dot(&dir);
+            self.cands
+                .push((rank * 4 + class + superior, o.abs(), t, v, id));
+        }
+        k.corner_points += (self.cands.len() - base) as u64;
+        self.cands[base..].sort_by(|x, y| {
+            x.0.cmp(&y.0)
+                .then(y.1.total_cmp(&x.1))
+                .then(x.2.total_cmp(&y.2))
+                .then(x.4.cmp(&y.4))
+        });
+    }
+
+    /// Pulls `self.path` tight: from each kept waypoint, skips later ones while still visible.
+    fn shorten(&mut self, k: &mut Counters) {
+        let n = self.path.len();
+        let (mut keep, mut i) = (1, 0);
+        while i + 1 < n {
+            let mut j = i + 1;
+            while j + 1 < n
+                && self
+                    .scan
+                    .check(&self.model, self.path[i], self.path[j + 1], false, k)
+            {
+                j += 1;
+            }
+            self.path[keep] = self.path[j];
+            keep += 1;
+            i = j;
+        }
+        self.path.truncate(keep.min(n));
+    }
+}
+
+impl Prepared for PreparedHeightMapPlus {
+    fn query(&mut self, start: Point, goal: Point) -> QueryResult {
+        let mut counters = Counters::default();
+        if !self.model.connected(start, goal) {
+            return QueryResult {
+                outcome: Outcome::NoPath,
+                counters,
+            };
+        }
+        self.handled.reset(self.model.hm.regions().len());
+        self.used
+            .reset(self.model.hm.corner_count() + self.boundary.len());
+        self.path.clear();
+        self.cands.clear();
+        self.path.push(start);
+        let result = self.visit(start, goal, 0, &mut counters);
+        counters.obstacles_handled = self.handled.count();
+        let outcome = match result {
+            Ok(()) => {
+                self.shorten(&mut counters);
+                Outcome::Path(self.path.clone())
+            }
+            Err(reason) => Outcome::Failed(reason),
+        };
+        QueryResult { outcome, counters }
+    }
+}
+
+/// Every grid vertex with exactly one blocked cell around it (cells outside the grid count as
+/// blocked), grouped by that cell's region: points in world units and each region's range.
+fn boundary_corners(m: &Model) -> (Vec<Point>, Vec<(u32, u32)>) {
+    let hm = &m.hm;
+    let c = hm.cell_size();
+    let mut found: Vec<(u32, Point)> = Vec::new();
+    for y in 0..=hm.rows() as i64 {
+        for x in 0..=hm.cols() as i64 {
+            let around = [(x - 1, y - 1), (x, y - 1), (x - 1, y), (x, y)];
+            let mut blocked = around.iter().filter(|&&(i, j)| hm.blocked(i, j));
+            if let (Some(&(i, j)), None) = (blocked.next(), blocked.next())
+                && let Some(r) = hm.region_at(i, j)
+            {
+                found.push((r as u32, Point::new(x as f64 * c, y as f64 * c)));
+            }
+        }
+    }
+    found.sort_by_key(|e| e.0);
+    let mut ranges = vec![(0u32, 0u32); hm.regions().len()];
+    for (n, &(r, _)) in found.iter().enumerate() {
+        let e = &mut ranges[r as usize];
+        if e.1 == 0 {
+            e.0 = n as u32;
+        }
+        e.1 = n as u32 + 1;
+    }
+    (found.into_iter().map(|e| e.1).collect(), ranges)
+}
