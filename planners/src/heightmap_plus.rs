@@ -18,11 +18,13 @@
 //! 3. **Shortening.** The path found is pulled tight greedily: from each kept waypoint, later
 //!    waypoints are skipped while the kept one still sees them.
 //!
-//! Not complete: a corner of a region that the line from the current waypoint to the goal does
-//! not meet is never a candidate.
+//! 4. **Fallback.** When no corner of the regions met leads on, the corners of every other
+//!    region are tried, nearest to the goal first. With it the search is a depth-first search
+//!    over the visibility graph of convex corners, complete within the budget.
 //!
-//! Failures: `no_corner` (every candidate spent or blocked), `depth_limit` (more than
-//! [`DEPTH_LIMIT`] waypoints deep), `budget`, `leaves_grid` (as in `heightmap`). `NoPath` as in
+//! Failures: `no_corner` (every candidate spent or blocked), `depth_limit` (the search failed
+//! and some branch was cut at [`DEPTH_LIMIT`] waypoints deep; a cut branch counts as a dead
+//! end and the search goes on), `budget`, `leaves_grid` (as in `heightmap`). `NoPath` as in
 //! `heightmap`. Counters as in `heightmap`, with `expansions` = corner points visited and
 //! `segment_checks` including the visibility tests and the shortening pass.
 
@@ -35,8 +37,11 @@ use scenarios::{Point, World};
 /// How many waypoints deep the search may go before it fails with `depth_limit`.
 pub const DEPTH_LIMIT: u32 = 256;
 
+/// The rank that puts fallback candidates after every region met.
+const FALLBACK: u32 = 1 << 20;
+
 /// How many segment checks one query may make before it fails with `budget`.
-pub const CHECK_BUDGET: u64 = 200_000;
+pub const CHECK_BUDGET: u64 = 100_000;
 
 /// The robust height-map variant, named `heightmap+`.
 #[derive(Debug, Clone, Copy, Default)]
@@ -66,7 +71,9 @@ pub struct PreparedHeightMapPlus {
     handled: Marks,
     used: Marks,
     cands: Vec<Candidate>,
+    met: Vec<u32>,
     path: Vec<Point>,
+    too_deep: bool,
 }
 
 impl PreparedHeightMapPlus {
@@ -82,7 +89,9 @@ impl PreparedHeightMapPlus {
             handled: Marks::default(),
             used: Marks::default(),
             cands: Vec::new(),
+            met: Vec::new(),
             path: Vec::new(),
+            too_deep: false,
         }
     }
 
@@ -103,20 +112,47 @@ impl PreparedHeightMapPlus {
             return Err("leaves_grid");
         }
         if depth >= DEPTH_LIMIT {
-            return Err("depth_limit");
+            self.too_deep = true;
+            return Err("no_corner");
         }
         let base = self.cands.len();
-        for rank in 0..self.scan.met.len() {
-            let r = self.scan.met[rank] as usize;
+        let mbase = self.met.len();
+        self.met.extend_from_slice(&self.scan.met);
+        for rank in 0..self.met.len() - mbase {
+            let r = self.met[mbase + rank] as usize;
             self.handled.mark(r);
-            self.push_candidates(rank as u32, r, a, g, k);
+            self.push_candidates(rank as u32, r, a, g, false, k);
         }
-        let mut reason = "no_corner";
+        let mut result = self.try_candidates(base, a, g, depth, k);
+        if result == Err("no_corner") {
+            // Fallback: the corners of every other region, nearest to the goal first.
+            self.cands.truncate(base);
+            for r in 0..self.model.hm.regions().len() {
+                if !self.met[mbase..].contains(&(r as u32)) {
+                    self.push_candidates(FALLBACK, r, a, g, true, k);
+                }
+            }
+            result = self.try_candidates(base, a, g, depth, k);
+        }
+        self.cands.truncate(base);
+        self.met.truncate(mbase);
+        result
+    }
+
+    /// Tries the candidates `self.cands[base..]` in order: the first one visible from `a` and
+    /// not visited yet from which the search reaches `g`.
+    fn try_candidates(
+        &mut self,
+        base: usize,
+        a: Point,
+        g: Point,
+        depth: u32,
+        k: &mut Counters,
+    ) -> Result<(), &'static str> {
         for n in base..self.cands.len() {
             let (_, _, _, c, id) = self.cands[n];
             if k.segment_checks >= CHECK_BUDGET {
-                reason = "budget";
-                break;
+                return Err("budget");
             }
             if c == a || self.used.is_marked(id) || !self.model.corner_is_free(c) {
                 continue;
@@ -128,27 +164,36 @@ impl PreparedHeightMapPlus {
             k.expansions += 1;
             self.path.push(c);
             match self.visit(c, g, depth + 1, k) {
-                Ok(()) => {
-                    self.cands.truncate(base);
-                    return Ok(());
+                Ok(()) => return Ok(()),
+                Err("no_corner") => {
+                    self.path.pop();
                 }
                 Err(why) => {
                     self.path.pop();
-                    if why != "no_corner" {
-                        reason = why;
-                        break;
-                    }
+                    return Err(why);
                 }
             }
         }
-        self.cands.truncate(base);
-        Err(reason)
+        Err("no_corner")
     }
 
     /// Appends region `r`'s candidates for the line `a -> g`, keyed by the region's rank among
     /// the regions met, then preference class, distance (farthest first), projection.
-    fn push_candidates(&mut self, rank: u32, r: usize, a: Point, g: Point, k: &mut Counters) {
-        let peak = peak_side(&self.model, r, a, g);
+    fn push_candidates(
+        &mut self,
+        rank: u32,
+        r: usize,
+        a: Point,
+        g: Point,
+        fallback: bool,
+        k: &mut Counters,
+    ) {
+        // Fallback candidates ignore sides: nearest to the goal first.
+        let peak = if fallback {
+            0.0
+        } else {
+            peak_side(&self.model, r, a, g)
+        };
         let dir = g - a;
         let base = self.cands.len();
         let (first, hull) = self.model.hm.corner_range(r);
@@ -165,8 +210,9 @@ impl PreparedHeightMapPlus {
             let o = orient(a, g, v);
             let superior = u32::from(o * peak > 0.0);
             let t = (v - a).dot(&dir);
+            let key = if fallback { -(g - v).norm() } else { o.abs() };
             self.cands
-                .push((rank * 4 + class + superior, o.abs(), t, v, id));
+                .push((rank * 4 + class + superior, key, t, v, id));
         }
         k.corner_points += (self.cands.len() - base) as u64;
         self.cands[base..].sort_by(|x, y| {
@@ -212,6 +258,8 @@ impl Prepared for PreparedHeightMapPlus {
             .reset(self.model.hm.corner_count() + self.boundary.len());
         self.path.clear();
         self.cands.clear();
+        self.met.clear();
+        self.too_deep = false;
         self.path.push(start);
         let result = self.visit(start, goal, 0, &mut counters);
         counters.obstacles_handled = self.handled.count();
@@ -220,6 +268,7 @@ impl Prepared for PreparedHeightMapPlus {
                 self.shorten(&mut counters);
                 Outcome::Path(self.path.clone())
             }
+            Err("no_corner") if self.too_deep => Outcome::Failed("depth_limit"),
             Err(reason) => Outcome::Failed(reason),
         };
         QueryResult { outcome, counters }

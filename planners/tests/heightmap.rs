@@ -195,3 +195,74 @@ fn start_inside_an_obstacle_is_no_path() {
     let r = run(&HeightMapPlanner, &w, p(15.0, 15.0), p(35.0, 35.0));
     assert_eq!(r.outcome, Outcome::NoPath);
 }
+
+mod property {
+    use super::*;
+    use proptest::prelude::*;
+    use scenarios::generators::{Family, GenParams, generate};
+
+    proptest! {
+        #![proptest_config(ProptestConfig { cases: 72, ..ProptestConfig::default() })]
+
+        /// Over random scenarios of every family: every path either planner returns starts and
+        /// ends at the query's points and stays in free cells (independent walk); every query
+        /// terminates with a path, `NoPath` or a named failure, and repeats identically.
+        #[test]
+        fn paths_stay_free(family in 0..Family::ALL.len(), obstacles in 1usize..80, seed: u64) {
+            let mut params = GenParams::new(Family::ALL[family], obstacles, seed);
+            params.queries = 3;
+            let Ok(scenario) = generate(&params) else { return Ok(()) };
+            for planner in [&HeightMapPlanner as &dyn Planner, &HeightMapPlusPlanner] {
+                let mut prepared = planner.prepare(&scenario.world);
+                for q in &scenario.queries {
+                    let r = prepared.query(q.start, q.goal);
+                    prop_assert_eq!(&prepared.query(q.start, q.goal), &r);
+                    match &r.outcome {
+                        Outcome::Path(path) => {
+                            let checked = check_path(&scenario.world, path, q.start, q.goal);
+                            prop_assert!(checked.is_ok(), "{} {}: {:?}", planner.name(), scenario.id, checked);
+                        }
+                        Outcome::Failed(reason) => prop_assert!(
+                            FAITHFUL_REASONS.contains(reason) || ["no_corner", "budget"].contains(reason),
+                            "{reason}"
+                        ),
+                        Outcome::NoPath => {}
+                    }
+                }
+            }
+        }
+    }
+}
+
+#[test]
+fn the_independent_check_rejects_bad_paths() {
+    let w = world(
+        40.0,
+        vec![rect(10.0, 10.0, 20.0, 20.0), rect(20.0, 20.0, 30.0, 30.0)],
+    );
+    let (s, g) = (p(5.0, 15.0), p(35.0, 15.0));
+    assert!(
+        check_path(&w, &[s, g], s, g).is_err(),
+        "through an obstacle"
+    );
+    assert!(
+        check_path(&w, &[s, p(10.0, 10.0), g], s, g).is_err(),
+        "clips a corner"
+    );
+    assert!(
+        check_path(
+            &w,
+            &[p(15.0, 25.0), p(25.0, 15.0)],
+            p(15.0, 25.0),
+            p(25.0, 15.0)
+        )
+        .is_err(),
+        "pinch"
+    );
+    assert!(
+        check_path(&w, &[s, p(5.0, 5.0)], s, g).is_err(),
+        "wrong end"
+    );
+    let around = [s, p(10.0, 10.0), p(20.0, 10.0), g];
+    assert!(check_path(&w, &around, s, g).is_ok());
+}
