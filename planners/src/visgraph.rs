@@ -1,0 +1,153 @@
+//! `visgraph`: the visibility graph plus A*, the exact Euclidean optimum in the polygon world
+//! (DESIGN.md, "Baselines"); every other planner's length is divided by its length.
+//!
+//! Decisions the design leaves open:
+//! - Nodes are obstacle vertices (deduplicated by exact coordinates) that lie in the closed
+//!   workspace, in no obstacle's interior, and around which the free space holds a sector wider
+//!   than a half-plane (material of all obstacles and the border combined, see
+//!   [`crate::sectors::convex_hull_sector`]). Reflex and collinear vertices, vertices inside
+//!   another obstacle, pinch points of touching obstacles and workspace corners are not nodes:
+//!   a taut path never bends there.
+//! - Edges are bitangent only: the line through two nodes must not pass through the material
+//!   hull of either (a taut path bending at a node keeps the material on one side). This also
+//!   keeps a path from bending at a node through a notch between touching obstacles.
+//! - The graph between vertex nodes is built once in `prepare` (all pairs, culled by the
+//!   bitangent test, then the segment predicate of [`crate::visibility`]). A query links start
+//!   and goal lazily: A* (Euclidean heuristic, consistent) pushes every start edge and, when a
+//!   node is expanded, its goal edge unchecked, and checks the segment only when the entry is
+//!   popped. Start and goal edges need no bitangent test at the start or goal end.
+//! - Start and goal must be free points; otherwise the query fails with `endpoint_not_free`.
+//!   `start == goal` returns the two-point path of length 0.
+//! - Counters: `expansions` = nodes closed, `segment_checks` = segment predicates evaluated in
+//!   the query (the graph's own are done in `prepare`), `corner_points` = graph nodes.
+
+use scenarios::{Point, Vector, World, math::Location};
+
+use crate::planner::{Counters, Outcome, Planner, Prepared, QueryResult};
+use crate::sectors::{Ray, convex_hull_sector, strictly_inside};
+use crate::visibility::Visibility;
+use crate::visgraph_search::{Graph, Search};
+
+/// The visibility-graph planner.
+#[derive(Debug, Clone, Copy, Default)]
+pub struct VisGraph;
+
+impl Planner for VisGraph {
+    fn name(&self) -> &'static str {
+        "visgraph"
+    }
+
+    fn prepare(&self, world: &World) -> Box<dyn Prepared> {
+        Box::new(VisGraphPrepared::new(world))
+    }
+}
+
+/// A graph node: a convex vertex of the free space and its material hull `(c1, c2)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Node {
+    /// Where it is.
+    pub pos: Point,
+    /// Material lies within the sector from `c1` counter-clockwise to `c2` (narrower than pi).
+    pub hull: (Vector, Vector),
+}
+
+impl Node {
+    /// True when the line through this node with direction `r` keeps the material on one side
+    /// (the bitangent condition at this end).
+    pub fn is_tangent(&self, r: Vector) -> bool {
+        let (c1, c2) = self.hull;
+        !strictly_inside(c1, c2, r) && !strictly_inside(c1, c2, -r)
+    }
+}
+
+/// The visibility graph of one world, ready for queries.
+#[derive(Debug, Clone)]
+pub struct VisGraphPrepared {
+    world: World,
+    vis: Visibility,
+    graph: Graph,
+    search: Search,
+}
+
+impl VisGraphPrepared {
+    /// Builds the node set and the bitangent visibility graph of `world`.
+    pub fn new(world: &World) -> Self {
+        let mut vis = Visibility::new(world);
+        let nodes = convex_nodes(world, &mut vis);
+        let graph = Graph::build(nodes, &mut vis);
+        let search = Search::new(graph.nodes().len());
+        VisGraphPrepared {
+            world: world.clone(),
+            vis,
+            graph,
+            search,
+        }
+    }
+
+    /// The graph nodes.
+    pub fn nodes(&self) -> &[Node] {
+        self.graph.nodes()
+    }
+
+    /// The number of undirected graph edges.
+    pub fn edge_count(&self) -> usize {
+        self.graph.edge_count()
+    }
+}
+
+impl Prepared for VisGraphPrepared {
+    fn query(&mut self, start: Point, goal: Point) -> QueryResult {
+        let mut counters = Counters {
+            corner_points: self.graph.nodes().len() as u64,
+            ..Counters::default()
+        };
+        if self.world.check_endpoint(start).is_err() || self.world.check_endpoint(goal).is_err() {
+            return QueryResult {
+                outcome: Outcome::Failed("endpoint_not_free"),
+                counters,
+            };
+        }
+        if start == goal {
+            return QueryResult {
+                outcome: Outcome::Path(vec![start, goal]),
+                counters,
+            };
+        }
+        let outcome = self
+            .search
+            .run(&self.graph, &mut self.vis, start, goal, &mut counters);
+        QueryResult { outcome, counters }
+    }
+}
+
+/// The convex free-space vertices of `world`, deduplicated, in a stable order.
+pub fn convex_nodes(world: &World, vis: &mut Visibility) -> Vec<Node> {
+    let mut points: Vec<Point> = world
+        .obstacles()
+        .iter()
+        .flat_map(|ob| ob.rings().flat_map(|r| r.iter().copied()))
+        .filter(|&p| world.in_workspace(p))
+        .collect();
+    points.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
+    points.dedup();
+    let boxes: Vec<(Point, Point)> = world.obstacles().iter().map(|o| o.bbox()).collect();
+    let mut rays: Vec<Ray> = Vec::new();
+    let mut nodes = Vec::new();
+    for p in points {
+        let inside = boxes.iter().enumerate().any(|(k, (lo, hi))| {
+            p.x > lo.x
+                && p.x < hi.x
+                && p.y > lo.y
+                && p.y < hi.y
+                && world.obstacles()[k].locate(p) == Location::Inside
+        });
+        if inside {
+            continue;
+        }
+        vis.rays_at(p, &mut rays);
+        if let Some(hull) = convex_hull_sector(&rays) {
+            nodes.push(Node { pos: p, hull });
+        }
+    }
+    nodes
+}

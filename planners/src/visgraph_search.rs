@@ -1,0 +1,217 @@
+//! The graph and the query search of [`crate::visgraph`]: a compressed adjacency of the
+//! bitangent visibility edges between convex vertices, and a lazy A* that links the start and
+//! goal on the fly (a start or goal edge is checked only when its entry leaves the open list).
+
+use std::cmp::Ordering;
+use std::collections::BinaryHeap;
+
+use scenarios::Point;
+
+use crate::planner::{Counters, Outcome};
+use crate::visgraph::Node;
+use crate::visibility::Visibility;
+
+/// The visibility graph between vertex nodes (compressed adjacency rows, Euclidean costs).
+#[derive(Debug, Clone)]
+pub struct Graph {
+    nodes: Vec<Node>,
+    offsets: Vec<u32>,
+    targets: Vec<(u32, f64)>,
+}
+
+impl Graph {
+    /// Links every pair of `nodes` that is bitangent at both ends and mutually visible.
+    pub fn build(nodes: Vec<Node>, vis: &mut Visibility) -> Self {
+        let n = nodes.len();
+        let mut rows: Vec<Vec<(u32, f64)>> = vec![Vec::new(); n];
+        for i in 0..n {
+            let (a, pa) = (&nodes[i], nodes[i].pos);
+            for (j, b) in nodes.iter().enumerate().skip(i + 1) {
+                let r = b.pos - pa;
+                if a.is_tangent(r) && b.is_tangent(r) && vis.segment_is_free(pa, b.pos) {
+                    let c = r.norm();
+                    rows[i].push((j as u32, c));
+                    rows[j].push((i as u32, c));
+                }
+            }
+        }
+        let mut offsets = Vec::with_capacity(n + 1);
+        offsets.push(0u32);
+        let mut targets = Vec::new();
+        for row in rows {
+            targets.extend(row);
+            offsets.push(targets.len() as u32);
+        }
+        Graph {
+            nodes,
+            offsets,
+            targets,
+        }
+    }
+
+    /// The vertex nodes.
+    pub fn nodes(&self) -> &[Node] {
+        &self.nodes
+    }
+
+    /// Undirected edge count.
+    pub fn edge_count(&self) -> usize {
+        self.targets.len() / 2
+    }
+
+    fn row(&self, k: usize) -> &[(u32, f64)] {
+        &self.targets[self.offsets[k] as usize..self.offsets[k + 1] as usize]
+    }
+}
+
+/// An open-list entry; `checked` is false for a start or goal edge not yet tested.
+#[derive(Debug, Clone, Copy)]
+struct Entry {
+    f: f64,
+    g: f64,
+    node: u32,
+    parent: u32,
+    checked: bool,
+}
+
+impl PartialEq for Entry {
+    fn eq(&self, other: &Self) -> bool {
+        self.cmp(other) == Ordering::Equal
+    }
+}
+impl Eq for Entry {}
+impl PartialOrd for Entry {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+impl Ord for Entry {
+    /// Smallest `f` first (max-heap reversed), ties towards larger `g`.
+    fn cmp(&self, other: &Self) -> Ordering {
+        other.f.total_cmp(&self.f).then(self.g.total_cmp(&other.g))
+    }
+}
+
+/// Reusable A* buffers for one graph (nodes `0..n`, then start `n` and goal `n + 1`).
+#[derive(Debug, Clone)]
+pub struct Search {
+    best: Vec<f64>,
+    parent: Vec<u32>,
+    seen: Vec<u32>,
+    closed: Vec<u32>,
+    stamp: u32,
+    heap: BinaryHeap<Entry>,
+}
+
+impl Search {
+    /// Buffers for a graph of `n` vertex nodes.
+    pub fn new(n: usize) -> Self {
+        Search {
+            best: vec![f64::INFINITY; n + 2],
+            parent: vec![0; n + 2],
+            seen: vec![0; n + 2],
+            closed: vec![0; n + 2],
+            stamp: 0,
+            heap: BinaryHeap::new(),
+        }
+    }
+
+    /// Runs A* from `start` to `goal` (distinct free points) over `graph`.
+    pub fn run(
+        &mut self,
+        graph: &Graph,
+        vis: &mut Visibility,
+        start: Point,
+        goal: Point,
+        counters: &mut Counters,
+    ) -> Outcome {
+        let n = graph.nodes.len();
+        let (s, t) = (n as u32, n as u32 + 1);
+        self.stamp = self.stamp.wrapping_add(1);
+        if self.stamp == 0 {
+            self.seen.fill(0);
+            self.closed.fill(0);
+            self.stamp = 1;
+        }
+        let pos = |k: u32| match k as usize {
+            k if k < n => graph.nodes[k].pos,
+            k if k == n => start,
+            _ => goal,
+        };
+        let h = |p: Point| (goal - p).norm();
+        self.heap.clear();
+        let direct = h(start);
+        self.push(t, s, direct, 0.0, false);
+        for (v, node) in graph.nodes.iter().enumerate() {
+            let r = start - node.pos;
+            if node.pos != start && node.is_tangent(r) {
+                self.push(v as u32, s, r.norm(), h(node.pos), false);
+            }
+        }
+        self.closed[s as usize] = self.stamp;
+        while let Some(e) = self.heap.pop() {
+            let k = e.node as usize;
+            if self.closed[k] == self.stamp {
+                continue;
+            }
+            if !e.checked {
+                counters.segment_checks += 1;
+                if !vis.segment_is_free(pos(e.parent), pos(e.node)) {
+                    continue;
+                }
+            }
+            self.closed[k] = self.stamp;
+            self.parent[k] = e.parent;
+            counters.expansions += 1;
+            if e.node == t {
+                return Outcome::Path(self.trace(t, s, pos));
+            }
+            self.expand(graph, e, goal);
+        }
+        Outcome::NoPath
+    }
+
+    fn expand(&mut self, graph: &Graph, e: Entry, goal: Point) {
+        let k = e.node as usize;
+        let here = graph.nodes[k].pos;
+        for &(w, c) in graph.row(k) {
+            let wi = w as usize;
+            let g = e.g + c;
+            if self.closed[wi] == self.stamp || (self.seen[wi] == self.stamp && g >= self.best[wi])
+            {
+                continue;
+            }
+            self.seen[wi] = self.stamp;
+            self.best[wi] = g;
+            self.push(w, e.node, g, (goal - graph.nodes[wi].pos).norm(), true);
+        }
+        let r = goal - here;
+        if r.x != 0.0 || r.y != 0.0 {
+            if graph.nodes[k].is_tangent(r) {
+                let t = graph.nodes.len() as u32 + 1;
+                self.push(t, e.node, e.g + r.norm(), 0.0, false);
+            }
+        }
+    }
+
+    fn push(&mut self, node: u32, parent: u32, g: f64, h: f64, checked: bool) {
+        self.heap.push(Entry {
+            f: g + h,
+            g,
+            node,
+            parent,
+            checked,
+        });
+    }
+
+    fn trace(&self, t: u32, s: u32, pos: impl Fn(u32) -> Point) -> Vec<Point> {
+        let mut path = vec![pos(t)];
+        let mut k = t;
+        while k != s {
+            k = self.parent[k as usize];
+            path.push(pos(k));
+        }
+        path.reverse();
+        path
+    }
+}

@@ -1,0 +1,218 @@
+//! The segment-in-free-space predicate of the polygon world, and the boundary rays at a point.
+//!
+//! A segment `p q` is free iff (a) no point of it lies in an obstacle's open interior, (b) it
+//! stays in the closed workspace, and (c) at no point does material (the obstacles' interiors
+//! plus the outside of the workspace) lie locally on both open sides of it (DESIGN.md: no
+//! zero-width gaps). The outside of the workspace is modelled as four half-plane "obstacles"
+//! (one long edge per side), so (b) and the border part of (c) need no special case.
+//!
+//! Method: every candidate edge from the [`EdgeGrid`] is classified with `orient` sign tests. A
+//! proper crossing blocks at once. Otherwise all contacts lie at an edge vertex on the segment
+//! or a segment end on an edge; the segment's open pieces between contacts then meet no
+//! boundary, so each is wholly free or wholly inside, and deciding the rules of
+//! [`crate::sectors`] at every contact point decides the segment (`p` itself must be free).
+
+use scenarios::{Point, Vector, World, math::orient};
+
+use crate::edge_grid::{Edge, EdgeGrid};
+use crate::sectors::{Ray, blocks_departure, blocks_passage};
+
+/// Segment checks and point queries over one world's edges, with reusable buffers.
+#[derive(Debug, Clone)]
+pub struct Visibility {
+    grid: EdgeGrid,
+    marks: Vec<u32>,
+    stamp: u32,
+    contacts: Vec<(Point, Ray)>,
+    rays: Vec<Ray>,
+}
+
+impl Visibility {
+    /// Indexes the edges of every obstacle of `world` plus the four border half-planes.
+    pub fn new(world: &World) -> Self {
+        let (w, h) = (world.width(), world.height());
+        let mut edges = Vec::new();
+        for (k, ob) in world.obstacles().iter().enumerate() {
+            edges.extend(ob.edges().map(|(a, b)| Edge {
+                a,
+                b,
+                obstacle: k as u32,
+            }));
+        }
+        let n = world.obstacles().len() as u32;
+        let m = w.max(h);
+        let p = Point::new;
+        let border = [
+            (p(w + m, 0.0), p(-m, 0.0)),
+            (p(w, h + m), p(w, -m)),
+            (p(-m, h), p(w + m, h)),
+            (p(0.0, -m), p(0.0, h + m)),
+        ];
+        for (k, (a, b)) in border.into_iter().enumerate() {
+            edges.push(Edge {
+                a,
+                b,
+                obstacle: n + k as u32,
+            });
+        }
+        let grid = EdgeGrid::new(edges, w, h);
+        Visibility {
+            marks: vec![0; grid.len()],
+            grid,
+            stamp: 0,
+            contacts: Vec::new(),
+            rays: Vec::new(),
+        }
+    }
+
+    /// The edge index (obstacle edges then the four border edges).
+    pub fn grid(&self) -> &EdgeGrid {
+        &self.grid
+    }
+
+    fn next_stamp(&mut self) -> u32 {
+        self.stamp = self.stamp.wrapping_add(1);
+        if self.stamp == 0 {
+            self.marks.fill(0);
+            self.stamp = 1;
+        }
+        self.stamp
+    }
+
+    /// True when the segment `p q` is free. Contract: `p` and `q` are free points (in the
+    /// closed workspace and in no obstacle's interior); a degenerate segment (`p == q`) is free.
+    pub fn segment_is_free(&mut self, p: Point, q: Point) -> bool {
+        if p == q {
+            return true;
+        }
+        let stamp = self.next_stamp();
+        let Visibility {
+            grid,
+            marks,
+            contacts,
+            ..
+        } = self;
+        contacts.clear();
+        let edges = grid.edges();
+        let clear = grid.along_segment(p, q, |ids| {
+            for &id in ids {
+                let slot = &mut marks[id as usize];
+                if *slot == stamp {
+                    continue;
+                }
+                *slot = stamp;
+                if !classify(&edges[id as usize], p, q, contacts) {
+                    return false;
+                }
+            }
+            true
+        });
+        clear && contacts_allow(&mut self.contacts, &mut self.rays, p, q)
+    }
+
+    /// Appends to `out` the boundary rays of every edge (and border) through `x`, sorted by
+    /// obstacle.
+    pub fn rays_at(&mut self, x: Point, out: &mut Vec<Ray>) {
+        out.clear();
+        let stamp = self.next_stamp();
+        let Visibility { grid, marks, .. } = self;
+        let edges = grid.edges();
+        grid.near_point(x, |ids| {
+            for &id in ids {
+                let slot = &mut marks[id as usize];
+                if *slot != stamp {
+                    *slot = stamp;
+                    push_rays(&edges[id as usize], x, out);
+                }
+            }
+        });
+        out.sort_by_key(|r| r.obstacle);
+    }
+}
+
+/// Rays of edge `e` at a point `x` on the closed edge (nothing when `x` is off it).
+fn push_rays(e: &Edge, x: Point, out: &mut Vec<Ray>) {
+    for_rays(e, x, |r| out.push(r));
+}
+
+/// Calls `f` with each ray of edge `e` at a point `x` on the closed edge.
+fn for_rays(e: &Edge, x: Point, mut f: impl FnMut(Ray)) {
+    let ray = |dir: Vector, ccw_material| Ray {
+        dir,
+        obstacle: e.obstacle,
+        ccw_material,
+    };
+    if x == e.a {
+        f(ray(e.b - e.a, true));
+    } else if x == e.b {
+        f(ray(e.a - e.b, false));
+    } else if orient(e.a, e.b, x) == 0.0 && within_box(x, e.a, e.b) {
+        f(ray(e.b - e.a, true));
+        f(ray(e.a - e.b, false));
+    }
+}
+
+/// True when `x` lies in the bounding box of `a b` (used after an exact collinearity test).
+fn within_box(x: Point, a: Point, b: Point) -> bool {
+    x.x >= a.x.min(b.x) && x.x <= a.x.max(b.x) && x.y >= a.y.min(b.y) && x.y <= a.y.max(b.y)
+}
+
+/// Classifies edge `e` against segment `p q`: false on a proper crossing, else records its
+/// contacts (edge vertices on the segment, segment ends on the edge) with their rays.
+fn classify(e: &Edge, p: Point, q: Point, contacts: &mut Vec<(Point, Ray)>) -> bool {
+    let (oa, ob) = (orient(p, q, e.a), orient(p, q, e.b));
+    if (oa > 0.0 && ob > 0.0) || (oa < 0.0 && ob < 0.0) {
+        return true;
+    }
+    let (op, oq) = (orient(e.a, e.b, p), orient(e.a, e.b, q));
+    if (op > 0.0 && oq > 0.0) || (op < 0.0 && oq < 0.0) {
+        return true;
+    }
+    if oa * ob < 0.0 && op * oq < 0.0 {
+        return false;
+    }
+    let mut touch = |x: Point| for_rays(e, x, |r| contacts.push((x, r)));
+    if oa == 0.0 && within_box(e.a, p, q) {
+        touch(e.a);
+    }
+    if ob == 0.0 && within_box(e.b, p, q) {
+        touch(e.b);
+    }
+    if op == 0.0 && within_box(p, e.a, e.b) {
+        touch(p);
+    }
+    if oq == 0.0 && within_box(q, e.a, e.b) {
+        touch(q);
+    }
+    true
+}
+
+/// Applies the passage rule at every contact strictly inside `p q` and the departure rule at
+/// the two ends.
+fn contacts_allow(contacts: &mut [(Point, Ray)], rays: &mut Vec<Ray>, p: Point, q: Point) -> bool {
+    if contacts.is_empty() {
+        return true;
+    }
+    contacts.sort_by(|(x, r), (y, s)| {
+        x.x.total_cmp(&y.x)
+            .then(x.y.total_cmp(&y.y))
+            .then(r.obstacle.cmp(&s.obstacle))
+    });
+    let d = q - p;
+    for group in contacts.chunk_by(|a, b| a.0 == b.0) {
+        let x = group[0].0;
+        rays.clear();
+        rays.extend(group.iter().map(|(_, r)| *r));
+        let blocked = if x == p {
+            blocks_departure(rays, d)
+        } else if x == q {
+            blocks_departure(rays, -d)
+        } else {
+            blocks_passage(rays, d)
+        };
+        if blocked {
+            return false;
+        }
+    }
+    true
+}
