@@ -25,8 +25,8 @@ use scenarios::{Point, Vector, World, math::Location};
 
 use crate::planner::{Counters, Outcome, Planner, Prepared, QueryResult};
 use crate::sectors::{Ray, convex_hull_sector, strictly_inside};
-use crate::visibility::Visibility;
 use crate::visgraph_search::{Graph, Search};
+use crate::visibility::Visibility;
 
 /// The visibility-graph planner.
 #[derive(Debug, Clone, Copy, Default)]

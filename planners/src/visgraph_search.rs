@@ -186,11 +186,9 @@ impl Search {
             self.push(w, e.node, g, (goal - graph.nodes[wi].pos).norm(), true);
         }
         let r = goal - here;
-        if r.x != 0.0 || r.y != 0.0 {
-            if graph.nodes[k].is_tangent(r) {
-                let t = graph.nodes.len() as u32 + 1;
-                self.push(t, e.node, e.g + r.norm(), 0.0, false);
-            }
+        if (r.x != 0.0 || r.y != 0.0) && graph.nodes[k].is_tangent(r) {
+            let t = graph.nodes.len() as u32 + 1;
+            self.push(t, e.node, e.g + r.norm(), 0.0, false);
         }
     }
 

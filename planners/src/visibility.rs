@@ -24,6 +24,7 @@ pub struct Visibility {
     marks: Vec<u32>,
     stamp: u32,
     contacts: Vec<(Point, Ray)>,
+    collinear: Vec<Edge>,
     rays: Vec<Ray>,
 }
 
@@ -61,6 +62,7 @@ impl Visibility {
             grid,
             stamp: 0,
             contacts: Vec::new(),
+            collinear: Vec::new(),
             rays: Vec::new(),
         }
     }
@@ -90,9 +92,11 @@ impl Visibility {
             grid,
             marks,
             contacts,
+            collinear,
             ..
         } = self;
         contacts.clear();
+        collinear.clear();
         let edges = grid.edges();
         let clear = grid.along_segment(p, q, |ids| {
             for &id in ids {
@@ -101,13 +105,13 @@ impl Visibility {
                     continue;
                 }
                 *slot = stamp;
-                if !classify(&edges[id as usize], p, q, contacts) {
+                if !classify(&edges[id as usize], p, q, contacts, collinear) {
                     return false;
                 }
             }
             true
         });
-        clear && contacts_allow(&mut self.contacts, &mut self.rays, p, q)
+        clear && contacts_allow(&mut self.contacts, &self.collinear, &mut self.rays, p, q)
     }
 
     /// Appends to `out` the boundary rays of every edge (and border) through `x`, sorted by
@@ -158,8 +162,16 @@ fn within_box(x: Point, a: Point, b: Point) -> bool {
 }
 
 /// Classifies edge `e` against segment `p q`: false on a proper crossing, else records its
-/// contacts (edge vertices on the segment, segment ends on the edge) with their rays.
-fn classify(e: &Edge, p: Point, q: Point, contacts: &mut Vec<(Point, Ray)>) -> bool {
+/// contacts (edge vertices on the segment, segment ends on the edge) with their rays, and keeps
+/// an edge overlapping the segment in `collinear` (it passes through every contact inside the
+/// overlap, not only its own).
+fn classify(
+    e: &Edge,
+    p: Point,
+    q: Point,
+    contacts: &mut Vec<(Point, Ray)>,
+    collinear: &mut Vec<Edge>,
+) -> bool {
     let (oa, ob) = (orient(p, q, e.a), orient(p, q, e.b));
     if (oa > 0.0 && ob > 0.0) || (oa < 0.0 && ob < 0.0) {
         return true;
@@ -171,6 +183,7 @@ fn classify(e: &Edge, p: Point, q: Point, contacts: &mut Vec<(Point, Ray)>) -> b
     if oa * ob < 0.0 && op * oq < 0.0 {
         return false;
     }
+    let before = contacts.len();
     let mut touch = |x: Point| for_rays(e, x, |r| contacts.push((x, r)));
     if oa == 0.0 && within_box(e.a, p, q) {
         touch(e.a);
@@ -184,12 +197,21 @@ fn classify(e: &Edge, p: Point, q: Point, contacts: &mut Vec<(Point, Ray)>) -> b
     if oq == 0.0 && within_box(q, e.a, e.b) {
         touch(q);
     }
+    if oa == 0.0 && ob == 0.0 && contacts.len() > before {
+        collinear.push(*e);
+    }
     true
 }
 
 /// Applies the passage rule at every contact strictly inside `p q` and the departure rule at
 /// the two ends.
-fn contacts_allow(contacts: &mut [(Point, Ray)], rays: &mut Vec<Ray>, p: Point, q: Point) -> bool {
+fn contacts_allow(
+    contacts: &mut [(Point, Ray)],
+    collinear: &[Edge],
+    rays: &mut Vec<Ray>,
+    p: Point,
+    q: Point,
+) -> bool {
     if contacts.is_empty() {
         return true;
     }
@@ -203,6 +225,12 @@ fn contacts_allow(contacts: &mut [(Point, Ray)], rays: &mut Vec<Ray>, p: Point, 
         let x = group[0].0;
         rays.clear();
         rays.extend(group.iter().map(|(_, r)| *r));
+        if !collinear.is_empty() {
+            for e in collinear {
+                for_rays(e, x, |r| rays.push(r));
+            }
+            rays.sort_by_key(|r| r.obstacle);
+        }
         let blocked = if x == p {
             blocks_departure(rays, d)
         } else if x == q {

@@ -1,0 +1,74 @@
+//! Integration tests of `visgraph`: a brute-force property test on small degenerate worlds,
+//! named edge cases, and the any-angle optimum on arena.map.
+
+#[path = "visgraph/arena.rs"]
+mod arena;
+#[path = "visgraph/brute.rs"]
+mod brute;
+#[path = "visgraph/cases.rs"]
+mod cases;
+
+use planners::{Outcome, Planner, VisGraph};
+use proptest::prelude::*;
+use scenarios::{Obstacle, Point, World};
+
+use brute::Brute;
+
+/// Plans with visgraph, checks the outcome against the brute force, and returns it.
+pub fn check_against_brute(world: &World, s: Point, g: Point) -> Result<Outcome, String> {
+    let brute = Brute::new(world);
+    let expected = brute.shortest(s, g);
+    let outcome = VisGraph.prepare(world).query(s, g).outcome;
+    match (&outcome, expected) {
+        (Outcome::Path(p), Some(len)) => {
+            let got = brute.validate(p, s, g)?;
+            if (got - len).abs() > 1e-9 {
+                return Err(format!("length {got}, brute force {len}, path {p:?}"));
+            }
+        }
+        (Outcome::NoPath, None) => {}
+        (other, exp) => return Err(format!("visgraph {other:?}, brute force {exp:?}")),
+    }
+    Ok(outcome)
+}
+
+/// A rectangle or a triangle on integer coordinates, possibly past the border.
+fn obstacle() -> impl Strategy<Value = Option<Obstacle>> {
+    let rect = (-1i32..12, -1i32..12, 1i32..7, 1i32..7).prop_map(|(x, y, w, h)| {
+        let (x, y) = (x as f64, y as f64);
+        Obstacle::rectangle(x, y, x + w as f64, y + h as f64).ok()
+    });
+    let tri = proptest::collection::vec((-1i32..13, -1i32..13), 3).prop_map(|v| {
+        Obstacle::new(
+            v.iter()
+                .map(|&(x, y)| Point::new(x as f64, y as f64))
+                .collect(),
+        )
+        .ok()
+    });
+    prop_oneof![2 => rect, 1 => tri]
+}
+
+/// Candidate endpoints on a half-unit lattice (so some lie on edges and vertices).
+fn endpoints() -> impl Strategy<Value = Vec<Point>> {
+    proptest::collection::vec((0i32..=24, 0i32..=24), 12).prop_map(|v| {
+        v.into_iter()
+            .map(|(x, y)| Point::new(x as f64 / 2.0, y as f64 / 2.0))
+            .collect()
+    })
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(300))]
+
+    #[test]
+    fn visgraph_matches_brute_force(obs in proptest::collection::vec(obstacle(), 2..=6),
+                                     cands in endpoints()) {
+        let world = World::new(12.0, 12.0, 1.0, obs.into_iter().flatten().collect()).unwrap();
+        let free: Vec<Point> = cands.into_iter().filter(|&p| world.is_free(p)).collect();
+        prop_assume!(free.len() >= 2 && free[0] != free[1]);
+        if let Err(e) = check_against_brute(&world, free[0], free[1]) {
+            prop_assert!(false, "{e}\nworld: {:?}\nstart {:?} goal {:?}", world.obstacles(), free[0], free[1]);
+        }
+    }
+}
