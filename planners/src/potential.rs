@@ -19,7 +19,9 @@
 //! - `step_limit`: more than `step_limit_factor x (cols + rows)` moves;
 //! - `start_cell_blocked` / `goal_cell_blocked`: as in [`crate::astar`].
 //!
-//! A failed descent never reports its partial walk. The path on success: the query start, the
+//! The classic field's known failures are kept: a goal whose cell lies next to a blocked cell is
+//! usually not a minimum (the repulsion there outweighs the quadratic pull), and concave
+//! obstacles trap the walk. A failed descent never reports its partial walk. The path on success: the query start, the
 //! visited cell centres, the query goal ([`crate::astar::join_path`]). Counters: `expansions` =
 //! descent moves made.
 
