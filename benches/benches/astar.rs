@@ -1,0 +1,90 @@
+//! `astar` throughput: one corner-to-corner search on seeded random grids (20% blocked) of
+//! 100 x 100, 500 x 500 and 1000 x 1000 cells, and every scenario of each MovingAI `.scen`
+//! file. Throughput is counted in expansions, so criterion's "elem/s" is expansions per second.
+
+use std::hint::black_box;
+use std::path::Path;
+
+use criterion::{Criterion, Throughput, criterion_group, criterion_main};
+use planners::astar::{SearchBuffers, grid_search};
+use planners::lattice::Lattice;
+use scenarios::Grid;
+use scenarios::movingai::{MovingAiMap, read_scen};
+
+const FIXTURES: &str = concat!(env!("CARGO_MANIFEST_DIR"), "/../fixtures/movingai");
+
+/// A `n x n` grid with each cell blocked with probability `density` (xorshift64*, `seed`),
+/// the corners kept free.
+fn random_grid(n: usize, density: f64, seed: u64) -> Grid {
+    let mut state = seed.max(1);
+    let mut grid = Grid::new(n, n, 1.0);
+    for j in 0..n {
+        for i in 0..n {
+            state ^= state >> 12;
+            state ^= state << 25;
+            state ^= state >> 27;
+            let r = state.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 11;
+            grid.set_blocked(i, j, (r as f64) < density * (1u64 << 53) as f64);
+        }
+    }
+    grid.set_blocked(0, 0, false);
+    grid.set_blocked(n - 1, n - 1, false);
+    grid
+}
+
+fn random_grids(c: &mut Criterion) {
+    let mut group = c.benchmark_group("astar/random20");
+    for n in [100, 500, 1000] {
+        let mut buffers = SearchBuffers::new();
+        let (lattice, goal) = (1..)
+            .map(|seed| Lattice::new(&random_grid(n, 0.2, seed)).expect("small grid"))
+            .find_map(|l| {
+                let found = grid_search(&l, (0, 0), (n - 1, n - 1), &mut buffers).is_some();
+                found.then_some((l, (n - 1, n - 1)))
+            })
+            .expect("some seed connects the corners");
+        grid_search(&lattice, (0, 0), goal, &mut buffers);
+        group.throughput(Throughput::Elements(buffers.expansions()));
+        group.bench_function(format!("{n}x{n}"), |b| {
+            b.iter(|| black_box(grid_search(&lattice, (0, 0), goal, &mut buffers)))
+        });
+    }
+    group.finish();
+}
+
+fn movingai(c: &mut Criterion) {
+    let mut group = c.benchmark_group("astar/movingai");
+    group.sample_size(10);
+    let mut files: Vec<_> = std::fs::read_dir(FIXTURES)
+        .expect("fixtures")
+        .filter_map(|e| e.ok().map(|e| e.path()))
+        .filter(|p| p.extension().is_some_and(|e| e == "scen"))
+        .collect();
+    files.sort();
+    for scen in files {
+        let entries = read_scen(&scen).expect("valid .scen");
+        let map = MovingAiMap::read(&Path::new(FIXTURES).join(&entries[0].map)).expect("map");
+        let lattice = Lattice::new(&map.to_grid()).expect("small map");
+        let h = map.height;
+        let pairs: Vec<_> = entries
+            .iter()
+            .map(|e| ((e.start.0, h - 1 - e.start.1), (e.goal.0, h - 1 - e.goal.1)))
+            .collect();
+        let mut buffers = SearchBuffers::new();
+        let run = |buffers: &mut SearchBuffers| {
+            let mut expansions = 0;
+            for &(s, g) in &pairs {
+                black_box(grid_search(&lattice, s, g, buffers));
+                expansions += buffers.expansions();
+            }
+            expansions
+        };
+        group.throughput(Throughput::Elements(run(&mut buffers)));
+        let name = scen.file_name().map(|n| n.to_string_lossy().into_owned());
+        group.bench_function(name.unwrap_or_default(), |b| b.iter(|| run(&mut buffers)));
+    }
+    group.finish();
+}
+
+criterion_group!(benches, random_grids, movingai);
+criterion_main!(benches);
