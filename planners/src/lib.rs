@@ -12,16 +12,27 @@
 //!   helpers [`visibility`] (the segment-in-free-space predicate), [`sectors`] (local material
 //!   around a boundary point), [`edge_grid`] (uniform-grid edge index) and [`visgraph_search`]
 //!   (graph and lazy A*).
+//! - [`astar`]: grid A* (8-connected, octile, no corner cutting) on the height-map planner's
+//!   raster; its cell-path cost is the MovingAI octile optimum ([`AStar`], [`AStarGrid`]).
+//! - [`potential`]: Khatib artificial potential field, steepest descent over 8 neighbours, with
+//!   named failures ([`PotentialField`]).
+//! - [`lattice`]: the 8-connected move masks both grid baselines share; [`astar_search`]: the
+//!   A* core; [`distance_transform`]: the exact Euclidean distance transform of a grid.
 //!
 //! Algorithms are plain functions over plain data (grids, point lists); the trait objects only
 //! wrap them so the harness can hold a list of planners.
 
+pub mod astar;
+pub mod astar_search;
+pub mod distance_transform;
 pub mod edge_grid;
 pub mod height_map;
 pub mod height_model;
 pub mod heightmap;
 pub mod heightmap_plus;
+pub mod lattice;
 pub mod planner;
+pub mod potential;
 pub mod region_hull;
 pub mod sectors;
 pub mod supercover;
@@ -29,7 +40,9 @@ pub mod visgraph;
 pub mod visgraph_search;
 pub mod visibility;
 
+pub use astar::{AStar, AStarGrid};
 pub use heightmap::HeightMapPlanner;
 pub use heightmap_plus::HeightMapPlusPlanner;
 pub use planner::{Counters, Outcome, Planner, Prepared, QueryResult};
+pub use potential::{PotentialField, PotentialParams};
 pub use visgraph::VisGraph;
