@@ -127,6 +127,47 @@ fn carve(ctx: &mut Ctx<'_>, k: usize) -> Passages {
 mod tests {
     use super::*;
 
+    use crate::generators::rng::GenRng;
+    use crate::generators::{Family, GenParams};
+
+    #[test]
+    fn carving_opens_a_spanning_tree() {
+        let p = GenParams::new(Family::Mazes, 50, 8);
+        let mut ctx = Ctx {
+            p: &p,
+            rng: GenRng::new(8),
+        };
+        let k = 8;
+        let open = carve(&mut ctx, k);
+        let opened = open.east.iter().chain(&open.north).filter(|&&o| o).count();
+        assert_eq!(opened, k * k - 1);
+        let mut seen = vec![false; k * k];
+        let mut stack = vec![0usize];
+        seen[0] = true;
+        while let Some(c) = stack.pop() {
+            let (i, j) = (c % k, c / k);
+            let mut step = |n: usize| {
+                if !seen[n] {
+                    seen[n] = true;
+                    stack.push(n);
+                }
+            };
+            if open.east[c] {
+                step(c + 1);
+            }
+            if i > 0 && open.east[c - 1] {
+                step(c - 1);
+            }
+            if open.north[c] {
+                step(c + k);
+            }
+            if j > 0 && open.north[c - k] {
+                step(c - k);
+            }
+        }
+        assert!(seen.iter().all(|&s| s));
+    }
+
     #[test]
     fn lattice_side_is_the_smallest_square_root_plus_one() {
         let sides: Vec<usize> = [0, 1, 2, 4, 5, 9, 10, 60].map(lattice_side).to_vec();

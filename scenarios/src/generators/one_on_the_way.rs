@@ -124,3 +124,41 @@ fn blocker(rng: &mut GenRng, q: Query, s: f64, size: (f64, f64)) -> Option<Vec<P
     let (lo, hi) = bbox_of(&ring);
     (lo.x >= 0.0 && lo.y >= 0.0 && hi.x <= size.0 && hi.y <= size.1).then_some(ring)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::generators::geom::point_segment_distance;
+    use crate::generators::rng::GenRng;
+    use crate::generators::{Family, GenParams};
+
+    #[test]
+    fn fewer_obstacles_than_queries_is_impossible() {
+        let mut p = GenParams::new(Family::OneOnTheWay, 2, 0);
+        p.queries = 3;
+        let mut ctx = Ctx {
+            p: &p,
+            rng: GenRng::new(0),
+        };
+        let err = build(&mut ctx).unwrap_err();
+        assert!(matches!(err, GenError::Impossible { .. }), "{err}");
+    }
+
+    #[test]
+    fn blockers_sit_on_their_segment() {
+        let q = Query {
+            start: Point::new(5.0, 5.0),
+            goal: Point::new(95.0, 60.0),
+        };
+        let mut rng = GenRng::new(3);
+        for _ in 0..100 {
+            let Some(ring) = blocker(&mut rng, q, 100.0, (100.0, 100.0)) else {
+                continue;
+            };
+            let (lo, hi) = bbox_of(&ring);
+            let centre = Point::new((lo.x + hi.x) / 2.0, (lo.y + hi.y) / 2.0);
+            let d = point_segment_distance(centre, q.start, q.goal);
+            assert!(d < 1e-9, "{d}");
+        }
+    }
+}

@@ -97,3 +97,51 @@ fn draw_point(ctx: &mut Ctx<'_>) -> Point {
     let y = ctx.rng.range(cl, p.height - cl);
     Point::new(x, y)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::generators::rng::GenRng;
+    use crate::generators::{Family, GenParams};
+
+    #[test]
+    fn endpoints_keep_clearance_from_border_and_obstacles() {
+        let p = GenParams::new(Family::Rectangles, 1, 0);
+        let obs = vec![Obstacle::rectangle(40.0, 40.0, 60.0, 60.0).unwrap()];
+        assert!(endpoint_ok(Point::new(20.0, 20.0), &obs, &p));
+        assert!(!endpoint_ok(Point::new(1.0, 20.0), &obs, &p));
+        assert!(!endpoint_ok(Point::new(61.0, 50.0), &obs, &p));
+        assert!(!endpoint_ok(Point::new(50.0, 50.0), &obs, &p));
+        assert!(endpoint_ok(Point::new(61.5, 50.0), &obs, &p));
+    }
+
+    #[test]
+    fn no_room_is_reported_at_once() {
+        let mut p = GenParams::new(Family::Circles, 1, 0);
+        p.min_clearance = 40.0;
+        let ctx = Ctx {
+            p: &p,
+            rng: GenRng::new(0),
+        };
+        assert!(matches!(check_room(&ctx), Err(GenError::Impossible { .. })));
+        p.min_separation = 0.1;
+        let ctx = Ctx {
+            p: &p,
+            rng: GenRng::new(0),
+        };
+        assert!(check_room(&ctx).is_ok());
+    }
+
+    #[test]
+    fn sampled_queries_are_far_apart() {
+        let mut p = GenParams::new(Family::Rectangles, 0, 0);
+        p.queries = 20;
+        let mut ctx = Ctx {
+            p: &p,
+            rng: GenRng::new(1),
+        };
+        for q in sample(&mut ctx, &[]).unwrap() {
+            assert!(dist(q.start, q.goal) >= 0.6 * norm(100.0, 100.0));
+        }
+    }
+}

@@ -79,6 +79,8 @@ mod tests {
     fn same_seed_same_stream_and_pinned_first_word() {
         let (mut a, mut b) = (GenRng::new(7), GenRng::new(7));
         let first = a.next_u64();
+        // Pinned: a change here means rand_pcg changed its stream, and every scenario with it.
+        assert_eq!(first, 12_726_360_963_827_698_830);
         assert_eq!(first, b.next_u64());
         assert_ne!(first, GenRng::new(8).next_u64());
     }

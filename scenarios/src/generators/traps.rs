@@ -108,3 +108,34 @@ fn trap(
     let (lo, hi) = bbox_of(&ring);
     (lo.x >= 0.0 && lo.y >= 0.0 && hi.x <= size.0 && hi.y <= size.1).then_some(ring)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::math::Location;
+    use crate::obstacle::Obstacle;
+
+    #[test]
+    fn a_trap_opens_towards_the_start_of_its_query() {
+        let q = Query {
+            start: Point::new(10.0, 10.0),
+            goal: Point::new(90.0, 80.0),
+        };
+        let mut rng = GenRng::new(9);
+        let mut seen = 0;
+        for _ in 0..200 {
+            let Some(ring) = trap(&mut rng, Some(q), 100.0, 1.0, (100.0, 100.0)) else {
+                continue;
+            };
+            seen += 1;
+            let mouth = Point::from(
+                (ring[1].coords + ring[2].coords + ring[5].coords + ring[6].coords) / 4.0,
+            );
+            let back = Point::from((ring[0].coords + ring[7].coords) / 2.0);
+            assert!(dist(mouth, q.start) < dist(back, q.start));
+            let cup = Obstacle::new(ring).unwrap();
+            assert_eq!(cup.locate(mouth), Location::Outside);
+        }
+        assert!(seen > 100);
+    }
+}

@@ -122,3 +122,56 @@ fn corner(rng: &mut GenRng, f: Frame) -> Option<Vec<Point>> {
     };
     Some(rect(x0, y0, x1, y1))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::obstacle::bbox_of;
+
+    fn frame() -> Frame {
+        Frame {
+            w: 100.0,
+            h: 60.0,
+            c: 1.0,
+            lo: 3.0,
+            hi: 12.0,
+            deep: 15.0,
+        }
+    }
+
+    #[test]
+    fn one_side_obstacles_pass_exactly_one_side_by_a_cell() {
+        let mut rng = GenRng::new(4);
+        for _ in 0..500 {
+            let Some(r) = one_side(&mut rng, frame()) else {
+                continue;
+            };
+            let (lo, hi) = bbox_of(&r);
+            let past = [lo.x == -1.0, hi.x == 101.0, lo.y == -1.0, hi.y == 61.0];
+            assert_eq!(past.iter().filter(|&&p| p).count(), 1, "{lo} {hi}");
+            assert!(lo.x >= -1.0 && hi.x <= 101.0 && lo.y >= -1.0 && hi.y <= 61.0);
+            let inner = [lo.x >= 2.0, hi.x <= 98.0, lo.y >= 2.0, hi.y <= 58.0];
+            assert_eq!(inner.iter().filter(|&&p| p).count(), 3, "{lo} {hi}");
+        }
+    }
+
+    #[test]
+    fn corner_obstacles_pass_two_sides_by_a_cell() {
+        let mut rng = GenRng::new(5);
+        for _ in 0..200 {
+            let (lo, hi) = bbox_of(&corner(&mut rng, frame()).unwrap());
+            assert!(lo.x == -1.0 || hi.x == 101.0);
+            assert!(lo.y == -1.0 || hi.y == 61.0);
+            assert!(hi.x - lo.x <= 13.0 && hi.y - lo.y <= 13.0);
+        }
+    }
+
+    #[test]
+    fn free_standing_obstacles_keep_two_cells_from_the_border() {
+        let mut rng = GenRng::new(6);
+        for _ in 0..200 {
+            let (lo, hi) = bbox_of(&free_standing(&mut rng, frame()).unwrap());
+            assert!(lo.x >= 2.0 && lo.y >= 2.0 && hi.x <= 98.0 && hi.y <= 58.0);
+        }
+    }
+}
