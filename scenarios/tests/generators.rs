@@ -155,8 +155,17 @@ fn check_free_cells(sc: &Scenario, grid: &Grid) {
     }
 }
 
+/// False for the requests the family docs call impossible: fewer obstacles than queries for
+/// `one_on_the_way`, maze corridors narrower than `2 min_clearance + 2 c`.
 fn expected_ok(p: &GenParams) -> bool {
-    !(p.family == Family::OneOnTheWay && p.obstacles < p.queries)
+    let k = mazes::lattice_side(p.obstacles);
+    let pitch = p.width.min(p.height) / k as f64;
+    let corridor = pitch - p.cell_size.max(0.15 * pitch);
+    match p.family {
+        Family::OneOnTheWay => p.obstacles >= p.queries,
+        Family::Mazes => k == 1 || corridor >= 2.0 * p.min_clearance + 2.0 * p.cell_size,
+        _ => true,
+    }
 }
 
 proptest! {
@@ -168,9 +177,13 @@ proptest! {
         obstacles in 1usize..60,
         seed in any::<u64>(),
         queries in 1usize..4,
+        cell in prop::sample::select(vec![1.0, 0.5, 0.7, 2.0]),
+        width in 60.0f64..140.0,
+        height in 60.0f64..140.0,
     ) {
         let mut p = GenParams::new(Family::ALL[fam], obstacles, seed);
         p.queries = queries;
+        (p.cell_size, p.width, p.height) = (cell, width, height);
         match generate(&p) {
             Ok(sc) => {
                 prop_assert!(expected_ok(&p));
