@@ -65,6 +65,23 @@ pub(crate) fn near_bbox(ob: &Obstacle, p: Point, margin: f64) -> bool {
     p.x >= lo.x - margin && p.x <= hi.x + margin && p.y >= lo.y - margin && p.y <= hi.y + margin
 }
 
+/// True when the closed axis-aligned square (or box) `[lo, hi]` shares a point with the closed
+/// obstacle: a vertex in the box, an edge meeting a box side, or the box centre inside.
+pub(crate) fn box_meets_obstacle(ob: &Obstacle, lo: Point, hi: Point) -> bool {
+    let (olo, ohi) = ob.bbox();
+    if olo.x > hi.x || ohi.x < lo.x || olo.y > hi.y || ohi.y < lo.y {
+        return false;
+    }
+    let corners = [lo, Point::new(hi.x, lo.y), hi, Point::new(lo.x, hi.y)];
+    let in_box = |p: &Point| p.x >= lo.x && p.x <= hi.x && p.y >= lo.y && p.y <= hi.y;
+    let centre = Point::new((lo.x + hi.x) / 2.0, (lo.y + hi.y) / 2.0);
+    ob.rings().flatten().any(in_box)
+        || ob.edges().any(|(a, b)| {
+            (0..4).any(|k| segments_intersect(a, b, corners[k], corners[(k + 1) % 4]))
+        })
+        || ob.locate(centre) != Location::Outside
+}
+
 /// The convex hull of `points`, counter-clockwise, collinear points dropped (Andrew's monotone
 /// chain). Fewer than three points come back when the input is degenerate.
 pub(crate) fn convex_hull(mut points: Vec<Point>) -> Vec<Point> {
@@ -163,6 +180,15 @@ mod tests {
         assert_eq!(obstacle_point_distance(&sq, p(4., 1.)), 2.0);
         assert_eq!(obstacle_segment_distance(&sq, p(3., -5.), p(3., 5.)), 1.0);
         assert_eq!(obstacle_segment_distance(&sq, p(-1., 1.), p(3., 1.)), 0.0);
+    }
+
+    #[test]
+    fn box_contact() {
+        let sq = Obstacle::rectangle(0., 0., 2., 2.).unwrap();
+        assert!(box_meets_obstacle(&sq, p(2., 0.5), p(3., 1.5)));
+        assert!(box_meets_obstacle(&sq, p(0.5, 0.5), p(1., 1.)));
+        assert!(box_meets_obstacle(&sq, p(-1., -1.), p(3., 3.)));
+        assert!(!box_meets_obstacle(&sq, p(2.1, 0.), p(3., 1.)));
     }
 
     #[test]

@@ -16,7 +16,8 @@
 //! - [`mazes`]: perfect mazes of wall rectangles, solvable by construction.
 //!
 //! Decisions the paper leaves open: sizes scale with the workspace's shorter side `s`; queries
-//! keep `min_clearance` (world units) from every obstacle edge and the border and are
+//! keep `min_clearance` (world units) from every obstacle edge and the border, lie in a grid
+//! cell that conservative rasterisation leaves free (grid planners can start there), and are
 //! `min_separation` times the workspace diagonal apart; each item (obstacle or query) gets at
 //! most [`MAX_ATTEMPTS`] draws; queries are not checked for reachability (a sealed start is a
 //! legitimate `unsolvable` benchmark case), except that mazes are solvable by construction.

@@ -49,7 +49,7 @@ pub(crate) fn build(ctx: &mut Ctx<'_>) -> Result<Built, GenError> {
         queries.push(q);
         obstacles.push(ob);
     }
-    let keep = Keepout::of_queries(&queries, ctx.p.min_clearance, true);
+    let keep = Keepout::of_queries(&queries, ctx.p.min_clearance, ctx.p.cell_size, true);
     let (s, w, h) = (ctx.side(), ctx.p.width, ctx.p.height);
     let (lo, hi) = (FILLER.0 * s, FILLER.1 * s);
     for k in nq..n {
@@ -85,8 +85,9 @@ fn query_and_blocker(
                 .iter()
                 .all(|b| clear(obstacle_segment_distance(b, q.start, q.goal)))
         })?;
-        let mut keep = Keepout::of_queries(queries, cl, true);
-        keep.points.extend([q.start, q.goal]);
+        let mut keep = Keepout::of_queries(queries, cl, ctx.p.cell_size, true);
+        keep.add_point(q.start);
+        keep.add_point(q.goal);
         let found = place_within(
             &mut ctx.rng,
             BLOCKER_TRIES,

@@ -5,16 +5,23 @@ use crate::math::Point;
 use crate::obstacle::Obstacle;
 use crate::world::Query;
 
-use super::geom::{near_bbox, obstacle_point_distance, obstacle_segment_distance};
+use super::geom::{
+    box_meets_obstacle, near_bbox, obstacle_point_distance, obstacle_segment_distance,
+};
+use super::queries::endpoint_cell;
 use super::rng::GenRng;
 use super::{Ctx, GenError, MAX_ATTEMPTS};
 
 /// Points and segments an obstacle must keep `clearance` from (and must not meet at all, even
-/// when `clearance` is 0).
+/// when `clearance` is 0), and the grid cells of the points, which it must not touch.
 #[derive(Debug, Clone, Default)]
 pub(crate) struct Keepout {
     /// Points to stay clear of (query endpoints).
-    pub(crate) points: Vec<Point>,
+    points: Vec<Point>,
+    /// The grid cell of each point, as `(min, max)` corners.
+    cells: Vec<(Point, Point)>,
+    /// The grid cell size.
+    cell_size: f64,
     /// Segments to stay clear of (start-goal segments).
     pub(crate) segments: Vec<(Point, Point)>,
     /// The least distance to keep.
@@ -22,17 +29,33 @@ pub(crate) struct Keepout {
 }
 
 impl Keepout {
-    /// The endpoints of `queries`, and their segments when `segments` is true.
-    pub(crate) fn of_queries(queries: &[Query], clearance: f64, segments: bool) -> Self {
-        Keepout {
-            points: queries.iter().flat_map(|q| [q.start, q.goal]).collect(),
-            segments: if segments {
-                queries.iter().map(|q| (q.start, q.goal)).collect()
-            } else {
-                Vec::new()
-            },
+    /// The endpoints of `queries` and their grid cells (size `cell_size`), and their segments
+    /// when `segments` is true.
+    pub(crate) fn of_queries(
+        queries: &[Query],
+        clearance: f64,
+        cell_size: f64,
+        segments: bool,
+    ) -> Self {
+        let mut keep = Keepout {
             clearance,
+            cell_size,
+            ..Keepout::default()
+        };
+        for q in queries {
+            keep.add_point(q.start);
+            keep.add_point(q.goal);
+            if segments {
+                keep.segments.push((q.start, q.goal));
+            }
         }
+        keep
+    }
+
+    /// Adds a point (and its grid cell) to stay clear of.
+    pub(crate) fn add_point(&mut self, p: Point) {
+        self.points.push(p);
+        self.cells.push(endpoint_cell(p, self.cell_size));
     }
 
     /// True when `ob` keeps the clearance from every point and segment.
@@ -42,6 +65,10 @@ impl Keepout {
         self.points
             .iter()
             .all(|&p| !near_bbox(ob, p, cl) || ok(obstacle_point_distance(ob, p)))
+            && self
+                .cells
+                .iter()
+                .all(|&(lo, hi)| !box_meets_obstacle(ob, lo, hi))
             && self
                 .segments
                 .iter()
@@ -104,16 +131,16 @@ mod tests {
 
     #[test]
     fn keepout_rejects_near_points_and_crossed_segments() {
-        let k = Keepout::of_queries(&[q(0., 5., 20., 5.)], 1.5, true);
+        let k = Keepout::of_queries(&[q(0.5, 5.5, 20.5, 5.5)], 1.5, 1.0, true);
         let far = Obstacle::rectangle(5., 8., 8., 10.).unwrap();
         let near = Obstacle::rectangle(5., 6., 8., 10.).unwrap();
         let across = Obstacle::rectangle(5., 0., 8., 10.).unwrap();
         assert!(k.allows(&far));
         assert!(!k.allows(&near));
         assert!(!k.allows(&across));
-        let points_only = Keepout::of_queries(&[q(0., 5., 20., 5.)], 1.5, false);
+        let points_only = Keepout::of_queries(&[q(0.5, 5.5, 20.5, 5.5)], 1.5, 1.0, false);
         assert!(points_only.allows(&across));
-        let zero = Keepout::of_queries(&[q(5., 5., 20., 5.)], 0.0, false);
+        let zero = Keepout::of_queries(&[q(5., 5., 20., 5.)], 0.0, 1.0, false);
         assert!(!zero.allows(&Obstacle::rectangle(5., 0., 8., 10.).unwrap()));
     }
 }

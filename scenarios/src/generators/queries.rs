@@ -1,6 +1,6 @@
 //! Query placement: start and goal drawn uniformly in the workspace shrunk by the clearance,
-//! kept only when clear of every obstacle by `min_clearance` and at least `min_separation` of
-//! the diagonal apart. A start that cannot have a far-enough goal is redrawn at once; a valid
+//! kept only when clear of every obstacle by `min_clearance`, inside a grid cell that
+//! conservative rasterisation leaves free, and at least `min_separation` of the diagonal apart. A start that cannot have a far-enough goal is redrawn at once; a valid
 //! start gets up to [`GOAL_TRIES`] goals before it is redrawn; one query gets at most
 //! [`MAX_ATTEMPTS`] point draws in all.
 
@@ -8,25 +8,37 @@ use crate::math::Point;
 use crate::obstacle::Obstacle;
 use crate::world::Query;
 
-use super::geom::{dist, near_bbox, norm, obstacle_point_distance};
+use super::geom::{box_meets_obstacle, dist, near_bbox, norm, obstacle_point_distance};
 use super::{Ctx, GenError, GenParams, MAX_ATTEMPTS};
 
 /// Goals tried for one valid start before a new start is drawn.
 pub(crate) const GOAL_TRIES: usize = 64;
 
-/// True when `p` keeps `min_clearance` from the border and from every obstacle's edges and is
-/// outside every obstacle.
+/// True when `p` keeps `min_clearance` from the border and from every obstacle's edges, is
+/// outside every obstacle, and lies in a grid cell whose closed square meets no obstacle and
+/// ends inside the workspace (so grid planners find a free cell there; implied when
+/// `min_clearance >= sqrt(2) c`).
 pub(crate) fn endpoint_ok(p: Point, obstacles: &[Obstacle], params: &GenParams) -> bool {
-    let cl = params.min_clearance;
+    let (cl, c) = (params.min_clearance, params.cell_size);
     let in_box = p.x >= cl && p.x <= params.width - cl && p.y >= cl && p.y <= params.height - cl;
+    let (lo, hi) = endpoint_cell(p, c);
     in_box
+        && hi.x <= params.width
+        && hi.y <= params.height
         && obstacles.iter().all(|ob| {
-            if !near_bbox(ob, p, cl) {
+            if !near_bbox(ob, p, cl.max(2.0 * c)) {
                 return true;
             }
             let d = obstacle_point_distance(ob, p);
-            d > 0.0 && d >= cl
+            d > 0.0 && d >= cl && !box_meets_obstacle(ob, lo, hi)
         })
+}
+
+/// The grid cell (cell size `c`) whose closed square holds `p` and starts at or below it, as
+/// `(min, max)` corners.
+pub(crate) fn endpoint_cell(p: Point, c: f64) -> (Point, Point) {
+    let lo = Point::new((p.x / c).floor() * c, (p.y / c).floor() * c);
+    (lo, Point::new(lo.x + c, lo.y + c))
 }
 
 /// Fails at once when no two points of the clearance-shrunk workspace are far enough apart.

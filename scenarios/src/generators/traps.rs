@@ -30,7 +30,7 @@ const FILLER: (f64, f64) = (0.04, 0.12);
 /// Builds the queries, then the traps and fillers.
 pub(crate) fn build(ctx: &mut Ctx<'_>) -> Result<Built, GenError> {
     let queries = queries::sample(ctx, &[])?;
-    let keep = Keepout::of_queries(&queries, ctx.p.min_clearance, false);
+    let keep = Keepout::of_queries(&queries, ctx.p.min_clearance, ctx.p.cell_size, false);
     let n = ctx.p.obstacles;
     let traps = n.div_ceil(4);
     let (s, c, w, h) = (ctx.side(), ctx.p.cell_size, ctx.p.width, ctx.p.height);
