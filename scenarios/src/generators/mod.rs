@@ -21,6 +21,9 @@
 //! `min_separation` times the workspace diagonal apart; each item (obstacle or query) gets at
 //! most [`MAX_ATTEMPTS`] draws; queries are not checked for reachability (a sealed start is a
 //! legitimate `unsolvable` benchmark case), except that mazes are solvable by construction.
+//! Very dense requests fail honestly with [`GenError::Placement`]: on the default 100 x 100 map
+//! `types` with 200 obstacles finds no far-apart query about 2 times in 3, the sweep families
+//! start failing near 1000 obstacles.
 
 pub mod circles;
 pub mod convex;
