@@ -3,7 +3,21 @@
 //! - [`record`]: the `runs.csv` record ([`RunRecord`]) and its [`Status`], written by the
 //!   harness and read by every report; [`read_runs`] checks the header and names the line and
 //!   field of a bad row.
+//! - [`stats`]: quantiles (type 7), IQR, mean, the Wilson interval, a least-squares slope.
+//! - [`summary`]: `summary.csv`, one row per family x obstacle count x planner
+//!   ([`summary_csv`] holds its columns).
+//! - [`plots`]: every chart of a sweep, as SVG and PNG, text in an embedded font ([`font`]).
+//! - [`gallery`]: each map with its height map, obstacles and every planner's path.
+//! - [`html`]: `index.html`, one self-contained page; [`claims`] tests the paper's claims.
+//! - [`report_dir`]: re-creates summary, plots and page of a sweep folder from its files.
 
+pub mod error;
+pub mod font;
+pub mod plots;
 pub mod record;
+pub mod stats;
+pub mod summary;
+pub mod summary_csv;
 
+pub use error::ReportError;
 pub use record::{COLUMNS, RecordError, RunRecord, Status, read_runs};

@@ -1,0 +1,58 @@
+//! [`ReportError`]: why a report could not be made, naming the file at fault.
+
+use std::path::Path;
+
+use crate::record::RecordError;
+
+/// Why a report (summary, plot, gallery, page) could not be made. Every variant names the file
+/// it was reading or writing.
+#[derive(Debug, thiserror::Error)]
+pub enum ReportError {
+    /// `runs.csv` could not be read.
+    #[error(transparent)]
+    Records(#[from] RecordError),
+    /// A file could not be read or written.
+    #[error("{file}: {source}")]
+    Io {
+        /// The file.
+        file: String,
+        /// The I/O error.
+        source: std::io::Error,
+    },
+    /// A chart could not be drawn or saved.
+    #[error("{file}: drawing failed: {message}")]
+    Draw {
+        /// The chart file.
+        file: String,
+        /// The plotters error.
+        message: String,
+    },
+    /// An input file (`paths.jsonl`, a scenario) does not parse.
+    #[error("{file}:{line}: {message}")]
+    Parse {
+        /// The file.
+        file: String,
+        /// The 1-based line (0 when not known).
+        line: usize,
+        /// What is wrong.
+        message: String,
+    },
+}
+
+impl ReportError {
+    /// An I/O error on `file`.
+    pub fn io(file: &Path, source: std::io::Error) -> Self {
+        ReportError::Io {
+            file: file.display().to_string(),
+            source,
+        }
+    }
+
+    /// A drawing error on `file`.
+    pub fn draw(file: &Path, message: impl std::fmt::Display) -> Self {
+        ReportError::Draw {
+            file: file.display().to_string(),
+            message: message.to_string(),
+        }
+    }
+}

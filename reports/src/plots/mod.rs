@@ -1,0 +1,244 @@
+//! Every chart of a sweep, one chart per file, each as `plots/<name>.svg` and `.png`:
+//!
+//! - `fig14_runtime`: total time against obstacle count, one line per planner with its IQR band,
+//!   and beside it prepare (solid) and query (dashed) apart; log y (the paper's Fig. 14);
+//! - `optimality`: length ratio to the exact optimum, median (solid) and p95 (dashed);
+//! - `success`: success rate on solvable queries with its Wilson 95% band;
+//! - `handled`: obstacle regions dealt with against obstacles in the map (the Fig. 15 claim),
+//!   with the diagonal "every obstacle" for reference;
+//! - `query_box`: box plot of query time per planner over all runs (log y).
+//!
+//! Decisions: curves pool every family ([`crate::summary::pooled`]); times are medians over all
+//! runs of a count (failures included); ratios are over successful runs only.
+
+pub mod boxplot;
+pub mod lines;
+pub mod render;
+
+use std::path::{Path, PathBuf};
+
+use plotters::coord::Shift;
+use plotters::prelude::*;
+
+use crate::error::ReportError;
+use crate::record::RunRecord;
+use crate::summary::{SummaryRow, TimeStats, pooled};
+pub use lines::{Panel, Series};
+pub use render::{Chart, DrawResult, planner_colour, render};
+
+/// A chart of one panel.
+pub struct Single(pub Panel);
+
+impl Chart for Single {
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult
+    where
+        DB::ErrorType: 'static,
+    {
+        self.0.draw(root)
+    }
+}
+
+/// A chart of two panels side by side.
+pub struct Pair(pub Panel, pub Panel);
+
+impl Chart for Pair {
+    fn size(&self) -> (u32, u32) {
+        (1500, 620)
+    }
+
+    fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult
+    where
+        DB::ErrorType: 'static,
+    {
+        let halves = root.split_evenly((1, 2));
+        self.0.draw(&halves[0])?;
+        self.1.draw(&halves[1])
+    }
+}
+
+/// Draws every chart of `records` into `out_dir/plots/`; returns the files written (SVG and PNG
+/// of each chart). Charts without data (no records) are still drawn, empty, so the report always
+/// has the same files.
+pub fn draw_all(records: &[RunRecord], out_dir: &Path) -> Result<Vec<PathBuf>, ReportError> {
+    let dir = out_dir.join("plots");
+    let rows = pooled(records);
+    let planners = planner_names(records);
+    let mut files = Vec::new();
+    files.extend(render(
+        &runtime_chart(&rows, &planners),
+        &dir.join("fig14_runtime"),
+    )?);
+    files.extend(render(
+        &Single(optimality_panel(&rows, &planners)),
+        &dir.join("optimality"),
+    )?);
+    files.extend(render(
+        &Single(success_panel(&rows, &planners)),
+        &dir.join("success"),
+    )?);
+    files.extend(render(
+        &Single(handled_panel(&rows, &planners)),
+        &dir.join("handled"),
+    )?);
+    let boxes = boxplot::QueryBoxes::new(records, &planners);
+    files.extend(render(&boxes, &dir.join("query_box"))?);
+    Ok(files)
+}
+
+/// The planner names of `records`, sorted.
+pub fn planner_names(records: &[RunRecord]) -> Vec<String> {
+    let mut names: Vec<String> = records.iter().map(|r| r.planner.clone()).collect();
+    names.sort();
+    names.dedup();
+    names
+}
+
+/// One series per planner from `rows`: `value` gives the point, `band` the band.
+fn series_of(
+    rows: &[SummaryRow],
+    planners: &[String],
+    label: &str,
+    dashed: bool,
+    value: impl Fn(&SummaryRow) -> Option<f64>,
+    band: impl Fn(&SummaryRow) -> Option<(f64, f64)>,
+) -> Vec<Series> {
+    let mut out = Vec::new();
+    for (k, p) in planners.iter().enumerate() {
+        let mine: Vec<&SummaryRow> = rows.iter().filter(|r| &r.planner == p).collect();
+        let points: Vec<(f64, f64)> = mine
+            .iter()
+            .filter_map(|r| Some((r.obstacles as f64, value(r)?)))
+            .collect();
+        let band: Vec<(f64, f64, f64)> = mine
+            .iter()
+            .filter_map(|r| band(r).map(|(lo, hi)| (r.obstacles as f64, lo, hi)))
+            .collect();
+        let name = if label.is_empty() {
+            p.clone()
+        } else {
+            format!("{p} {label}")
+        };
+        let colour = planner_colour(p, k);
+        out.push(Series {
+            name,
+            colour,
+            points,
+            band,
+            dashed,
+        });
+    }
+    out
+}
+
+fn iqr_band(t: &TimeStats) -> Option<(f64, f64)> {
+    Some((t.q1?, t.q3?))
+}
+
+const X_LABEL: &str = "number of obstacles";
+
+fn runtime_chart(rows: &[SummaryRow], planners: &[String]) -> Pair {
+    let total = series_of(
+        rows,
+        planners,
+        "",
+        false,
+        |r| r.total.median,
+        |r| iqr_band(&r.total),
+    );
+    let mut parts = series_of(
+        rows,
+        planners,
+        "prepare",
+        false,
+        |r| r.prepare.median,
+        |_| None,
+    );
+    parts.extend(series_of(
+        rows,
+        planners,
+        "query",
+        true,
+        |r| r.query.median,
+        |_| None,
+    ));
+    let panel = |title: &str, series| Panel {
+        title: title.to_string(),
+        x_label: X_LABEL.into(),
+        y_label: "time (ms, log scale)".into(),
+        log_y: true,
+        y_range: None,
+        series,
+    };
+    Pair(
+        panel("Total time (median, IQR band)", total),
+        panel("Prepare (solid) and query (dashed), median", parts),
+    )
+}
+
+fn optimality_panel(rows: &[SummaryRow], planners: &[String]) -> Panel {
+    let mut series = series_of(
+        rows,
+        planners,
+        "median",
+        false,
+        |r| r.ratio_median,
+        |_| None,
+    );
+    series.extend(series_of(
+        rows,
+        planners,
+        "p95",
+        true,
+        |r| r.ratio_p95,
+        |_| None,
+    ));
+    Panel {
+        title: "Length ratio to the exact optimum (successful runs)".into(),
+        x_label: X_LABEL.into(),
+        y_label: "path length / optimal length".into(),
+        log_y: false,
+        y_range: None,
+        series,
+    }
+}
+
+fn success_panel(rows: &[SummaryRow], planners: &[String]) -> Panel {
+    let series = series_of(
+        rows,
+        planners,
+        "",
+        false,
+        |r| r.success_rate,
+        |r| r.success_rate.map(|_| r.success_ci),
+    );
+    Panel {
+        title: "Success rate on solvable queries (Wilson 95% band)".into(),
+        x_label: X_LABEL.into(),
+        y_label: "success rate".into(),
+        log_y: false,
+        y_range: Some((0.0, 1.05)),
+        series,
+    }
+}
+
+fn handled_panel(rows: &[SummaryRow], planners: &[String]) -> Panel {
+    let mut series = series_of(rows, planners, "", false, |r| r.handled_mean, |_| None);
+    let mut counts: Vec<f64> = rows.iter().map(|r| r.obstacles as f64).collect();
+    counts.sort_by(f64::total_cmp);
+    counts.dedup();
+    series.push(Series {
+        name: "every obstacle (y = x)".into(),
+        colour: RGBColor(150, 150, 150),
+        points: counts.iter().map(|c| (*c, *c)).collect(),
+        band: Vec::new(),
+        dashed: true,
+    });
+    Panel {
+        title: "Obstacle regions dealt with (mean over runs; paper Fig. 15)".into(),
+        x_label: "obstacles in the map".into(),
+        y_label: "obstacle regions handled".into(),
+        log_y: false,
+        y_range: None,
+        series,
+    }
+}

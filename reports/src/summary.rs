@@ -1,0 +1,209 @@
+//! `summary.csv`: one [`SummaryRow`] per family x obstacle count x planner.
+//!
+//! Decisions:
+//! - A run is *solvable* unless its status is `unsolvable`; the success rate is `ok` runs over
+//!   solvable runs, with its Wilson 95% interval ([`stats::wilson`]).
+//! - Times (milliseconds) are computed over **all** runs of the group, failures included: the
+//!   time to give up is a time the user waits. Total = prepare + query of the same run.
+//! - Length ratios exist only for successful runs, so their columns end in
+//!   `_over_successes` and `ratio_count` says how many there were (Planner Arena's warning: one
+//!   success in a hundred gives a beautiful mean).
+//! - Failure and invalid reasons are counted by their text up to the first `:` (so a reason like
+//!   `enters obstacle: at (3, 4)` groups with its kind), written `reason=count;...` in name order.
+//! - [`pooled`] gives the same rows with every family merged (family `all`): the curves of the
+//!   plots and the paper's claims are over all families.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use crate::record::{RunRecord, Status};
+use crate::stats;
+
+/// Median, quartiles and mean of one time, in milliseconds; `None` for an empty group.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct TimeStats {
+    /// Median.
+    pub median: Option<f64>,
+    /// First quartile.
+    pub q1: Option<f64>,
+    /// Third quartile.
+    pub q3: Option<f64>,
+    /// Mean.
+    pub mean: Option<f64>,
+}
+
+impl TimeStats {
+    /// The statistics of `ms`.
+    pub fn of(ms: &[f64]) -> Self {
+        let q = stats::quartiles(ms);
+        TimeStats {
+            median: stats::median(ms),
+            q1: q.map(|q| q.0),
+            q3: q.map(|q| q.1),
+            mean: stats::mean(ms),
+        }
+    }
+
+    /// The interquartile range `q3 - q1`.
+    pub fn iqr(&self) -> Option<f64> {
+        Some(self.q3? - self.q1?)
+    }
+}
+
+/// The statistics of one family x obstacle count x planner group.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SummaryRow {
+    /// Generator family (`all` in [`pooled`] rows).
+    pub family: String,
+    /// Number of obstacles.
+    pub obstacles: usize,
+    /// Planner name.
+    pub planner: String,
+    /// Runs in the group.
+    pub runs: u64,
+    /// Runs whose query the exact planner did not prove unsolvable.
+    pub solvable: u64,
+    /// Runs with status `ok`.
+    pub successes: u64,
+    /// `successes / solvable`; `None` without solvable runs.
+    pub success_rate: Option<f64>,
+    /// Wilson 95% interval of the success rate.
+    pub success_ci: (f64, f64),
+    /// Runs per status, in [`Status::ALL`] order.
+    pub status_counts: [u64; 7],
+    /// `failed` runs by reason.
+    pub failed_reasons: BTreeMap<String, u64>,
+    /// `invalid` runs by reason.
+    pub invalid_reasons: BTreeMap<String, u64>,
+    /// Prepare (environment modelling) time over all runs, ms.
+    pub prepare: TimeStats,
+    /// Query time over all runs, ms.
+    pub query: TimeStats,
+    /// Prepare + query time over all runs, ms.
+    pub total: TimeStats,
+    /// Number of successful runs with a length ratio.
+    pub ratio_count: u64,
+    /// Mean length ratio over successful runs.
+    pub ratio_mean: Option<f64>,
+    /// Median length ratio over successful runs.
+    pub ratio_median: Option<f64>,
+    /// 95th percentile length ratio over successful runs.
+    pub ratio_p95: Option<f64>,
+    /// Largest length ratio over successful runs.
+    pub ratio_max: Option<f64>,
+    /// Mean `obstacles_handled` over all runs.
+    pub handled_mean: Option<f64>,
+}
+
+impl SummaryRow {
+    /// The number of runs with `status`.
+    pub fn count(&self, status: Status) -> u64 {
+        let k = Status::ALL.iter().position(|s| *s == status).unwrap_or(0);
+        self.status_counts[k]
+    }
+}
+
+/// One row per family x obstacle count x planner, sorted by family, count, planner.
+pub fn summarise(records: &[RunRecord]) -> Vec<SummaryRow> {
+    group_rows(records, |r| r.family.clone())
+}
+
+/// One row per obstacle count x planner over every family (family `all`).
+pub fn pooled(records: &[RunRecord]) -> Vec<SummaryRow> {
+    group_rows(records, |_| "all".to_string())
+}
+
+fn group_rows(records: &[RunRecord], family: impl Fn(&RunRecord) -> String) -> Vec<SummaryRow> {
+    let mut groups: BTreeMap<(String, usize, String), Vec<&RunRecord>> = BTreeMap::new();
+    for r in records {
+        let key = (family(r), r.obstacles, r.planner.clone());
+        groups.entry(key).or_default().push(r);
+    }
+    groups
+        .into_iter()
+        .map(|((family, obstacles, planner), runs)| row(family, obstacles, planner, &runs))
+        .collect()
+}
+
+fn ms(ns: u64) -> f64 {
+    ns as f64 / 1e6
+}
+
+fn reason_kind(reason: &str) -> String {
+    let kind = reason.split(':').next().unwrap_or_default().trim();
+    if kind.is_empty() { "unknown" } else { kind }.to_string()
+}
+
+fn row(family: String, obstacles: usize, planner: String, runs: &[&RunRecord]) -> SummaryRow {
+    let mut status_counts = [0u64; 7];
+    let mut failed_reasons = BTreeMap::new();
+    let mut invalid_reasons = BTreeMap::new();
+    for r in runs {
+        let k = Status::ALL.iter().position(|s| *s == r.status).unwrap_or(0);
+        status_counts[k] += 1;
+        match r.status {
+            Status::Failed => *failed_reasons.entry(reason_kind(&r.reason)).or_insert(0) += 1,
+            Status::Invalid => *invalid_reasons.entry(reason_kind(&r.reason)).or_insert(0) += 1,
+            _ => {}
+        }
+    }
+    let n = runs.len() as u64;
+    let successes = runs.iter().filter(|r| r.status == Status::Ok).count() as u64;
+    let solvable = n - runs
+        .iter()
+        .filter(|r| r.status == Status::Unsolvable)
+        .count() as u64;
+    let prepare: Vec<f64> = runs.iter().map(|r| ms(r.model_ns)).collect();
+    let query: Vec<f64> = runs.iter().map(|r| ms(r.query_ns)).collect();
+    let total: Vec<f64> = runs.iter().map(|r| ms(r.model_ns + r.query_ns)).collect();
+    let ratios: Vec<f64> = runs
+        .iter()
+        .filter(|r| r.status == Status::Ok)
+        .filter_map(|r| r.ratio)
+        .filter(|x| x.is_finite())
+        .collect();
+    let handled: Vec<f64> = runs.iter().map(|r| r.obstacles_handled as f64).collect();
+    SummaryRow {
+        family,
+        obstacles,
+        planner,
+        runs: n,
+        solvable,
+        successes,
+        success_rate: (solvable > 0).then(|| successes as f64 / solvable as f64),
+        success_ci: stats::wilson(successes, solvable),
+        status_counts,
+        failed_reasons,
+        invalid_reasons,
+        prepare: TimeStats::of(&prepare),
+        query: TimeStats::of(&query),
+        total: TimeStats::of(&total),
+        ratio_count: ratios.len() as u64,
+        ratio_mean: stats::mean(&ratios),
+        ratio_median: stats::median(&ratios),
+        ratio_p95: stats::quantile(&ratios, 0.95),
+        ratio_max: stats::max(&ratios),
+        handled_mean: stats::mean(&handled),
+    }
+}
+
+/// Writes `rows` as `summary.csv` to `path`: first to a temporary name in the same folder, then
+/// renamed, so a reader never sees half a file. Columns: [`crate::summary_csv::HEADER`].
+pub fn write_summary(rows: &[SummaryRow], path: &Path) -> std::io::Result<()> {
+    let tmp = crate::summary_csv::temp_name(path);
+    let written = (|| -> std::io::Result<()> {
+        let mut w = csv::Writer::from_path(&tmp)?;
+        w.write_record(crate::summary_csv::HEADER)?;
+        for r in rows {
+            w.write_record(crate::summary_csv::fields(r))?;
+        }
+        w.flush()
+    })();
+    match written {
+        Ok(()) => std::fs::rename(&tmp, path),
+        Err(e) => {
+            let _ = std::fs::remove_file(&tmp);
+            Err(e)
+        }
+    }
+}

@@ -1,0 +1,107 @@
+//! The `summary.csv` columns of a [`SummaryRow`], and the temporary-name rule shared by every
+//! file the reports write (write `.NAME.tmp` in the same folder, then rename).
+
+use std::path::{Path, PathBuf};
+
+use crate::record::Status;
+use crate::summary::{SummaryRow, TimeStats};
+
+/// The `summary.csv` header. Times are milliseconds over all runs; the `_over_successes`
+/// columns are computed over successful runs only (`ratio_count` of them).
+pub const HEADER: [&str; 40] = [
+    "family",
+    "obstacles",
+    "planner",
+    "runs",
+    "solvable",
+    "successes",
+    "success_rate",
+    "success_ci_lo",
+    "success_ci_hi",
+    "ok",
+    "no_path",
+    "failed",
+    "invalid",
+    "timeout",
+    "panic",
+    "unsolvable",
+    "failed_reasons",
+    "invalid_reasons",
+    "prepare_median_ms",
+    "prepare_q1_ms",
+    "prepare_q3_ms",
+    "prepare_iqr_ms",
+    "prepare_mean_ms",
+    "query_median_ms",
+    "query_q1_ms",
+    "query_q3_ms",
+    "query_iqr_ms",
+    "query_mean_ms",
+    "total_median_ms",
+    "total_q1_ms",
+    "total_q3_ms",
+    "total_iqr_ms",
+    "total_mean_ms",
+    "ratio_count",
+    "ratio_mean_over_successes",
+    "ratio_median_over_successes",
+    "ratio_p95_over_successes",
+    "ratio_max_over_successes",
+    "obstacles_handled_mean",
+    "excluded_unsolvable",
+];
+
+/// A number with enough digits to compare, or an empty cell.
+pub fn num(x: Option<f64>) -> String {
+    x.map_or(String::new(), |v| format!("{v:.6}"))
+}
+
+fn times(t: &TimeStats) -> [String; 5] {
+    [
+        num(t.median),
+        num(t.q1),
+        num(t.q3),
+        num(t.iqr()),
+        num(t.mean),
+    ]
+}
+
+/// `reason=count;...` in reason order.
+pub fn reasons(map: &std::collections::BTreeMap<String, u64>) -> String {
+    let parts: Vec<String> = map.iter().map(|(k, v)| format!("{k}={v}")).collect();
+    parts.join(";")
+}
+
+/// The cells of one row, in [`HEADER`] order.
+pub fn fields(r: &SummaryRow) -> Vec<String> {
+    let mut out = vec![
+        r.family.clone(),
+        r.obstacles.to_string(),
+        r.planner.clone(),
+        r.runs.to_string(),
+        r.solvable.to_string(),
+        r.successes.to_string(),
+        num(r.success_rate),
+        num(Some(r.success_ci.0)),
+        num(Some(r.success_ci.1)),
+    ];
+    out.extend(Status::ALL.iter().map(|s| r.count(*s).to_string()));
+    out.push(reasons(&r.failed_reasons));
+    out.push(reasons(&r.invalid_reasons));
+    for t in [&r.prepare, &r.query, &r.total] {
+        out.extend(times(t));
+    }
+    out.push(r.ratio_count.to_string());
+    out.extend([r.ratio_mean, r.ratio_median, r.ratio_p95, r.ratio_max].map(num));
+    out.push(num(r.handled_mean));
+    out.push((r.runs - r.solvable).to_string());
+    out
+}
+
+/// The temporary name `path` is first written to: `.<name>.tmp` in the same folder.
+pub fn temp_name(path: &Path) -> PathBuf {
+    let name = path
+        .file_name()
+        .map_or("out".into(), |n| n.to_string_lossy().into_owned());
+    path.with_file_name(format!(".{name}.tmp"))
+}
