@@ -11,8 +11,11 @@
 //! - [`html`]: `index.html`, one self-contained page; [`claims`] tests the paper's claims.
 //! - [`report_dir`]: re-creates summary, plots and page of a sweep folder from its files.
 
+pub mod claims;
 pub mod error;
 pub mod font;
+pub mod gallery;
+pub mod paths;
 pub mod plots;
 pub mod record;
 pub mod stats;
@@ -21,3 +24,6 @@ pub mod summary_csv;
 
 pub use error::ReportError;
 pub use record::{COLUMNS, RecordError, RunRecord, Status, read_runs};
+
+#[cfg(test)]
+mod test_records;

@@ -11,7 +11,8 @@
 //! - Failure and invalid reasons are counted by their text up to the first `:` (so a reason like
 //!   `enters obstacle: at (3, 4)` groups with its kind), written `reason=count;...` in name order.
 //! - [`pooled`] gives the same rows with every family merged (family `all`): the curves of the
-//!   plots and the paper's claims are over all families.
+//!   plots and the paper's claims are over all families. [`summarise`] appends them when there
+//!   is more than one family, so `summary.csv` holds both (never sum across its rows).
 
 use std::collections::BTreeMap;
 use std::path::Path;
@@ -103,9 +104,15 @@ impl SummaryRow {
     }
 }
 
-/// One row per family x obstacle count x planner, sorted by family, count, planner.
+/// One row per family x obstacle count x planner, sorted by family, count, planner; when the
+/// records hold more than one family, followed by the [`pooled`] rows (family `all`).
 pub fn summarise(records: &[RunRecord]) -> Vec<SummaryRow> {
-    group_rows(records, |r| r.family.clone())
+    let mut rows = group_rows(records, |r| r.family.clone());
+    let first = records.first().map(|r| &r.family);
+    if records.iter().any(|r| Some(&r.family) != first) {
+        rows.extend(pooled(records));
+    }
+    rows
 }
 
 /// One row per obstacle count x planner over every family (family `all`).
@@ -205,5 +212,99 @@ pub fn write_summary(rows: &[SummaryRow], path: &Path) -> std::io::Result<()> {
             let _ = std::fs::remove_file(&tmp);
             Err(e)
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::summary_csv::HEADER;
+    use crate::test_records::record;
+
+    #[test]
+    fn one_success_in_a_hundred_is_named_over_successes() {
+        let mut recs = vec![record(
+            "traps",
+            10,
+            "potential",
+            Status::Ok,
+            Some(1.0),
+            2_000_000,
+        )];
+        for _ in 0..99 {
+            recs.push(record(
+                "traps",
+                10,
+                "potential",
+                Status::Failed,
+                None,
+                4_000_000,
+            ));
+        }
+        let rows = summarise(&recs);
+        assert_eq!(rows.len(), 1);
+        let r = &rows[0];
+        assert_eq!(
+            (r.runs, r.solvable, r.successes, r.ratio_count),
+            (100, 100, 1, 1)
+        );
+        assert_eq!(r.success_rate, Some(0.01));
+        assert!((r.success_ci.0 - 0.001767).abs() < 1e-4 && (r.success_ci.1 - 0.0545).abs() < 1e-3);
+        assert_eq!(r.ratio_mean, Some(1.0));
+        // Times over all runs: the median is the failures' 4 ms, not the success's 2 ms.
+        assert_eq!(r.total.median, Some(4.0));
+        assert_eq!(r.failed_reasons.get("local_minimum"), Some(&99));
+        let ratio_cols: Vec<&str> = HEADER
+            .iter()
+            .copied()
+            .filter(|h| h.starts_with("ratio_"))
+            .collect();
+        assert!(
+            ratio_cols
+                .iter()
+                .all(|h| *h == "ratio_count" || h.ends_with("_over_successes"))
+        );
+    }
+
+    #[test]
+    fn unsolvable_runs_leave_the_rate_and_reasons_group_by_kind() {
+        let recs = vec![
+            record("mazes", 5, "astar", Status::Ok, Some(1.2), 1_000_000),
+            record("mazes", 5, "astar", Status::Unsolvable, None, 3_000_000),
+            record("mazes", 5, "astar", Status::Invalid, Some(0.9), 5_000_000),
+            record("mazes", 5, "astar", Status::Invalid, None, 7_000_000),
+        ];
+        let r = &summarise(&recs)[0];
+        assert_eq!((r.solvable, r.successes), (3, 1));
+        assert_eq!(r.count(Status::Invalid), 2);
+        assert_eq!(r.invalid_reasons.get("enters obstacle"), Some(&2));
+        // The invalid path's ratio is not a success's.
+        assert_eq!((r.ratio_count, r.ratio_max), (1, Some(1.2)));
+        assert_eq!(r.total.median, Some(4.0));
+        assert_eq!(r.total.iqr(), Some(3.0));
+        assert_eq!(r.prepare.mean, Some(2.0));
+    }
+
+    #[test]
+    fn several_families_add_pooled_rows_and_the_csv_round_trips() {
+        let recs = vec![
+            record("mazes", 5, "astar", Status::Ok, Some(1.0), 1_000_000),
+            record("traps", 5, "astar", Status::Ok, Some(1.5), 3_000_000),
+        ];
+        let rows = summarise(&recs);
+        let fams: Vec<&str> = rows.iter().map(|r| r.family.as_str()).collect();
+        assert_eq!(fams, ["mazes", "traps", "all"]);
+        assert_eq!(rows[2].ratio_median, Some(1.25));
+        let dir = std::env::temp_dir().join(format!("pathbench-summary-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("summary.csv");
+        write_summary(&rows, &path).unwrap();
+        let mut rd = csv::Reader::from_path(&path).unwrap();
+        assert!(rd.headers().unwrap().iter().eq(HEADER.iter().copied()));
+        let back: Vec<csv::StringRecord> = rd.records().map(|r| r.unwrap()).collect();
+        assert_eq!(back.len(), 3);
+        assert_eq!(&back[2][0], "all");
+        assert!(!dir.join(".summary.csv.tmp").exists());
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }

@@ -1,0 +1,162 @@
+//! The paper's claims, computed from the summary: (1) the height-map planner always finds a path
+//! when one exists; (2) its time is insensitive to the number of obstacles; (3) its paths are
+//! optimal or near-optimal. Each figure is given for every planner, so the height-map planner
+//! stands beside the baselines.
+//!
+//! Decisions: rows of family `all` are used when present (several families), else every row
+//! (one family). Time is the median total (prepare + query) per obstacle count; "insensitive" is
+//! shown as the least-squares slope over counts (ms per obstacle) and the ratio of the median at
+//! the largest count to the median at the smallest. Length ratios are over successful runs: the
+//! mean is weighted by each count's `ratio_count` (exact), p95 is the worst count's, max the
+//! largest of all. No verdict thresholds are applied: the numbers speak.
+
+use std::collections::BTreeMap;
+
+use crate::stats;
+use crate::summary::SummaryRow;
+
+/// The claim figures of one planner.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PlannerClaims {
+    /// Planner name.
+    pub planner: String,
+    /// Successes over solvable runs, all counts.
+    pub successes: u64,
+    /// Solvable runs.
+    pub solvable: u64,
+    /// Runs excluded as unsolvable.
+    pub unsolvable: u64,
+    /// `successes / solvable` and its Wilson 95% interval.
+    pub success: Option<(f64, (f64, f64))>,
+    /// Least-squares slope of the median total time (ms) on the obstacle count.
+    pub time_slope_ms: Option<f64>,
+    /// Median total time at the largest count over that at the smallest.
+    pub time_ratio: Option<f64>,
+    /// Smallest and largest obstacle counts.
+    pub counts: Option<(usize, usize)>,
+    /// Mean length ratio over successes.
+    pub ratio_mean: Option<f64>,
+    /// Worst per-count 95th percentile length ratio.
+    pub ratio_p95_worst: Option<f64>,
+    /// Largest length ratio.
+    pub ratio_max: Option<f64>,
+}
+
+/// The rows the claims are computed from: family `all` if any, else all rows.
+fn basis(rows: &[SummaryRow]) -> Vec<&SummaryRow> {
+    let all: Vec<&SummaryRow> = rows.iter().filter(|r| r.family == "all").collect();
+    if all.is_empty() {
+        rows.iter().collect()
+    } else {
+        all
+    }
+}
+
+/// The claims of every planner in `rows`: planners whose name starts with `heightmap` first,
+/// then the others by name.
+pub fn claims(rows: &[SummaryRow]) -> Vec<PlannerClaims> {
+    let mut by_planner: BTreeMap<(bool, String), Vec<&SummaryRow>> = BTreeMap::new();
+    for r in basis(rows) {
+        let key = (!r.planner.starts_with("heightmap"), r.planner.clone());
+        by_planner.entry(key).or_default().push(r);
+    }
+    by_planner
+        .into_iter()
+        .map(|((_, planner), rows)| planner_claims(planner, &rows))
+        .collect()
+}
+
+fn planner_claims(planner: String, rows: &[&SummaryRow]) -> PlannerClaims {
+    let successes: u64 = rows.iter().map(|r| r.successes).sum();
+    let solvable: u64 = rows.iter().map(|r| r.solvable).sum();
+    let unsolvable: u64 = rows.iter().map(|r| r.runs - r.solvable).sum();
+    let success = (solvable > 0).then(|| {
+        (
+            successes as f64 / solvable as f64,
+            stats::wilson(successes, solvable),
+        )
+    });
+    // One time per count: with one family (no `all` rows) several rows share a count.
+    let mut per_count: BTreeMap<usize, Vec<f64>> = BTreeMap::new();
+    for r in rows {
+        if let Some(t) = r.total.median {
+            per_count.entry(r.obstacles).or_default().push(t);
+        }
+    }
+    let times: Vec<(f64, f64)> = per_count
+        .iter()
+        .filter_map(|(c, ts)| Some((*c as f64, stats::median(ts)?)))
+        .collect();
+    let time_ratio = match (times.first(), times.last()) {
+        (Some(a), Some(b)) if a.1 > 0.0 && times.len() >= 2 => Some(b.1 / a.1),
+        _ => None,
+    };
+    let counts = match (per_count.keys().next(), per_count.keys().next_back()) {
+        (Some(a), Some(b)) => Some((*a, *b)),
+        _ => None,
+    };
+    let weighted: Vec<(f64, f64)> = rows
+        .iter()
+        .filter_map(|r| Some((r.ratio_mean?, r.ratio_count as f64)))
+        .collect();
+    let weight: f64 = weighted.iter().map(|w| w.1).sum();
+    let ratio_mean =
+        (weight > 0.0).then(|| weighted.iter().map(|w| w.0 * w.1).sum::<f64>() / weight);
+    let p95s: Vec<f64> = rows.iter().filter_map(|r| r.ratio_p95).collect();
+    let maxes: Vec<f64> = rows.iter().filter_map(|r| r.ratio_max).collect();
+    PlannerClaims {
+        planner,
+        successes,
+        solvable,
+        unsolvable,
+        success,
+        time_slope_ms: stats::linear_fit_slope(&times),
+        time_ratio,
+        counts,
+        ratio_mean,
+        ratio_p95_worst: stats::max(&p95s),
+        ratio_max: stats::max(&maxes),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::record::Status;
+    use crate::summary::summarise;
+    use crate::test_records::record;
+
+    #[test]
+    fn heightmap_comes_first_and_figures_pool_counts() {
+        let mut recs = Vec::new();
+        for (n, t) in [(10usize, 1_000_000u64), (20, 2_000_000), (40, 4_000_000)] {
+            recs.push(record("rectangles", n, "astar", Status::Ok, Some(1.1), t));
+            recs.push(record(
+                "rectangles",
+                n,
+                "heightmap",
+                Status::Ok,
+                Some(1.0),
+                1_000_000,
+            ));
+            recs.push(record(
+                "rectangles",
+                n,
+                "heightmap",
+                Status::Failed,
+                None,
+                1_000_000,
+            ));
+        }
+        let c = claims(&summarise(&recs));
+        assert_eq!(c[0].planner, "heightmap");
+        assert_eq!((c[0].successes, c[0].solvable), (3, 6));
+        assert_eq!(c[0].time_ratio, Some(1.0));
+        assert!(c[0].time_slope_ms.unwrap().abs() < 1e-12);
+        assert_eq!(c[1].planner, "astar");
+        assert!((c[1].time_ratio.unwrap() - 4.0).abs() < 1e-12);
+        assert!((c[1].time_slope_ms.unwrap() - 0.1).abs() < 1e-9);
+        assert!((c[1].ratio_mean.unwrap() - 1.1).abs() < 1e-12);
+        assert_eq!(c[1].counts, Some((10, 40)));
+    }
+}
