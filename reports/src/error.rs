@@ -27,7 +27,10 @@ pub enum ReportError {
         /// The plotters error.
         message: String,
     },
-    /// An input file (`paths.jsonl`, a scenario) does not parse.
+    /// A scenario file does not load (the error names file, line and field).
+    #[error(transparent)]
+    Scenario(#[from] scenarios::LoadError),
+    /// An input file (`paths.jsonl`) does not parse.
     #[error("{file}:{line}: {message}")]
     Parse {
         /// The file.

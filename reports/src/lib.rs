@@ -9,21 +9,25 @@
 //! - [`plots`]: every chart of a sweep, as SVG and PNG, text in an embedded font ([`font`]).
 //! - [`gallery`]: each map with its height map, obstacles and every planner's path.
 //! - [`html`]: `index.html`, one self-contained page; [`claims`] tests the paper's claims.
+//! - [`paths`]: `paths.jsonl`, the returned paths, read for the gallery.
 //! - [`report_dir`]: re-creates summary, plots and page of a sweep folder from its files.
 
 pub mod claims;
 pub mod error;
 pub mod font;
 pub mod gallery;
+pub mod html;
 pub mod paths;
 pub mod plots;
 pub mod record;
+pub mod report;
 pub mod stats;
 pub mod summary;
 pub mod summary_csv;
 
 pub use error::ReportError;
 pub use record::{COLUMNS, RecordError, RunRecord, Status, read_runs};
+pub use report::report_dir;
 
 #[cfg(test)]
 mod test_records;

@@ -17,6 +17,7 @@ use plotters::prelude::*;
 use scenarios::{Point, Scenario};
 
 use crate::error::ReportError;
+use crate::plots::lines::legend_sample;
 use crate::plots::render::{Chart, DrawResult, planner_colour, render, text};
 use crate::record::Status;
 
@@ -178,10 +179,8 @@ impl GalleryItem {
         for (k, (planner, status, length, _)) in self.paths.iter().enumerate() {
             let len = length.map_or("no length".to_string(), |l| format!("{l:.2}"));
             let c = self.colour(k);
-            area.draw(&PathElement::new(
-                vec![(12, y + 8), (42, y + 8)],
-                c.stroke_width(3),
-            ))?;
+            let [a, b] = legend_sample(c, planner == "visgraph");
+            area.draw(&(EmptyElement::at((14, y + 8)) + a + b))?;
             area.draw(&Text::new(
                 format!("{planner}: {}, {len}", status.name()),
                 (50, y),
@@ -215,7 +214,7 @@ impl GalleryItem {
         };
         let max = heights.iter().copied().max().unwrap_or(0);
         area.draw(&Text::new(
-            "height map: higher is darker",
+            "height map: higher is darker and warmer",
             (10, y),
             text(15),
         ))?;

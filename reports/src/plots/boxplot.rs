@@ -110,6 +110,7 @@ impl Chart for QueryBoxes {
             .x_labels(n)
             .x_label_formatter(&label)
             .disable_x_mesh()
+            .y_label_formatter(&|v| super::lines::fmt_num(*v))
             .y_desc("query time (ms, log scale)")
             .x_desc("planner")
             .label_style(text(15))

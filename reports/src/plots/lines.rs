@@ -38,6 +38,34 @@ pub struct Panel {
     pub y_range: Option<(f64, f64)>,
     /// The lines.
     pub series: Vec<Series>,
+    /// Where the legend goes.
+    pub legend: SeriesLabelPosition,
+}
+
+/// An axis label: integers without decimals, small or large numbers in scientific notation,
+/// others with at most three decimals.
+pub fn fmt_num(v: f64) -> String {
+    let a = v.abs();
+    if a == 0.0 {
+        "0".into()
+    } else if !(1e-3..1e5).contains(&a) {
+        format!("{v:.0e}")
+    } else if (v - v.round()).abs() < 1e-9 {
+        format!("{v:.0}")
+    } else {
+        let s = format!("{v:.3}");
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    }
+}
+
+/// The legend sample of a line, relative to its anchor: two halves, with a gap when dashed.
+pub fn legend_sample(colour: RGBColor, dashed: bool) -> [PathElement<(i32, i32)>; 2] {
+    let style = colour.stroke_width(2);
+    let gap = if dashed { 5 } else { 0 };
+    [
+        PathElement::new(vec![(0, 0), (10, 0)], style),
+        PathElement::new(vec![(10 + gap, 0), (24, 0)], style),
+    ]
 }
 
 impl Panel {
@@ -122,6 +150,8 @@ impl Panel {
             .configure_mesh()
             .x_desc(&self.x_label)
             .y_desc(&self.y_label)
+            .x_label_formatter(&|v| fmt_num(*v))
+            .y_label_formatter(&|v| fmt_num(*v))
             .label_style(text(15))
             .axis_desc_style(text(17))
             .light_line_style(RGBColor(235, 235, 235))
@@ -137,8 +167,10 @@ impl Panel {
             let pts: Vec<(f64, f64)> = s.points.iter().map(|p| (p.0, clamp(p.1))).collect();
             let colour = s.colour;
             let style = colour.stroke_width(2);
+            let dashed = s.dashed;
             let legend = move |(x, y): (i32, i32)| {
-                PathElement::new(vec![(x, y), (x + 24, y)], colour.stroke_width(2))
+                let [a, b] = legend_sample(colour, dashed);
+                EmptyElement::at((x, y)) + a + b
             };
             if s.dashed {
                 chart
@@ -158,8 +190,22 @@ impl Panel {
             .label_font(text(15))
             .background_style(WHITE.mix(0.85))
             .border_style(RGBColor(160, 160, 160))
-            .position(SeriesLabelPosition::UpperLeft)
+            .position(self.legend.clone())
             .draw()?;
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn axis_numbers_read_well() {
+        assert_eq!(fmt_num(10.0), "10");
+        assert_eq!(fmt_num(0.25), "0.25");
+        assert_eq!(fmt_num(0.0), "0");
+        assert_eq!(fmt_num(1e-5), "1e-5");
+        assert_eq!(fmt_num(2.5e6), "2e6");
     }
 }

@@ -168,6 +168,7 @@ fn runtime_chart(rows: &[SummaryRow], planners: &[String]) -> Pair {
         log_y: true,
         y_range: None,
         series,
+        legend: SeriesLabelPosition::UpperLeft,
     };
     Pair(
         panel("Total time (median, IQR band)", total),
@@ -199,6 +200,7 @@ fn optimality_panel(rows: &[SummaryRow], planners: &[String]) -> Panel {
         log_y: false,
         y_range: None,
         series,
+        legend: SeriesLabelPosition::UpperLeft,
     }
 }
 
@@ -218,11 +220,17 @@ fn success_panel(rows: &[SummaryRow], planners: &[String]) -> Panel {
         log_y: false,
         y_range: Some((0.0, 1.05)),
         series,
+        legend: SeriesLabelPosition::LowerLeft,
     }
 }
 
 fn handled_panel(rows: &[SummaryRow], planners: &[String]) -> Panel {
-    let mut series = series_of(rows, planners, "", false, |r| r.handled_mean, |_| None);
+    // Planners that never count regions (all zero) would only clutter the baseline.
+    let mut series: Vec<Series> =
+        series_of(rows, planners, "", false, |r| r.handled_mean, |_| None)
+            .into_iter()
+            .filter(|s| s.points.iter().any(|p| p.1 > 0.0))
+            .collect();
     let mut counts: Vec<f64> = rows.iter().map(|r| r.obstacles as f64).collect();
     counts.sort_by(f64::total_cmp);
     counts.dedup();
@@ -240,5 +248,6 @@ fn handled_panel(rows: &[SummaryRow], planners: &[String]) -> Panel {
         log_y: false,
         y_range: None,
         series,
+        legend: SeriesLabelPosition::UpperLeft,
     }
 }

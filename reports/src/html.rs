@@ -1,0 +1,276 @@
+//! `index.html`: one self-contained page (no external scripts, styles, fonts or images) with the
+//! run's manifest, the paper's claims, the summary table, every plot and links to the files.
+//!
+//! Decisions: a chart drawn in both formats is embedded once, as inline SVG (text in the
+//! browser's sans-serif), with links to both files; a PNG without an SVG is embedded as a base64
+//! data URI. Links are relative to the page. The table shows the main columns; `summary.csv`
+//! has them all.
+
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+
+use crate::claims::{PlannerClaims, claims};
+use crate::summary::SummaryRow;
+use crate::summary_csv::{num, reasons, temp_name};
+
+/// Escapes `s` for HTML text and attribute values.
+pub fn escape(s: &str) -> String {
+    s.replace('&', "&amp;")
+        .replace('<', "&lt;")
+        .replace('>', "&gt;")
+        .replace('"', "&quot;")
+}
+
+/// Standard base64 (RFC 4648, with padding).
+pub fn base64(bytes: &[u8]) -> String {
+    const ABC: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    let mut out = String::with_capacity(bytes.len().div_ceil(3) * 4);
+    for chunk in bytes.chunks(3) {
+        let b = [
+            chunk[0],
+            *chunk.get(1).unwrap_or(&0),
+            *chunk.get(2).unwrap_or(&0),
+        ];
+        let n = (b[0] as u32) << 16 | (b[1] as u32) << 8 | b[2] as u32;
+        for k in 0..4 {
+            if k <= chunk.len() {
+                out.push(ABC[(n >> (18 - 6 * k) & 63) as usize] as char);
+            } else {
+                out.push('=');
+            }
+        }
+    }
+    out
+}
+
+/// `path` relative to `dir`, with `/` separators (the file name if it is not under `dir`).
+fn relative(path: &Path, dir: &Path) -> String {
+    let rel = path.strip_prefix(dir).unwrap_or(path);
+    let parts: Vec<String> = rel
+        .components()
+        .map(|c| c.as_os_str().to_string_lossy().into_owned())
+        .collect();
+    parts.join("/")
+}
+
+const STYLE: &str = "body{font-family:sans-serif;margin:1.5em;max-width:1600px}\
+table{border-collapse:collapse;font-size:13px}td,th{border:1px solid #ccc;padding:2px 6px;\
+text-align:right}th{background:#eee}td.l{text-align:left}pre{background:#f6f6f6;padding:8px;\
+overflow:auto;max-height:24em}figure{margin:1em 0}figure svg{max-width:100%;height:auto}\
+figure img{max-width:100%}figcaption{font-size:13px;color:#444}";
+
+/// Writes `out_dir/index.html` (to a temporary name first, then renamed). `manifest_json` is
+/// shown verbatim; `plots` are files under `out_dir` (SVG and/or PNG).
+pub fn write_index(
+    out_dir: &Path,
+    manifest_json: &str,
+    summary: &[SummaryRow],
+    plots: &[PathBuf],
+) -> std::io::Result<()> {
+    let mut page = String::new();
+    page += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">";
+    let _ = write!(
+        page,
+        "<title>pathbench report</title><style>{STYLE}</style></head><body>"
+    );
+    page += "<h1>pathbench report</h1>\n<h2>Files</h2><ul>";
+    for f in ["runs.csv", "summary.csv", "paths.jsonl", "manifest.json"] {
+        if f == "runs.csv" || f == "summary.csv" || out_dir.join(f).exists() {
+            let _ = write!(page, "<li><a href=\"{f}\">{f}</a></li>");
+        }
+    }
+    page += "</ul>\n<h2>Manifest</h2>";
+    let manifest = manifest_json.trim();
+    if manifest.is_empty() || manifest == "{}" {
+        page += "<p>No manifest was recorded for this folder.</p>";
+    } else {
+        let _ = write!(page, "<pre>{}</pre>", escape(manifest));
+    }
+    page += &claims_table(&claims(summary));
+    page += &summary_table(summary);
+    page += &figures(out_dir, plots)?;
+    page += "</body></html>\n";
+    let path = out_dir.join("index.html");
+    let tmp = temp_name(&path);
+    std::fs::write(&tmp, page)?;
+    std::fs::rename(&tmp, &path)
+}
+
+fn claims_table(c: &[PlannerClaims]) -> String {
+    let mut s = String::from("\n<h2>The paper's claims, tested</h2><table><tr><th>claim</th>");
+    for p in c {
+        let _ = write!(s, "<th>{}</th>", escape(&p.planner));
+    }
+    s += "</tr>";
+    let mut row = |claim: &str, cell: &dyn Fn(&PlannerClaims) -> String| {
+        let _ = write!(s, "<tr><td class=\"l\">{claim}</td>");
+        for p in c {
+            let _ = write!(s, "<td>{}</td>", cell(p));
+        }
+        s += "</tr>";
+    };
+    row(
+        "always finds a path when one exists: success rate on solvable queries [Wilson 95%]",
+        &|p| {
+            let rate = p.success.map_or("n/a".into(), |(r, (lo, hi))| {
+                format!("{:.1}% [{:.1}, {:.1}]", 100.0 * r, 100.0 * lo, 100.0 * hi)
+            });
+            format!(
+                "{rate}<br>{} / {} ({} unsolvable excluded)",
+                p.successes, p.solvable, p.unsolvable
+            )
+        },
+    );
+    row(
+        "time insensitive to obstacle count: slope of median total time (ms per obstacle)",
+        &|p| p.time_slope_ms.map_or("n/a".into(), |v| format!("{v:.4}")),
+    );
+    row(
+        "time at the largest over the smallest obstacle count (median total)",
+        &|p| match (p.time_ratio, p.counts) {
+            (Some(r), Some((a, b))) => format!("{r:.2}x ({b} vs {a})"),
+            _ => "n/a".into(),
+        },
+    );
+    row(
+        "optimal or near-optimal: length ratio over successes, mean / worst p95 / max",
+        &|p| {
+            let f = |x: Option<f64>| x.map_or("n/a".into(), |v| format!("{v:.3}"));
+            format!(
+                "{} / {} / {}",
+                f(p.ratio_mean),
+                f(p.ratio_p95_worst),
+                f(p.ratio_max)
+            )
+        },
+    );
+    s += "</table>\n";
+    s
+}
+
+fn summary_table(rows: &[SummaryRow]) -> String {
+    let mut s = String::from(
+        "<h2>Summary</h2><p>Times in ms over all runs (median [IQR]); length ratios over \
+         successful runs only. All columns: <a href=\"summary.csv\">summary.csv</a>.</p><table>\
+         <tr><th>family</th><th>obstacles</th><th>planner</th><th>runs</th><th>solvable</th>\
+         <th>success [Wilson 95%]</th><th>failed by reason</th><th>invalid</th>\
+         <th>total ms</th><th>prepare ms</th><th>query ms</th><th>ratio mean / median / p95 / \
+         max over successes (n)</th><th>handled mean</th></tr>",
+    );
+    let t = |m: Option<f64>, i: Option<f64>| format!("{} [{}]", num3(m), num3(i));
+    for r in rows {
+        let success = r.success_rate.map_or("n/a".into(), |v| {
+            format!("{:.3} [{:.3}, {:.3}]", v, r.success_ci.0, r.success_ci.1)
+        });
+        let ratios = [r.ratio_mean, r.ratio_median, r.ratio_p95, r.ratio_max].map(num3);
+        let _ = write!(
+            s,
+            "<tr><td class=\"l\">{}</td><td>{}</td><td class=\"l\">{}</td><td>{}</td><td>{}</td>\
+             <td>{success}</td><td class=\"l\">{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>\
+             <td>{} ({})</td><td>{}</td></tr>",
+            escape(&r.family),
+            r.obstacles,
+            escape(&r.planner),
+            r.runs,
+            r.solvable,
+            escape(&reasons(&r.failed_reasons)),
+            r.count(crate::record::Status::Invalid),
+            t(r.total.median, r.total.iqr()),
+            t(r.prepare.median, r.prepare.iqr()),
+            t(r.query.median, r.query.iqr()),
+            ratios.join(" / "),
+            r.ratio_count,
+            num3(r.handled_mean),
+        );
+    }
+    s += "</table>\n";
+    s
+}
+
+fn num3(x: Option<f64>) -> String {
+    let s = num(x.map(|v| (v * 1e3).round() / 1e3));
+    if s.is_empty() {
+        "-".into()
+    } else {
+        s.trim_end_matches('0').trim_end_matches('.').into()
+    }
+}
+
+/// The plots grouped by chart (path without extension), gallery last, each embedded once.
+fn figures(out_dir: &Path, plots: &[PathBuf]) -> std::io::Result<String> {
+    let mut stems: Vec<PathBuf> = Vec::new();
+    for p in plots {
+        let stem = p.with_extension("");
+        if !stems.contains(&stem) {
+            stems.push(stem);
+        }
+    }
+    stems.sort_by_key(|s| s.parent().is_some_and(|d| d.ends_with("gallery")));
+    let mut s = String::from("<h2>Plots</h2>\n");
+    let mut in_gallery = false;
+    for stem in stems {
+        let mine: Vec<&PathBuf> = plots
+            .iter()
+            .filter(|p| p.with_extension("") == stem)
+            .collect();
+        if !in_gallery && stem.parent().is_some_and(|d| d.ends_with("gallery")) {
+            s += "<h2>Gallery</h2>\n";
+            in_gallery = true;
+        }
+        let svg = mine
+            .iter()
+            .find(|p| p.extension().is_some_and(|e| e == "svg"));
+        let png = mine
+            .iter()
+            .find(|p| p.extension().is_some_and(|e| e == "png"));
+        s += "<figure>";
+        if let Some(svg) = svg {
+            let text = std::fs::read_to_string(svg)?;
+            let start = text.find("<svg").unwrap_or(0);
+            // Inline SVG needs no namespace URL in HTML; dropping it keeps the page URL-free.
+            s += &text[start..].replace(" xmlns=\"http://www.w3.org/2000/svg\"", "");
+        } else if let Some(png) = png {
+            let bytes = std::fs::read(png)?;
+            let _ = write!(
+                s,
+                "<img alt=\"{}\" src=\"data:image/png;base64,{}\">",
+                escape(&relative(png, out_dir)),
+                base64(&bytes)
+            );
+        }
+        let name = stem
+            .file_name()
+            .map_or(String::new(), |n| n.to_string_lossy().into_owned());
+        let _ = write!(s, "<figcaption>{}:", escape(&name));
+        for p in &mine {
+            let rel = escape(&relative(p, out_dir));
+            let _ = write!(s, " <a href=\"{rel}\">{rel}</a>");
+        }
+        s += "</figcaption></figure>\n";
+    }
+    Ok(s)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn base64_of_known_strings() {
+        assert_eq!(base64(b""), "");
+        assert_eq!(base64(b"f"), "Zg==");
+        assert_eq!(base64(b"fo"), "Zm8=");
+        assert_eq!(base64(b"foo"), "Zm9v");
+        assert_eq!(base64(b"foobar"), "Zm9vYmFy");
+    }
+
+    #[test]
+    fn escape_and_relative_links() {
+        assert_eq!(escape("<a & \"b\">"), "&lt;a &amp; &quot;b&quot;&gt;");
+        let dir = Path::new("/out");
+        assert_eq!(
+            relative(Path::new("/out/plots/gallery/x.svg"), dir),
+            "plots/gallery/x.svg"
+        );
+    }
+}

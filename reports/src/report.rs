@@ -1,0 +1,103 @@
+//! [`report_dir`]: re-creates `summary.csv`, `plots/` and `index.html` of a sweep folder from
+//! its files alone (`pathbench report DIR`).
+//!
+//! Decisions: the gallery is drawn when both `paths.jsonl` and `scenarios/` are present; no
+//! height map is stored in a sweep folder, so it is drawn without shading (the legend says so).
+//! With at most [`GALLERY_ALL`] map-query pairs every one is drawn (the `typical` preset);
+//! otherwise the first [`GALLERY_PER_COUNT`] of each obstacle count, in scenario-id order.
+//! Within a map the height-map planners' paths come first (drawn on top of the legend list).
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+
+use crate::error::ReportError;
+use crate::gallery::{GalleryItem, draw_gallery};
+use crate::paths::{PathLine, read_paths};
+use crate::record::{RunRecord, read_runs};
+use crate::{html, plots, summary};
+
+/// Up to this many map-query pairs, the gallery shows all of them.
+pub const GALLERY_ALL: usize = 24;
+/// Above [`GALLERY_ALL`], this many pairs per obstacle count.
+pub const GALLERY_PER_COUNT: usize = 3;
+
+/// Reads `dir/runs.csv` (and `dir/manifest.json`, `dir/paths.jsonl`, `dir/scenarios/*.json` if
+/// present) and writes `dir/summary.csv`, `dir/plots/` and `dir/index.html`.
+pub fn report_dir(dir: &Path) -> Result<(), ReportError> {
+    let records = read_runs(&dir.join("runs.csv"))?;
+    let manifest_path = dir.join("manifest.json");
+    let manifest = if manifest_path.exists() {
+        std::fs::read_to_string(&manifest_path).map_err(|e| ReportError::io(&manifest_path, e))?
+    } else {
+        String::new()
+    };
+    let rows = summary::summarise(&records);
+    let summary_path = dir.join("summary.csv");
+    summary::write_summary(&rows, &summary_path).map_err(|e| ReportError::io(&summary_path, e))?;
+    let mut files = plots::draw_all(&records, dir)?;
+    let paths_file = dir.join("paths.jsonl");
+    if paths_file.exists() && dir.join("scenarios").is_dir() {
+        let lines = read_paths(&paths_file)?;
+        let items = gallery_items(dir, &records, lines)?;
+        files.extend(draw_gallery(&items, dir)?);
+    }
+    let index = dir.join("index.html");
+    html::write_index(dir, &manifest, &rows, &files).map_err(|e| ReportError::io(&index, e))
+}
+
+/// The gallery's map-query pairs (selected as the module says), each scenario read from
+/// `dir/scenarios/<id>.json`.
+fn gallery_items(
+    dir: &Path,
+    records: &[RunRecord],
+    lines: Vec<PathLine>,
+) -> Result<Vec<GalleryItem>, ReportError> {
+    let mut groups: BTreeMap<(String, usize), Vec<PathLine>> = BTreeMap::new();
+    for l in lines {
+        groups
+            .entry((l.scenario.clone(), l.query))
+            .or_default()
+            .push(l);
+    }
+    let obstacles: BTreeMap<&str, usize> = records
+        .iter()
+        .map(|r| (r.scenario.as_str(), r.obstacles))
+        .collect();
+    let chosen: Vec<(String, usize)> = if groups.len() <= GALLERY_ALL {
+        groups.keys().cloned().collect()
+    } else {
+        let mut per_count: BTreeMap<usize, usize> = BTreeMap::new();
+        groups
+            .keys()
+            .filter(|(s, _)| {
+                let n = per_count
+                    .entry(*obstacles.get(s.as_str()).unwrap_or(&0))
+                    .or_default();
+                *n += 1;
+                *n <= GALLERY_PER_COUNT
+            })
+            .cloned()
+            .collect()
+    };
+    let mut items = Vec::new();
+    for key in chosen {
+        let mut group = groups.remove(&key).unwrap_or_default();
+        group.sort_by_key(|l| (!l.planner.starts_with("heightmap"), l.planner.clone()));
+        let file = scenario_file(dir, &key.0);
+        let scenario = scenarios::json::read_scenario(&file)?;
+        items.push(GalleryItem {
+            scenario,
+            query: key.1,
+            heights: None,
+            paths: group
+                .into_iter()
+                .map(|l| (l.planner, l.status, l.length, l.path))
+                .collect(),
+        });
+    }
+    Ok(items)
+}
+
+fn scenario_file(dir: &Path, id: &str) -> PathBuf {
+    dir.join("scenarios").join(format!("{id}.json"))
+}

@@ -1,0 +1,324 @@
+//! Draws every chart, the gallery and the page from a synthetic but realistic sweep (three
+//! families, obstacle counts 5 to 100, four planners with ok / failed / unsolvable runs), and
+//! checks every file is a valid SVG or PNG of non-trivial size and the page is self-contained.
+
+use std::path::{Path, PathBuf};
+
+use reports::gallery::{GalleryItem, draw_gallery};
+use reports::{RunRecord, Status};
+use scenarios::{Obstacle, Point, Query, Scenario, World};
+
+/// A deterministic generator for the synthetic data (xorshift).
+struct Noise(u64);
+
+impl Noise {
+    fn next(&mut self) -> f64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+fn record(scenario: &str, family: &str, n: usize, seed: u64, planner: &str) -> RunRecord {
+    RunRecord {
+        scenario: scenario.into(),
+        family: family.into(),
+        obstacles: n,
+        cell_size: 1.0,
+        seed,
+        query: 0,
+        planner: planner.into(),
+        status: Status::Ok,
+        reason: String::new(),
+        length: None,
+        optimal: None,
+        ratio: None,
+        waypoints: 0,
+        turning: None,
+        clearance: None,
+        model_ns: 0,
+        query_ns: 0,
+        model_mean_ns: 0,
+        query_mean_ns: 0,
+        repeats: 5,
+        expansions: 0,
+        segment_checks: 0,
+        obstacles_handled: 0,
+        corner_points: 0,
+        cells_walked: 0,
+        peak_bytes: 0,
+        scen_optimal: None,
+    }
+}
+
+/// Prepare and query time (ns) of `planner` on a map of `n` obstacles, with noise.
+fn times(planner: &str, n: f64, noise: &mut Noise) -> (u64, u64) {
+    let jitter = 0.8 + 0.4 * noise.next();
+    let (prep_ms, query_ms) = match planner {
+        "heightmap" => (2.0, 0.05 + 0.001 * n),
+        "visgraph" => (0.02 * n * n, 0.01 * n),
+        "astar" => (2.0, 0.5 + 0.01 * n),
+        _ => (3.0, 1.5),
+    };
+    (
+        (prep_ms * jitter * 1e6) as u64,
+        (query_ms * jitter * 1e6) as u64,
+    )
+}
+
+fn synthetic_records() -> Vec<RunRecord> {
+    let mut noise = Noise(0x9e37_79b9_7f4a_7c15);
+    let mut out = Vec::new();
+    for family in ["rectangles", "traps", "irregular"] {
+        for n in [5usize, 10, 20, 50, 100] {
+            for seed in 0..4u64 {
+                let id = format!("{family}-n{n}-s{seed}");
+                let solvable = noise.next() > 0.08;
+                let optimal = 80.0 + 40.0 * noise.next();
+                for planner in ["heightmap", "visgraph", "astar", "potential"] {
+                    let mut r = record(&id, family, n, seed, planner);
+                    (r.model_ns, r.query_ns) = times(planner, n as f64, &mut noise);
+                    (r.model_mean_ns, r.query_mean_ns) = (r.model_ns + 1000, r.query_ns + 1000);
+                    let fails = match planner {
+                        "potential" => noise.next() < 0.3 + 0.004 * n as f64,
+                        "heightmap" => noise.next() < 0.1,
+                        _ => false,
+                    };
+                    if !solvable {
+                        r.status = Status::Unsolvable;
+                    } else if fails {
+                        r.status = Status::Failed;
+                        r.reason = "local_minimum".into();
+                    } else {
+                        let ratio = match planner {
+                            "visgraph" => 1.0,
+                            "astar" => 1.03 + 0.04 * noise.next(),
+                            _ => 1.0 + 0.2 * noise.next(),
+                        };
+                        r.length = Some(optimal * ratio);
+                        r.optimal = Some(optimal);
+                        r.ratio = Some(ratio);
+                        r.waypoints = 4;
+                    }
+                    if planner.starts_with("heightmap") {
+                        r.obstacles_handled = 1 + (noise.next() * 4.0) as u64;
+                    }
+                    out.push(r);
+                }
+            }
+        }
+    }
+    out
+}
+
+fn gallery_item() -> GalleryItem {
+    let obstacles = vec![
+        Obstacle::rectangle(20.0, 20.0, 40.0, 70.0).unwrap(),
+        Obstacle::rectangle(60.0, 0.0, 75.0, 45.0).unwrap(),
+    ];
+    let world = World::new(100.0, 100.0, 1.0, obstacles).unwrap();
+    let query = Query {
+        start: Point::new(5.0, 50.0),
+        goal: Point::new(95.0, 30.0),
+    };
+    let scenario = Scenario::new("typical-two.rects", "typical", 7, world, vec![query]).unwrap();
+    let mut heights = vec![0u32; 100 * 100];
+    for j in 20..70 {
+        for i in 20..40 {
+            heights[j * 100 + i] = ((i - 20).min(39 - i) + (j - 20).min(69 - j) + 2) as u32;
+        }
+    }
+    for j in 0..45 {
+        for i in 60..75 {
+            heights[j * 100 + i] = ((i - 60).min(74 - i) + 1 + 45 - j) as u32;
+        }
+    }
+    let p = |x: f64, y: f64| Point::new(x, y);
+    GalleryItem {
+        scenario,
+        query: 0,
+        heights: Some((100, 100, heights)),
+        paths: vec![
+            (
+                "heightmap".into(),
+                Status::Ok,
+                Some(104.2),
+                vec![p(5.0, 50.0), p(40.0, 70.0), p(60.0, 45.0), p(95.0, 30.0)],
+            ),
+            (
+                "visgraph".into(),
+                Status::Ok,
+                Some(98.7),
+                vec![p(5.0, 50.0), p(20.0, 70.0), p(75.0, 45.0), p(95.0, 30.0)],
+            ),
+            (
+                "astar".into(),
+                Status::Ok,
+                Some(101.3),
+                vec![
+                    p(5.0, 50.0),
+                    p(20.0, 71.0),
+                    p(41.0, 71.0),
+                    p(76.0, 46.0),
+                    p(95.0, 30.0),
+                ],
+            ),
+            ("potential".into(), Status::Failed, None, vec![]),
+        ],
+    }
+}
+
+fn check_svg(path: &Path) {
+    let text = std::fs::read_to_string(path).unwrap();
+    assert!(
+        text.len() > 1024,
+        "{} is only {} bytes",
+        path.display(),
+        text.len()
+    );
+    let t = text.trim();
+    assert!(
+        t.starts_with("<svg") || t.starts_with("<?xml"),
+        "{}",
+        path.display()
+    );
+    assert!(t.ends_with("</svg>"), "{}", path.display());
+    assert!(t.contains("<text"), "{} has no text", path.display());
+}
+
+fn check_png(path: &Path) -> (u32, u32) {
+    let bytes = std::fs::read(path).unwrap();
+    assert!(
+        bytes.len() > 2048,
+        "{} is only {} bytes",
+        path.display(),
+        bytes.len()
+    );
+    assert_eq!(&bytes[..8], b"\x89PNG\r\n\x1a\n", "{}", path.display());
+    assert_eq!(&bytes[12..16], b"IHDR", "{}", path.display());
+    let w = u32::from_be_bytes(bytes[16..20].try_into().unwrap());
+    let h = u32::from_be_bytes(bytes[20..24].try_into().unwrap());
+    assert!(w >= 400 && h >= 300, "{}: {w} x {h}", path.display());
+    assert_eq!(
+        &bytes[bytes.len() - 8..bytes.len() - 4],
+        b"IEND",
+        "{}",
+        path.display()
+    );
+    (w, h)
+}
+
+fn check_all(files: &[PathBuf]) {
+    for f in files {
+        match f.extension().and_then(|e| e.to_str()) {
+            Some("svg") => check_svg(f),
+            Some("png") => {
+                check_png(f);
+            }
+            other => panic!("unexpected plot file {} ({other:?})", f.display()),
+        }
+    }
+}
+
+fn fresh_dir(name: &str) -> PathBuf {
+    let dir = std::env::temp_dir().join(format!("pathbench-{name}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&dir);
+    std::fs::create_dir_all(&dir).unwrap();
+    dir
+}
+
+#[test]
+fn every_plot_and_the_page_from_a_synthetic_sweep() {
+    let dir = fresh_dir("plots");
+    let records = synthetic_records();
+    let mut files = reports::plots::draw_all(&records, &dir).unwrap();
+    for chart in [
+        "fig14_runtime",
+        "optimality",
+        "success",
+        "handled",
+        "query_box",
+    ] {
+        for ext in ["svg", "png"] {
+            let f = dir.join("plots").join(format!("{chart}.{ext}"));
+            assert!(files.contains(&f), "{} not drawn", f.display());
+        }
+    }
+    files.extend(draw_gallery(&[gallery_item()], &dir).unwrap());
+    let gallery_png = dir.join("plots/gallery/typical-two.rects-q0.png");
+    assert!(files.contains(&gallery_png));
+    assert_eq!(files.len(), 12);
+    check_all(&files);
+    assert_eq!(check_png(&dir.join("plots/fig14_runtime.png")), (1500, 620));
+
+    let rows = reports::summary::summarise(&records);
+    reports::summary::write_summary(&rows, &dir.join("summary.csv")).unwrap();
+    reports::html::write_index(&dir, "{\"seed\": 1}", &rows, &files).unwrap();
+    let page = std::fs::read_to_string(dir.join("index.html")).unwrap();
+    for f in &files {
+        let rel = f
+            .strip_prefix(&dir)
+            .unwrap()
+            .to_string_lossy()
+            .replace('\\', "/");
+        assert!(
+            page.contains(&format!("href=\"{rel}\"")),
+            "{rel} not on the page"
+        );
+    }
+    assert_eq!(page.matches("<svg").count(), 6, "each chart embedded once");
+    assert!(!page.contains("http"), "the page names a URL");
+    assert!(!page.contains("<script src"));
+    assert!(page.contains("The paper's claims"));
+    assert!(page.contains("href=\"summary.csv\""));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn report_dir_recreates_everything_from_the_folder() {
+    let dir = fresh_dir("report-dir");
+    let records = synthetic_records();
+    let mut w = csv::Writer::from_path(dir.join("runs.csv")).unwrap();
+    for r in &records {
+        w.serialize(r).unwrap();
+    }
+    w.flush().unwrap();
+    let item = gallery_item();
+    std::fs::create_dir_all(dir.join("scenarios")).unwrap();
+    let scen = dir
+        .join("scenarios")
+        .join(format!("{}.json", item.scenario.id));
+    scenarios::json::write_scenario(&item.scenario, &scen).unwrap();
+    let mut jsonl = String::new();
+    for (planner, status, length, path) in &item.paths {
+        let pts: Vec<[f64; 2]> = path.iter().map(|p| [p.x, p.y]).collect();
+        let line = serde_json::json!({"scenario": item.scenario.id, "query": 0,
+            "planner": planner, "status": status, "length": length, "path": pts});
+        jsonl += &format!("{line}\n");
+    }
+    std::fs::write(dir.join("paths.jsonl"), jsonl).unwrap();
+    reports::report_dir(&dir).unwrap();
+    for f in [
+        "summary.csv",
+        "index.html",
+        "plots/success.png",
+        "plots/gallery/typical-two.rects-q0.svg",
+    ] {
+        assert!(dir.join(f).exists(), "{f} missing");
+    }
+    check_png(&dir.join("plots/gallery/typical-two.rects-q0.png"));
+    let page = std::fs::read_to_string(dir.join("index.html")).unwrap();
+    assert!(page.contains("No manifest was recorded"));
+    assert!(page.contains("no height map available"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn report_dir_names_the_bad_file() {
+    let dir = fresh_dir("report-bad");
+    std::fs::write(dir.join("runs.csv"), "not,a,header\n").unwrap();
+    let err = reports::report_dir(&dir).unwrap_err().to_string();
+    assert!(err.contains("runs.csv:1: header"), "{err}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
