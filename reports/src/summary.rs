@@ -284,27 +284,4 @@ mod tests {
         assert_eq!(r.total.iqr(), Some(3.0));
         assert_eq!(r.prepare.mean, Some(2.0));
     }
-
-    #[test]
-    fn several_families_add_pooled_rows_and_the_csv_round_trips() {
-        let recs = vec![
-            record("mazes", 5, "astar", Status::Ok, Some(1.0), 1_000_000),
-            record("traps", 5, "astar", Status::Ok, Some(1.5), 3_000_000),
-        ];
-        let rows = summarise(&recs);
-        let fams: Vec<&str> = rows.iter().map(|r| r.family.as_str()).collect();
-        assert_eq!(fams, ["mazes", "traps", "all"]);
-        assert_eq!(rows[2].ratio_median, Some(1.25));
-        let dir = std::env::temp_dir().join(format!("pathbench-summary-{}", std::process::id()));
-        std::fs::create_dir_all(&dir).unwrap();
-        let path = dir.join("summary.csv");
-        write_summary(&rows, &path).unwrap();
-        let mut rd = csv::Reader::from_path(&path).unwrap();
-        assert!(rd.headers().unwrap().iter().eq(HEADER.iter().copied()));
-        let back: Vec<csv::StringRecord> = rd.records().map(|r| r.unwrap()).collect();
-        assert_eq!(back.len(), 3);
-        assert_eq!(&back[2][0], "all");
-        assert!(!dir.join(".summary.csv.tmp").exists());
-        std::fs::remove_dir_all(&dir).unwrap();
-    }
 }

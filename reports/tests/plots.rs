@@ -322,3 +322,17 @@ fn report_dir_names_the_bad_file() {
     assert!(err.contains("runs.csv:1: header"), "{err}");
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+#[test]
+fn an_empty_sweep_still_draws_every_chart() {
+    let dir = fresh_dir("empty");
+    let files = reports::plots::draw_all(&[], &dir).unwrap();
+    assert_eq!(files.len(), 10);
+    for f in files
+        .iter()
+        .filter(|f| f.extension().is_some_and(|e| e == "png"))
+    {
+        check_png(f);
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
