@@ -1,0 +1,176 @@
+//! The command line: clap definitions of every subcommand and flag, with their defaults.
+
+use std::path::PathBuf;
+
+use clap::{Args, Parser, Subcommand};
+
+/// pathbench: benchmark and evaluate 2D global path planners against the exact optimum.
+#[derive(Debug, Parser)]
+#[command(name = "pathbench", version, about, long_about = None)]
+pub struct Cli {
+    /// What to do (default: `sweep` with the fig14 preset).
+    #[command(subcommand)]
+    pub command: Option<Command>,
+}
+
+/// The subcommands.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// Run a sweep of generated (and MovingAI) scenarios and write records, plots and a report.
+    Sweep(SweepArgs),
+    /// Run every query of one scenario file and print a table.
+    Run(RunArgs),
+    /// Generate a scenario file.
+    Gen(GenArgs),
+    /// Run every scenario line of a MovingAI .map/.scen pair.
+    Movingai(MovingAiArgs),
+    /// Join shard folders into one run folder.
+    Merge(MergeArgs),
+    /// Re-draw summary, plots and index.html of a run folder from its records.
+    Report(ReportArgs),
+}
+
+/// `pathbench sweep`.
+#[derive(Debug, Args, Default)]
+pub struct SweepArgs {
+    /// Preset: fig14 (the paper's Fig. 14 sweep), typical (Fig. 13/15 maps), optimality (many
+    /// maps and queries for length studies), smoke (a few seconds). Default: fig14.
+    #[arg(long, conflicts_with = "config")]
+    pub preset: Option<String>,
+    /// A TOML config file with the fields of a preset (see README).
+    #[arg(long)]
+    pub config: Option<PathBuf>,
+    /// Comma-separated planners [default: all: heightmap,heightmap+,visgraph,astar,potential].
+    #[arg(long, value_delimiter = ',')]
+    pub planners: Option<Vec<String>>,
+    /// Comma-separated generator families [default: the preset's].
+    #[arg(long, value_delimiter = ',')]
+    pub families: Option<Vec<String>>,
+    /// Comma-separated obstacle counts [default: the preset's].
+    #[arg(long, value_delimiter = ',')]
+    pub obstacles: Option<Vec<usize>>,
+    /// Maps per (family, obstacle count) [default: the preset's].
+    #[arg(long)]
+    pub maps: Option<usize>,
+    /// Queries per map [default: the preset's].
+    #[arg(long)]
+    pub queries: Option<usize>,
+    /// Timed repeats of every prepare and query, after one warm-up [default: the preset's].
+    #[arg(long)]
+    pub repeats: Option<u32>,
+    /// Base seed [default: 1].
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Worker threads; use 1 for published timings (nothing else of the sweep runs beside the
+    /// planner being timed) [default: 0 = one per core].
+    #[arg(long, default_value_t = 0)]
+    pub threads: usize,
+    /// Per-run time limit in seconds [default: the preset's, 10 s for most].
+    #[arg(long)]
+    pub timeout: Option<f64>,
+    /// Output folder [default: results/<preset>-<UTC time>].
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// Run only shard K of N (1-based), e.g. 2/4, for job arrays; join with `merge`.
+    #[arg(long)]
+    pub shard: Option<String>,
+    /// Complete an interrupted run in --out: skip recorded runs, append the rest.
+    #[arg(long)]
+    pub resume: bool,
+}
+
+/// `pathbench run`.
+#[derive(Debug, Args)]
+pub struct RunArgs {
+    /// The scenario JSON file.
+    pub scenario: PathBuf,
+    /// Comma-separated planners [default: all].
+    #[arg(long, value_delimiter = ',')]
+    pub planners: Option<Vec<String>>,
+    /// Timed repeats after one warm-up.
+    #[arg(long, default_value_t = 3)]
+    pub repeats: u32,
+    /// Per-run time limit in seconds.
+    #[arg(long, default_value_t = 10.0)]
+    pub timeout: f64,
+    /// Output folder [default: results/run-<scenario id>-<UTC time>].
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+/// `pathbench gen`.
+#[derive(Debug, Args)]
+pub struct GenArgs {
+    /// Generator family: rectangles, convex, circles, mixed, types, traps, irregular,
+    /// one_on_the_way, mazes.
+    #[arg(long)]
+    pub family: String,
+    /// Number of obstacles (for mazes: the lattice size, see the family's doc).
+    #[arg(long, default_value_t = 20)]
+    pub obstacles: usize,
+    /// Seed.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Number of queries.
+    #[arg(long, default_value_t = 1)]
+    pub queries: usize,
+    /// Workspace width.
+    #[arg(long, default_value_t = 100.0)]
+    pub width: f64,
+    /// Workspace height.
+    #[arg(long, default_value_t = 100.0)]
+    pub height: f64,
+    /// Grid cell size.
+    #[arg(long, default_value_t = 1.0)]
+    pub cell_size: f64,
+    /// Output file [default: standard output].
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+/// `pathbench movingai`.
+#[derive(Debug, Args)]
+pub struct MovingAiArgs {
+    /// The .map file.
+    #[arg(long)]
+    pub map: PathBuf,
+    /// The .scen file.
+    #[arg(long)]
+    pub scen: PathBuf,
+    /// Comma-separated planners [default: all].
+    #[arg(long, value_delimiter = ',')]
+    pub planners: Option<Vec<String>>,
+    /// Use only the first N scenario lines [default: all].
+    #[arg(long)]
+    pub limit: Option<usize>,
+    /// Timed repeats after one warm-up.
+    #[arg(long, default_value_t = 1)]
+    pub repeats: u32,
+    /// Per-run time limit in seconds.
+    #[arg(long, default_value_t = 10.0)]
+    pub timeout: f64,
+    /// Worker threads (0 = one per core).
+    #[arg(long, default_value_t = 0)]
+    pub threads: usize,
+    /// Output folder [default: results/movingai-<map>-<UTC time>].
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+/// `pathbench merge`.
+#[derive(Debug, Args)]
+pub struct MergeArgs {
+    /// The shard folders.
+    #[arg(required = true)]
+    pub dirs: Vec<PathBuf>,
+    /// The merged folder (must not hold runs.csv yet).
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+/// `pathbench report`.
+#[derive(Debug, Args)]
+pub struct ReportArgs {
+    /// The run folder (holding runs.csv).
+    pub dir: PathBuf,
+}

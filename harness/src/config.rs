@@ -1,0 +1,266 @@
+//! Sweep configuration: the presets, TOML config files, and validation of both before anything
+//! runs. Raw flags are merged into a [`SweepConfig`] and checked by [`SweepConfig::validate`].
+
+use std::path::Path;
+
+use serde::{Deserialize, Serialize};
+
+/// A MovingAI map and scenario file to include in a sweep.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MovingAiSpec {
+    /// The `.map` file.
+    pub map: String,
+    /// The `.scen` file.
+    pub scen: String,
+    /// Use only the first `limit` scenario rows (all when absent).
+    #[serde(default)]
+    pub limit: Option<usize>,
+}
+
+/// Everything a sweep needs to know, as written to `manifest.json`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SweepConfig {
+    /// The preset or config name (recorded; compare refuses to mix names).
+    pub name: String,
+    /// Generator families.
+    pub families: Vec<String>,
+    /// Obstacle counts swept.
+    pub obstacles: Vec<usize>,
+    /// Maps per (family, count).
+    pub maps: usize,
+    /// Queries per map.
+    pub queries: usize,
+    /// Timing repeats after one warm-up run.
+    pub repeats: u32,
+    /// Base seed; each map's seed is derived from it, the family, the count and the map index.
+    pub seed: u64,
+    /// Workspace width.
+    #[serde(default = "default_side")]
+    pub width: f64,
+    /// Workspace height.
+    #[serde(default = "default_side")]
+    pub height: f64,
+    /// Grid cell size.
+    #[serde(default = "default_cell")]
+    pub cell_size: f64,
+    /// Planner names.
+    pub planners: Vec<String>,
+    /// Per-run time limit in seconds.
+    #[serde(default = "default_timeout")]
+    pub timeout_s: f64,
+    /// Minimum clearance of start and goal from obstacles (generator default when absent).
+    #[serde(default)]
+    pub min_clearance: Option<f64>,
+    /// Minimum start-goal separation as a fraction of the diagonal (default 0.6).
+    #[serde(default)]
+    pub min_separation: Option<f64>,
+    /// MovingAI benchmarks to run too.
+    #[serde(default)]
+    pub movingai: Vec<MovingAiSpec>,
+    /// Gallery pictures per (family, count); 0 draws none.
+    #[serde(default = "default_gallery")]
+    pub gallery_per_count: usize,
+}
+
+fn default_side() -> f64 {
+    100.0
+}
+fn default_cell() -> f64 {
+    1.0
+}
+fn default_timeout() -> f64 {
+    10.0
+}
+fn default_gallery() -> usize {
+    1
+}
+
+/// The most obstacles one generated map may have.
+pub const MAX_OBSTACLES: usize = 10_000;
+
+/// The preset names, in `--help` order.
+pub const PRESETS: [&str; 4] = ["fig14", "typical", "optimality", "smoke"];
+
+/// Every planner the harness knows, in record order.
+pub const ALL_PLANNERS: [&str; 5] = ["heightmap", "heightmap+", "visgraph", "astar", "potential"];
+
+fn strings(v: &[&str]) -> Vec<String> {
+    v.iter().map(|s| s.to_string()).collect()
+}
+
+impl SweepConfig {
+    /// The named preset, or `None` for an unknown name.
+    pub fn preset(name: &str) -> Option<SweepConfig> {
+        let base = SweepConfig {
+            name: name.to_string(),
+            families: strings(&["mixed"]),
+            obstacles: vec![5, 10, 20, 30, 40, 50, 60, 70, 80, 90, 100],
+            maps: 10,
+            queries: 1,
+            repeats: 10,
+            seed: 1,
+            width: 100.0,
+            height: 100.0,
+            cell_size: 1.0,
+            planners: strings(&ALL_PLANNERS),
+            timeout_s: 10.0,
+            min_clearance: None,
+            min_separation: None,
+            movingai: Vec::new(),
+            gallery_per_count: 1,
+        };
+        match name {
+            // The paper's Fig. 14: random mixed obstacles, 5 to 100, averaged over 10 runs.
+            "fig14" => Some(base),
+            // The paper's Fig. 13 and Fig. 15 maps: complex, traps, irregular, one on the way.
+            "typical" => Some(SweepConfig {
+                families: strings(&["mixed", "traps", "irregular", "one_on_the_way", "types"]),
+                obstacles: vec![10, 30],
+                maps: 2,
+                repeats: 5,
+                gallery_per_count: 2,
+                ..base
+            }),
+            // Many maps and queries per count, for length studies.
+            "optimality" => Some(SweepConfig {
+                families: strings(&["rectangles", "convex", "circles", "mixed", "irregular"]),
+                obstacles: vec![5, 10, 20, 40, 60, 80, 100],
+                maps: 20,
+                queries: 5,
+                repeats: 1,
+                ..base
+            }),
+            // A few seconds: every family, two counts, one map each.
+            "smoke" => Some(SweepConfig {
+                families: strings(&[
+                    "rectangles",
+                    "convex",
+                    "circles",
+                    "mixed",
+                    "types",
+                    "traps",
+                    "irregular",
+                    "one_on_the_way",
+                    "mazes",
+                ]),
+                obstacles: vec![5, 15],
+                maps: 1,
+                queries: 2,
+                repeats: 1,
+                timeout_s: 20.0,
+                ..base
+            }),
+            _ => None,
+        }
+    }
+
+    /// Reads a TOML config file; errors name the file, line and field.
+    pub fn from_file(path: &Path) -> Result<SweepConfig, String> {
+        let text = std::fs::read_to_string(path)
+            .map_err(|e| format!("{}: cannot read config: {e}", path.display()))?;
+        toml::from_str(&text).map_err(|e| {
+            let line = e
+                .span()
+                .map(|s| text[..s.start.min(text.len())].matches('\n').count() + 1);
+            let at = line.map_or(String::new(), |l| format!(":{l}"));
+            format!("{}{at}: {}", path.display(), e.message())
+        })
+    }
+
+    /// Checks every field before anything runs; the message names the field at fault.
+    pub fn validate(&self) -> Result<(), String> {
+        for f in &self.families {
+            if scenarios::generators::Family::from_name(f).is_none() {
+                let known: Vec<_> = scenarios::generators::Family::ALL
+                    .iter()
+                    .map(|f| f.name())
+                    .collect();
+                return Err(format!("families: unknown family `{f}` (known: {})", known.join(", ")));
+            }
+        }
+        for p in &self.planners {
+            if !ALL_PLANNERS.contains(&p.as_str()) {
+                return Err(format!(
+                    "planners: unknown planner `{p}` (known: {})",
+                    ALL_PLANNERS.join(", ")
+                ));
+            }
+        }
+        if self.planners.is_empty() {
+            return Err("planners: at least one planner is needed".into());
+        }
+        if self.families.is_empty() && self.movingai.is_empty() {
+            return Err("families: at least one family (or a movingai entry) is needed".into());
+        }
+        if !self.families.is_empty() && (self.obstacles.is_empty() || self.maps == 0) {
+            return Err("obstacles and maps: at least one count and one map are needed".into());
+        }
+        if let Some(&n) = self.obstacles.iter().find(|&&n| n > MAX_OBSTACLES) {
+            return Err(format!("obstacles: {n} obstacles is more than the {MAX_OBSTACLES} a sweep allows"));
+        }
+        if self.queries == 0 {
+            return Err("queries: at least 1".into());
+        }
+        if self.repeats == 0 {
+            return Err("repeats: at least 1".into());
+        }
+        if !(self.timeout_s.is_finite() && self.timeout_s > 0.0) {
+            return Err(format!("timeout_s: must be positive, got {}", self.timeout_s));
+        }
+        scenarios::World::new(self.width, self.height, self.cell_size, Vec::new())
+            .map_err(|e| format!("width/height/cell_size: {e}"))?;
+        Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn every_preset_exists_and_validates() {
+        for name in PRESETS {
+            let cfg = SweepConfig::preset(name).unwrap();
+            assert_eq!(cfg.name, name);
+            cfg.validate().unwrap();
+        }
+        assert!(SweepConfig::preset("nope").is_none());
+    }
+
+    #[test]
+    fn fig14_is_the_papers_sweep() {
+        let cfg = SweepConfig::preset("fig14").unwrap();
+        assert_eq!(cfg.families, vec!["mixed"]);
+        assert_eq!(cfg.obstacles, vec![5, 10, 20, 30, 40, 50, 60, 70, 80, 90, 100]);
+        assert_eq!((cfg.maps, cfg.repeats, cfg.width, cfg.cell_size), (10, 10, 100.0, 1.0));
+    }
+
+    #[test]
+    fn bad_values_name_the_field() {
+        let mut cfg = SweepConfig::preset("smoke").unwrap();
+        cfg.planners = vec!["dstar".into()];
+        assert!(cfg.validate().unwrap_err().starts_with("planners: unknown planner `dstar`"));
+        let mut cfg = SweepConfig::preset("smoke").unwrap();
+        cfg.cell_size = 1e-5;
+        assert!(cfg.validate().unwrap_err().contains("limit of 100000000 cells"));
+        let mut cfg = SweepConfig::preset("smoke").unwrap();
+        cfg.families = vec!["volcanoes".into()];
+        assert!(cfg.validate().unwrap_err().starts_with("families: unknown family"));
+    }
+
+    #[test]
+    fn toml_round_trip_and_errors() {
+        let dir = std::env::temp_dir().join(format!("pathbench-cfg-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let path = dir.join("c.toml");
+        let cfg = SweepConfig::preset("typical").unwrap();
+        std::fs::write(&path, toml::to_string(&cfg).unwrap()).unwrap();
+        assert_eq!(SweepConfig::from_file(&path).unwrap(), cfg);
+        std::fs::write(&path, "name = \"x\"\nfamilies = [\"mixed\"]\nobstacles = \"many\"\n").unwrap();
+        let err = SweepConfig::from_file(&path).unwrap_err();
+        assert!(err.contains("c.toml:3"), "{err}");
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}

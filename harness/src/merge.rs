@@ -1,0 +1,104 @@
+//! `pathbench merge`: joins shard folders (`sweep --shard K/N`) into one run folder with the
+//! same records, paths, scenarios and reports a single run gives. Records are written in a
+//! canonical order: scenario id, query, then the config's planner order.
+
+use std::collections::{BTreeMap, HashMap};
+use std::path::{Path, PathBuf};
+
+use reports::{COLUMNS, RunRecord, read_runs};
+
+use crate::Failure;
+use crate::manifest::Manifest;
+use crate::output::{prepare_dir, read_path_lines, write_atomic};
+
+/// Merges `dirs` into `out` and draws its reports.
+pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<PathBuf, Failure> {
+    let manifests = dirs.iter().map(|d| Manifest::read(d)).collect::<Result<Vec<_>, _>>().map_err(Failure::Usage)?;
+    let first = &manifests[0];
+    for (m, d) in manifests.iter().zip(dirs).skip(1) {
+        if m.config != first.config {
+            return Err(Failure::Usage(format!(
+                "{}: its config differs from {}'s; only shards of one sweep can be merged",
+                d.display(),
+                dirs[0].display()
+            )));
+        }
+    }
+    let order: HashMap<&str, usize> = first.config.planners.iter().enumerate().map(|(k, p)| (p.as_str(), k)).collect();
+    let mut records: BTreeMap<(String, usize, usize, String), RunRecord> = BTreeMap::new();
+    for d in dirs {
+        for r in read_runs(&d.join("runs.csv")).map_err(|e| Failure::Usage(e.to_string()))? {
+            let key = (r.scenario.clone(), r.query, order.get(r.planner.as_str()).copied().unwrap_or(usize::MAX), r.planner.clone());
+            if records.insert(key, r.clone()).is_some() {
+                return Err(Failure::Usage(format!(
+                    "{}: run ({}, query {}, {}) is recorded twice among the shards",
+                    d.display(),
+                    r.scenario,
+                    r.query,
+                    r.planner
+                )));
+            }
+        }
+    }
+    prepare_dir(out, false).map_err(Failure::Usage)?;
+    write_runs(out, records.values()).map_err(|e| Failure::Io(format!("{}: {e}", out.join("runs.csv").display())))?;
+    merge_paths(dirs, out, &order)?;
+    copy_scenarios(dirs, out)?;
+    let mut manifest = first.clone();
+    manifest.shard = None;
+    manifest.scenarios = manifests.iter().flat_map(|m| m.scenarios.iter().cloned()).collect();
+    manifest.scenarios.sort();
+    manifest.complete = manifests.iter().all(|m| m.complete);
+    manifest.interrupted = manifests.iter().any(|m| m.interrupted);
+    manifest.command = format!("merge of {} shards", dirs.len());
+    manifest.write(out).map_err(|e| Failure::Io(e.to_string()))?;
+    crate::report::draw_dir(out).map_err(Failure::Io)?;
+    Ok(out.to_path_buf())
+}
+
+/// Writes records as a whole `runs.csv`, atomically.
+pub fn write_runs<'a>(dir: &Path, records: impl Iterator<Item = &'a RunRecord>) -> std::io::Result<()> {
+    let mut w = csv::WriterBuilder::new().has_headers(false).from_writer(Vec::new());
+    w.write_record(COLUMNS)?;
+    for r in records {
+        w.serialize(r)?;
+    }
+    let bytes = w.into_inner().map_err(|e| std::io::Error::other(e.to_string()))?;
+    write_atomic(&dir.join("runs.csv"), &bytes)
+}
+
+fn merge_paths(dirs: &[PathBuf], out: &Path, order: &HashMap<&str, usize>) -> Result<(), Failure> {
+    let mut lines: Vec<((String, u64, usize), String)> = Vec::new();
+    for d in dirs {
+        let path = d.join("paths.jsonl");
+        if !path.exists() {
+            continue;
+        }
+        for line in read_path_lines(&path).map_err(|e| Failure::Io(format!("{}: {e}", path.display())))? {
+            let v: serde_json::Value = serde_json::from_str(&line).map_err(|e| Failure::Usage(format!("{}: {e}", path.display())))?;
+            let planner = v["planner"].as_str().unwrap_or_default();
+            let key = (
+                v["scenario"].as_str().unwrap_or_default().to_string(),
+                v["query"].as_u64().unwrap_or(0),
+                order.get(planner).copied().unwrap_or(usize::MAX),
+            );
+            lines.push((key, line));
+        }
+    }
+    lines.sort();
+    let text: String = lines.into_iter().map(|(_, l)| l + "\n").collect();
+    write_atomic(&out.join("paths.jsonl"), text.as_bytes()).map_err(|e| Failure::Io(e.to_string()))
+}
+
+fn copy_scenarios(dirs: &[PathBuf], out: &Path) -> Result<(), Failure> {
+    for d in dirs {
+        let Ok(entries) = std::fs::read_dir(d.join("scenarios")) else {
+            continue;
+        };
+        for e in entries.flatten() {
+            let target = out.join("scenarios").join(e.file_name());
+            std::fs::copy(e.path(), &target).map_err(|err| Failure::Io(format!("{}: {err}", target.display())))?;
+        }
+    }
+    Ok(())
+}

@@ -1,0 +1,239 @@
+//! A whole sweep: the scenarios a config asks for (generated or read from MovingAI files), the
+//! output folder, the runner on the rayon pool with a progress bar, and the reports at the end.
+
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::{Arc, Mutex};
+use std::time::Duration;
+
+use indicatif::{ProgressBar, ProgressStyle};
+use rayon::prelude::*;
+use scenarios::generators::{Family, GenParams, generate};
+use scenarios::movingai::{MovingAiMap, cell_centre, read_scen};
+use scenarios::{Query, Scenario};
+
+use crate::config::SweepConfig;
+use crate::manifest::Manifest;
+use crate::output::{RecordSink, done_keys, prepare_dir, scenario_path};
+use crate::runner::{Runner, SweepItem};
+use crate::{Failure, registry};
+
+/// Which slice of the sweep this process runs: shard `index` (1-based) of `count`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Shard {
+    /// 1-based shard number.
+    pub index: usize,
+    /// Number of shards.
+    pub count: usize,
+}
+
+impl Shard {
+    /// Parses `K/N` with `1 <= K <= N`.
+    pub fn parse(s: &str) -> Result<Shard, String> {
+        let bad = || format!("--shard: expected K/N with 1 <= K <= N, got `{s}`");
+        let (k, n) = s.split_once('/').ok_or_else(bad)?;
+        let (index, count) = (k.trim().parse().map_err(|_| bad())?, n.trim().parse().map_err(|_| bad())?);
+        if index == 0 || count == 0 || index > count {
+            return Err(bad());
+        }
+        Ok(Shard { index, count })
+    }
+
+    /// True when scenario number `k` (in sweep order) belongs to this shard.
+    pub fn owns(&self, k: usize) -> bool {
+        k % self.count == self.index - 1
+    }
+}
+
+/// The seed of map `map` of `family` at `count` obstacles: the base seed mixed with the three
+/// (SplitMix64), so every map of a sweep differs and a map's seed does not depend on which other
+/// counts or families are swept.
+pub fn map_seed(base: u64, family: &str, count: usize, map: usize) -> u64 {
+    let tag = family.bytes().fold(0xcbf2_9ce4_8422_2325_u64, |h, b| (h ^ b as u64).wrapping_mul(0x100_0000_01b3));
+    splitmix(base ^ splitmix(tag ^ splitmix((count as u64) << 32 | map as u64)))
+}
+
+fn splitmix(x: u64) -> u64 {
+    let mut z = x.wrapping_add(0x9e37_79b9_7f4a_7c15);
+    z = (z ^ (z >> 30)).wrapping_mul(0xbf58_476d_1ce4_e5b9);
+    z = (z ^ (z >> 27)).wrapping_mul(0x94d0_49bb_1331_11eb);
+    z ^ (z >> 31)
+}
+
+/// Every scenario the config asks for, in sweep order.
+pub fn build_items(cfg: &SweepConfig) -> Result<Vec<SweepItem>, String> {
+    let mut items = Vec::new();
+    for name in &cfg.families {
+        let family = Family::from_name(name).ok_or_else(|| format!("families: unknown family `{name}`"))?;
+        for &count in &cfg.obstacles {
+            for map in 0..cfg.maps {
+                let mut params = GenParams::new(family, count, map_seed(cfg.seed, name, count, map));
+                params.width = cfg.width;
+                params.height = cfg.height;
+                params.cell_size = cfg.cell_size;
+                params.queries = cfg.queries;
+                if let Some(c) = cfg.min_clearance {
+                    params.min_clearance = c;
+                }
+                if let Some(s) = cfg.min_separation {
+                    params.min_separation = s;
+                }
+                let scenario = generate(&params).map_err(|e| format!("{name} with {count} obstacles, map {map}: {e}"))?;
+                items.push(SweepItem {
+                    scenario: Arc::new(scenario),
+                    obstacles: count,
+                    scen_optimal: vec![None; cfg.queries],
+                });
+            }
+        }
+    }
+    for spec in &cfg.movingai {
+        items.push(movingai_item(Path::new(&spec.map), Path::new(&spec.scen), spec.limit)?);
+    }
+    Ok(items)
+}
+
+/// A MovingAI map and its `.scen` rows as one sweep item: start and goal at the centres of their
+/// cells, the file's optimal length kept as `scen_optimal`.
+pub fn movingai_item(map_path: &Path, scen_path: &Path, limit: Option<usize>) -> Result<SweepItem, String> {
+    let map = MovingAiMap::read(map_path).map_err(|e| e.to_string())?;
+    let rows = read_scen(scen_path).map_err(|e| e.to_string())?;
+    let rows = &rows[..limit.unwrap_or(rows.len()).min(rows.len())];
+    let scen = scen_path.display();
+    let mut queries = Vec::with_capacity(rows.len());
+    for r in rows {
+        if (r.map_width, r.map_height) != (map.width, map.height) {
+            return Err(format!(
+                "{scen}:{}: width/height: the row says {} x {}, the map is {} x {}",
+                r.line, r.map_width, r.map_height, map.width, map.height
+            ));
+        }
+        for (what, (x, y)) in [("start", r.start), ("goal", r.goal)] {
+            if !map.is_passable(x, y) {
+                return Err(format!("{scen}:{}: {what}: cell ({x}, {y}) is blocked in the map", r.line));
+            }
+        }
+        queries.push(Query {
+            start: cell_centre(map.height, r.start.0, r.start.1),
+            goal: cell_centre(map.height, r.goal.0, r.goal.1),
+        });
+    }
+    let world = map.to_world();
+    let obstacles = world.obstacles().len();
+    let stem = map_path.file_stem().and_then(|s| s.to_str()).unwrap_or("map");
+    let id: String = format!("movingai-{stem}").chars().map(|c| if c.is_ascii_alphanumeric() || c == '-' || c == '_' { c } else { '_' }).collect();
+    let scenario = Scenario::new(id, "movingai", 0, world, queries).map_err(|e| format!("{scen}: {e}"))?;
+    Ok(SweepItem {
+        scenario: Arc::new(scenario),
+        obstacles,
+        scen_optimal: rows.iter().map(|r| Some(r.optimal)).collect(),
+    })
+}
+
+/// What running a sweep needs besides its config.
+pub struct SweepOptions {
+    /// The output folder.
+    pub out: PathBuf,
+    /// Complete an interrupted run in `out`.
+    pub resume: bool,
+    /// This process's slice.
+    pub shard: Option<Shard>,
+    /// Worker threads (0: one per core).
+    pub threads: usize,
+    /// The command line, for the manifest.
+    pub command: String,
+}
+
+/// Runs a sweep into `opts.out`: records stream as runs finish; reports are drawn at the end.
+pub fn run_sweep(cfg: &SweepConfig, items: Vec<SweepItem>, opts: &SweepOptions, stop: Arc<AtomicBool>) -> Result<(), Failure> {
+    prepare_dir(&opts.out, opts.resume).map_err(Failure::Usage)?;
+    let planners = registry::planners(&cfg.planners).map_err(Failure::Usage)?;
+    let items: Vec<SweepItem> = items
+        .into_iter()
+        .enumerate()
+        .filter(|(k, _)| opts.shard.is_none_or(|s| s.owns(*k)))
+        .map(|(_, it)| it)
+        .collect();
+    let done = if opts.resume { done_keys(&opts.out).map_err(Failure::Usage)? } else { Default::default() };
+    for it in &items {
+        scenarios::json::write_scenario(&it.scenario, &scenario_path(&opts.out, &it.scenario.id)).map_err(|e| Failure::Io(e.to_string()))?;
+    }
+    let threads = if opts.threads == 0 { std::thread::available_parallelism().map_or(1, |n| n.get()) } else { opts.threads };
+    let mut manifest = Manifest::new(cfg, threads, opts.shard, &opts.command, items.iter().map(|i| i.scenario.id.clone()).collect());
+    manifest.write(&opts.out).map_err(|e| Failure::Io(e.to_string()))?;
+    let runner = Runner {
+        planners,
+        reference: registry::reference(),
+        repeats: cfg.repeats,
+        limit: Duration::from_secs_f64(cfg.timeout_s),
+        done,
+        stop: stop.clone(),
+    };
+    let total: usize = items.iter().map(|it| runner.pending(it)).sum();
+    let sink = Mutex::new(RecordSink::open(&opts.out).map_err(|e| Failure::Io(format!("{}: {e}", opts.out.display())))?);
+    let bar = progress_bar(total as u64);
+    let write_error: Mutex<Option<String>> = Mutex::new(None);
+    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().map_err(|e| Failure::Io(e.to_string()))?;
+    pool.install(|| {
+        items.par_iter().for_each(|item| {
+            runner.run_item(item, &|out| {
+                let mut guard = sink.lock().unwrap_or_else(|p| p.into_inner());
+                if let Err(e) = guard.write(&out.record, out.path.as_deref()) {
+                    *write_error.lock().unwrap_or_else(|p| p.into_inner()) = Some(e.to_string());
+                    stop.store(true, Ordering::SeqCst);
+                }
+                bar.inc(1);
+            });
+        });
+    });
+    bar.finish_and_clear();
+    if let Some(e) = write_error.into_inner().unwrap_or_else(|p| p.into_inner()) {
+        return Err(Failure::Io(format!("{}: writing records: {e}", opts.out.display())));
+    }
+    let interrupted = stop.load(Ordering::SeqCst);
+    manifest.finish(interrupted);
+    manifest.write(&opts.out).map_err(|e| Failure::Io(e.to_string()))?;
+    if interrupted {
+        return Err(Failure::Interrupted);
+    }
+    crate::report::draw_dir(&opts.out).map_err(Failure::Io)?;
+    Ok(())
+}
+
+fn progress_bar(total: u64) -> ProgressBar {
+    use std::io::IsTerminal;
+    if !(std::io::stdout().is_terminal() && std::io::stderr().is_terminal()) {
+        return ProgressBar::hidden();
+    }
+    let bar = ProgressBar::new(total);
+    let style = ProgressStyle::with_template("{bar:40} {pos}/{len} runs  {per_sec}  ETA {eta}")
+        .unwrap_or_else(|_| ProgressStyle::default_bar());
+    bar.set_style(style);
+    bar
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn shards_partition_the_sweep() {
+        let shards: Vec<Shard> = (1..=3).map(|k| Shard::parse(&format!("{k}/3")).unwrap()).collect();
+        for k in 0..20 {
+            assert_eq!(shards.iter().filter(|s| s.owns(k)).count(), 1);
+        }
+        for bad in ["0/2", "3/2", "x/2", "2", "1/0"] {
+            assert!(Shard::parse(bad).is_err(), "{bad}");
+        }
+    }
+
+    #[test]
+    fn map_seeds_differ_and_are_stable() {
+        let a = map_seed(1, "mixed", 10, 0);
+        assert_eq!(a, map_seed(1, "mixed", 10, 0));
+        assert_ne!(a, map_seed(1, "mixed", 10, 1));
+        assert_ne!(a, map_seed(1, "mixed", 20, 0));
+        assert_ne!(a, map_seed(1, "traps", 10, 0));
+        assert_ne!(a, map_seed(2, "mixed", 10, 0));
+    }
+}

@@ -1,0 +1,378 @@
+//! Exact validation of a returned path in the polygon world (DESIGN.md "World conventions").
+//!
+//! A path is valid when it starts at the query's start and ends at its goal, every waypoint is
+//! finite and in the workspace, no point of it lies deeper than the tolerance inside an
+//! obstacle's interior, and it passes through no zero-width gap: at no point of the path does
+//! obstacle material (any obstacle's interior, or the outside of the workspace) lie on both sides
+//! of the path. Tolerance: `1e-9 x max(W, H)`.
+//!
+//! The checks use parry2d-f64: segment-segment intersection to split each path segment where it
+//! meets obstacle boundaries, and point-to-polyline distance for the depth of a piece inside an
+//! obstacle. Between two consecutive boundary contacts a piece is wholly inside or outside each
+//! obstacle, so sampling it decides; at each contact (and at each waypoint) the angular sectors
+//! of material around the point decide the zero-width-gap rule.
+
+use std::f64::consts::{PI, TAU};
+
+use parry2d_f64::math::{Pose, Vector};
+use parry2d_f64::query::PointQuery;
+use parry2d_f64::shape::{Polyline, SegmentPointLocation};
+use parry2d_f64::utils::{SegmentsIntersection, segments_intersection2d};
+use scenarios::math::Location;
+use scenarios::{Obstacle, Point, World};
+
+/// The exact validator of one world, built once and used for every path in it.
+pub struct Validator<'w> {
+    world: &'w World,
+    outlines: Vec<Polyline>,
+    boxes: Vec<(Point, Point)>,
+    tol: f64,
+}
+
+impl<'w> Validator<'w> {
+    /// Prepares the validator for `world`.
+    pub fn new(world: &'w World) -> Self {
+        let outlines = world.obstacles().iter().map(outline).collect();
+        let boxes = world.obstacles().iter().map(Obstacle::bbox).collect();
+        Validator {
+            world,
+            outlines,
+            boxes,
+            tol: 1e-9 * world.width().max(world.height()),
+        }
+    }
+
+    /// The tolerance used, `1e-9 x max(W, H)`.
+    pub fn tolerance(&self) -> f64 {
+        self.tol
+    }
+
+    /// Checks `path` for the query `start -> goal`; `Err` says what is wrong and where.
+    pub fn check(&self, path: &[Point], start: Point, goal: Point) -> Result<(), String> {
+        let (Some(&first), Some(&last)) = (path.first(), path.last()) else {
+            return Err("the path has no waypoints".into());
+        };
+        if (first - start).norm() > self.tol {
+            return Err(format!("starts at {} instead of {}", fmt(first), fmt(start)));
+        }
+        if (last - goal).norm() > self.tol {
+            return Err(format!("ends at {} instead of {}", fmt(last), fmt(goal)));
+        }
+        for (k, &p) in path.iter().enumerate() {
+            self.check_waypoint(k, p)?;
+        }
+        for pair in path.windows(2) {
+            self.check_segment(pair[0], pair[1])?;
+        }
+        for k in 1..path.len().saturating_sub(1) {
+            let (prev, here, next) = (path[k - 1], path[k], path[k + 1]);
+            if (here - prev).norm() > 0.0 && (next - here).norm() > 0.0 && self.gap_at(here, prev, next) {
+                return Err(format!("turns through a zero-width gap at waypoint {k} {}", fmt(here)));
+            }
+        }
+        Ok(())
+    }
+
+    fn check_waypoint(&self, k: usize, p: Point) -> Result<(), String> {
+        if !p.x.is_finite() || !p.y.is_finite() {
+            return Err(format!("waypoint {k} is not finite"));
+        }
+        let (w, h) = (self.world.width(), self.world.height());
+        if p.x < -self.tol || p.y < -self.tol || p.x > w + self.tol || p.y > h + self.tol {
+            return Err(format!("waypoint {k} {} leaves the workspace", fmt(p)));
+        }
+        Ok(())
+    }
+
+    fn check_segment(&self, a: Point, b: Point) -> Result<(), String> {
+        let len = (b - a).norm();
+        if len == 0.0 {
+            return Ok(());
+        }
+        let mut params = vec![0.0, 1.0];
+        for (k, ob) in self.world.obstacles().iter().enumerate() {
+            if self.segment_near_box(a, b, k) {
+                contacts(ob, a, b, self.tol, &mut params);
+            }
+        }
+        params.sort_by(f64::total_cmp);
+        params.dedup_by(|x, y| (*x - *y).abs() * len <= self.tol);
+        for piece in params.windows(2) {
+            self.check_piece(a, b, piece[0], piece[1])?;
+        }
+        for &s in &params[1..params.len() - 1] {
+            let x = a + (b - a) * s;
+            if self.gap_at(x, a, b) {
+                return Err(format!("passes a zero-width gap at {}", fmt(x)));
+            }
+        }
+        Ok(())
+    }
+
+    fn segment_near_box(&self, a: Point, b: Point, k: usize) -> bool {
+        let (lo, hi) = self.boxes[k];
+        let t = self.tol;
+        a.x.max(b.x) >= lo.x - t && a.x.min(b.x) <= hi.x + t && a.y.max(b.y) >= lo.y - t && a.y.min(b.y) <= hi.y + t
+    }
+
+    /// The open piece between parameters `s0 < s1` meets no boundary, so a few samples decide
+    /// whether it lies inside an obstacle deeper than the tolerance.
+    fn check_piece(&self, a: Point, b: Point, s0: f64, s1: f64) -> Result<(), String> {
+        for f in [0.5, 0.25, 0.75] {
+            let m = a + (b - a) * (s0 + f * (s1 - s0));
+            for (k, ob) in self.world.obstacles().iter().enumerate() {
+                if ob.locate(m) == Location::Inside {
+                    let depth = self.outlines[k].distance_to_local_point(Vector::new(m.x, m.y), false);
+                    if depth > self.tol {
+                        return Err(format!("enters obstacle {k} at {} (depth {depth:.3e})", fmt(m)));
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// True when material lies on both sides of the path passing through `x`, arriving from
+    /// `from` and leaving towards `to`.
+    fn gap_at(&self, x: Point, from: Point, to: Point) -> bool {
+        let back = angle(from - x);
+        let fwd = angle(to - x);
+        // Side one: counter-clockwise from `fwd` to `back`; side two: from `back` to `fwd`.
+        let side_one = (fwd, ccw_span(fwd, back));
+        let side_two = (back, ccw_span(back, fwd));
+        let sectors = self.material_sectors(x);
+        let touches = |side: (f64, f64)| sectors.iter().any(|&s| arcs_overlap(s, side));
+        touches(side_one) && touches(side_two)
+    }
+
+    /// The angular sectors `(start, span)` of material around `x`: obstacle interiors whose
+    /// boundary passes within the tolerance of `x`, and the outside of the workspace.
+    fn material_sectors(&self, x: Point) -> Vec<(f64, f64)> {
+        let mut sectors = Vec::new();
+        for (k, ob) in self.world.obstacles().iter().enumerate() {
+            let (lo, hi) = self.boxes[k];
+            if x.x < lo.x - self.tol || x.x > hi.x + self.tol || x.y < lo.y - self.tol || x.y > hi.y + self.tol {
+                continue;
+            }
+            obstacle_sectors(ob, x, self.tol, &mut sectors);
+        }
+        let (w, h) = (self.world.width(), self.world.height());
+        if x.x <= self.tol {
+            sectors.push((PI / 2.0, PI));
+        }
+        if x.x >= w - self.tol {
+            sectors.push((-PI / 2.0, PI));
+        }
+        if x.y <= self.tol {
+            sectors.push((PI, PI));
+        }
+        if x.y >= h - self.tol {
+            sectors.push((0.0, PI));
+        }
+        sectors
+    }
+}
+
+fn outline(ob: &Obstacle) -> Polyline {
+    let mut vertices = Vec::new();
+    let mut indices = Vec::new();
+    for ring in ob.rings() {
+        let base = vertices.len() as u32;
+        let n = ring.len() as u32;
+        vertices.extend(ring.iter().map(|p| Vector::new(p.x, p.y)));
+        indices.extend((0..n).map(|k| [base + k, base + (k + 1) % n]));
+    }
+    Polyline::new(vertices, Some(indices))
+}
+
+/// Appends the parameters along `a -> b` where it meets the obstacle's boundary.
+fn contacts(ob: &Obstacle, a: Point, b: Point, tol: f64, params: &mut Vec<f64>) {
+    let v = |p: Point| Vector::new(p.x, p.y);
+    let param = |loc: SegmentPointLocation| match loc {
+        SegmentPointLocation::OnVertex(0) => 0.0,
+        SegmentPointLocation::OnVertex(_) => 1.0,
+        SegmentPointLocation::OnEdge([_, s]) => s,
+    };
+    for (c, d) in ob.edges() {
+        match segments_intersection2d(v(a), v(b), v(c), v(d), tol * 1e-3) {
+            Some(SegmentsIntersection::Point { loc1, .. }) => params.push(param(loc1)),
+            Some(SegmentsIntersection::Segment { first_loc1, second_loc1, .. }) => {
+                params.push(param(first_loc1));
+                params.push(param(second_loc1));
+            }
+            None => {}
+        }
+        // Vertices grazing the segment within the tolerance are contacts too.
+        for p in [c, d] {
+            if let Some(s) = near_param(a, b, p, tol) {
+                params.push(s);
+            }
+        }
+    }
+}
+
+fn near_param(a: Point, b: Point, p: Point, tol: f64) -> Option<f64> {
+    let ab = b - a;
+    let s = ((p - a).dot(&ab) / ab.norm_squared()).clamp(0.0, 1.0);
+    ((a + ab * s - p).norm() <= tol).then_some(s)
+}
+
+/// The interior sectors of `ob` around `x`: at a vertex, the sector left of its two edges; on an
+/// edge, the half-plane to its left.
+fn obstacle_sectors(ob: &Obstacle, x: Point, tol: f64, out: &mut Vec<(f64, f64)>) {
+    for ring in ob.rings() {
+        let n = ring.len();
+        for k in 0..n {
+            let (prev, v, next) = (ring[(k + n - 1) % n], ring[k], ring[(k + 1) % n]);
+            if (v - x).norm() <= tol {
+                let start = angle(next - v);
+                out.push((start, ccw_span(start, angle(prev - v))));
+            } else {
+                let (a, b) = (v, next);
+                if (a - x).norm() > tol && (b - x).norm() > tol && near_param(a, b, x, tol).is_some() {
+                    let start = angle(b - a);
+                    out.push((start, PI));
+                }
+            }
+        }
+    }
+}
+
+fn angle(d: scenarios::Vector) -> f64 {
+    d.y.atan2(d.x)
+}
+
+/// The counter-clockwise angle from `from` to `to`, in `[0, 2 pi)`.
+fn ccw_span(from: f64, to: f64) -> f64 {
+    (to - from).rem_euclid(TAU)
+}
+
+/// True when two arcs `(start, span)` overlap in more than a sliver.
+fn arcs_overlap(a: (f64, f64), b: (f64, f64)) -> bool {
+    const EPS: f64 = 1e-9;
+    let overlap_from = |p: (f64, f64), q: (f64, f64)| {
+        // How far q extends beyond p's start, measured inside p.
+        let offset = ccw_span(p.0, q.0);
+        if offset < p.1 { (p.1 - offset).min(q.1) } else { 0.0 }
+    };
+    overlap_from(a, b).max(overlap_from(b, a)) > EPS
+}
+
+fn fmt(p: Point) -> String {
+    format!("({}, {})", p.x, p.y)
+}
+
+/// The smallest distance from the path to any obstacle's boundary or the workspace border, or
+/// `None` for an empty path.
+pub fn clearance(world: &World, validator: &Validator<'_>, path: &[Point]) -> Option<f64> {
+    let first = path.first()?;
+    let mut best = border_distance(world, *first);
+    for pair in path.windows(2) {
+        let (a, b) = (pair[0], pair[1]);
+        best = best.min(border_distance(world, a)).min(border_distance(world, b));
+        let seg = parry2d_f64::shape::Segment::new(Vector::new(a.x, a.y), Vector::new(b.x, b.y));
+        for outline in &validator.outlines {
+            if let Ok(d) = parry2d_f64::query::distance(&Pose::IDENTITY, &seg, &Pose::IDENTITY, outline) {
+                best = best.min(d.distance);
+            }
+        }
+    }
+    if path.len() == 1 {
+        for outline in &validator.outlines {
+            best = best.min(outline.distance_to_local_point(Vector::new(first.x, first.y), false));
+        }
+    }
+    Some(best)
+}
+
+fn border_distance(world: &World, p: Point) -> f64 {
+    p.x.min(p.y).min(world.width() - p.x).min(world.height() - p.y)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn p(x: f64, y: f64) -> Point {
+        Point::new(x, y)
+    }
+
+    fn world(obs: Vec<Obstacle>) -> World {
+        World::new(10., 10., 1., obs).unwrap()
+    }
+
+    fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Obstacle {
+        Obstacle::rectangle(x0, y0, x1, y1).unwrap()
+    }
+
+    #[test]
+    fn straight_line_in_empty_world_is_valid() {
+        let w = world(vec![]);
+        let v = Validator::new(&w);
+        assert_eq!(v.check(&[p(1., 1.), p(9., 9.)], p(1., 1.), p(9., 9.)), Ok(()));
+    }
+
+    #[test]
+    fn crossing_an_obstacle_is_invalid() {
+        let w = world(vec![rect(4., 4., 6., 6.)]);
+        let v = Validator::new(&w);
+        let err = v.check(&[p(1., 5.), p(9., 5.)], p(1., 5.), p(9., 5.)).unwrap_err();
+        assert!(err.starts_with("enters obstacle 0"), "{err}");
+    }
+
+    #[test]
+    fn running_along_an_edge_and_touching_a_corner_is_valid() {
+        let w = world(vec![rect(4., 4., 6., 6.)]);
+        let v = Validator::new(&w);
+        assert_eq!(v.check(&[p(1., 4.), p(9., 4.)], p(1., 4.), p(9., 4.)), Ok(()));
+        assert_eq!(v.check(&[p(1., 4.), p(6., 4.), p(9., 9.)], p(1., 4.), p(9., 9.)), Ok(()));
+        assert_eq!(v.check(&[p(2., 8.), p(8., 2.)], p(2., 8.), p(8., 2.)), Err("enters obstacle 0 at (5, 5) (depth 1.000e0)".into()));
+        assert_eq!(v.check(&[p(3., 7.), p(7., 3.)], p(3., 7.), p(7., 3.)).is_err(), true);
+        assert_eq!(v.check(&[p(4., 8.), p(4., 6.), p(2., 4.)], p(4., 8.), p(2., 4.)), Ok(()));
+    }
+
+    #[test]
+    fn pinch_between_touching_squares_is_a_gap() {
+        let w = world(vec![rect(2., 2., 4., 4.), rect(4., 4., 6., 6.)]);
+        let v = Validator::new(&w);
+        let err = v.check(&[p(2., 6.), p(6., 2.)], p(2., 6.), p(6., 2.)).unwrap_err();
+        assert!(err.starts_with("passes a zero-width gap at (4, 4)"), "{err}");
+        // Turning at the pinch point from one free quadrant into the other is a gap too.
+        let err = v.check(&[p(3., 6.), p(4., 4.), p(6., 3.)], p(3., 6.), p(6., 3.)).unwrap_err();
+        assert!(err.contains("zero-width gap at waypoint 1"), "{err}");
+        // Bending round the pinch point on one side is fine.
+        assert_eq!(v.check(&[p(3., 6.), p(4., 4.), p(3., 4.5)], p(3., 6.), p(3., 4.5)), Ok(()));
+    }
+
+    #[test]
+    fn shared_edge_between_obstacles_is_a_gap() {
+        let w = world(vec![rect(2., 2., 4., 4.), rect(2., 4., 4., 6.)]);
+        let v = Validator::new(&w);
+        assert!(v.check(&[p(1., 4.), p(5., 4.)], p(1., 4.), p(5., 4.)).is_err());
+    }
+
+    #[test]
+    fn obstacle_touching_the_border_seals_it() {
+        let w = world(vec![rect(4., 0., 6., 3.)]);
+        let v = Validator::new(&w);
+        assert!(v.check(&[p(1., 0.), p(9., 0.)], p(1., 0.), p(9., 0.)).is_err());
+        assert_eq!(v.check(&[p(1., 3.), p(9., 3.)], p(1., 3.), p(9., 3.)), Ok(()));
+    }
+
+    #[test]
+    fn wrong_endpoints_and_leaving_the_workspace() {
+        let w = world(vec![]);
+        let v = Validator::new(&w);
+        assert!(v.check(&[p(1., 1.), p(9., 9.)], p(1., 2.), p(9., 9.)).unwrap_err().starts_with("starts at"));
+        assert!(v.check(&[p(1., 1.), p(11., 5.), p(9., 9.)], p(1., 1.), p(9., 9.)).unwrap_err().contains("leaves the workspace"));
+        assert!(v.check(&[], p(1., 1.), p(9., 9.)).is_err());
+    }
+
+    #[test]
+    fn clearance_of_a_path() {
+        let w = world(vec![rect(4., 4., 6., 6.)]);
+        let v = Validator::new(&w);
+        let c = clearance(&w, &v, &[p(2., 3.), p(8., 3.)]).unwrap();
+        assert!((c - 1.0).abs() < 1e-12, "{c}");
+    }
+}
