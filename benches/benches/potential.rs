@@ -33,7 +33,10 @@ fn potential(c: &mut Criterion) {
     });
     let open = World::new(200.0, 200.0, 1.0, vec![]).expect("valid world");
     let mut prepared = PotentialField::default().prepare(&open);
-    let (s, g) = (scenarios::Point::new(5.5, 5.5), scenarios::Point::new(194.5, 190.5));
+    let (s, g) = (
+        scenarios::Point::new(5.5, 5.5),
+        scenarios::Point::new(194.5, 190.5),
+    );
     group.bench_function("open200", |b| b.iter(|| black_box(prepared.query(s, g))));
     group.finish();
 }

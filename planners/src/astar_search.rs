@@ -25,12 +25,29 @@ const COST: [u64; 8] = [
     STRAIGHT, DIAGONAL, STRAIGHT, DIAGONAL, STRAIGHT, DIAGONAL, STRAIGHT, DIAGONAL,
 ];
 
-/// One node's search state; valid only when `stamp` is the current generation's.
-#[derive(Debug, Clone, Copy, Default)]
-struct Node {
-    g: u64,
-    stamp: u32,
-    dir: u8,
+/// One node's search state packed in a `u64`: `g << 17 | stamp << 3 | dir` (`g` < 2^47,
+/// a 14-bit generation stamp, the 3-bit direction of the move that reached it). Eight bytes a
+/// cell halve the memory traffic of a struct; the state is valid only when `stamp` is the
+/// current generation's.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+struct Node(u64);
+
+const STAMP_BITS: u32 = 14;
+const STAMP_MASK: u64 = (1 << STAMP_BITS) - 1;
+
+impl Node {
+    fn new(g: u64, stamp: u32, dir: usize) -> Self {
+        Node((g << 17) | ((stamp as u64) << 3) | dir as u64)
+    }
+    fn g(self) -> u64 {
+        self.0 >> 17
+    }
+    fn stamp(self) -> u32 {
+        ((self.0 >> 3) & STAMP_MASK) as u32
+    }
+    fn dir(self) -> usize {
+        (self.0 & 7) as usize
+    }
 }
 
 /// Reusable search state: per-cell nodes stamped with a generation (a query bumps the
@@ -56,7 +73,7 @@ impl SearchBuffers {
 
     /// Starts a new generation over `len` cells: returns the `(open, closed)` stamps.
     fn begin(&mut self, len: usize) -> (u32, u32) {
-        if self.nodes.len() != len || self.generation >= u32::MAX - 2 {
+        if self.nodes.len() != len || self.generation >= STAMP_MASK as u32 - 2 {
             self.nodes.clear();
             self.nodes.resize(len, Node::default());
             self.generation = 0;
@@ -97,27 +114,24 @@ pub fn grid_search(
     let (open, closed) = buffers.begin(lattice.len());
     let offsets = lattice.offsets();
     let (gi, gj) = (goal.0 as i64, goal.1 as i64);
-    let cols = lattice.cols();
+    let cols = lattice.cols() as u32;
     let h0 = octile(start.0 as i64, start.1 as i64, gi, gj);
-    buffers.nodes[s] = Node {
-        g: 0,
-        stamp: open,
-        dir: 0,
-    };
+    buffers.nodes[s] = Node::new(0, open, 0);
     buffers.heap.push(key(h0, h0, s));
     while let Some(top) = buffers.heap.pop() {
         let k = (!top as u32) as usize;
-        let node = &mut buffers.nodes[k];
-        if node.stamp == closed {
+        let node = buffers.nodes[k];
+        if node.stamp() == closed {
             continue;
         }
-        node.stamp = closed;
+        buffers.nodes[k] = Node::new(node.g(), closed, node.dir());
         buffers.expansions += 1;
         if k == t {
             return Some(reconstruct(lattice, buffers, s, t));
         }
-        let g = node.g;
-        let (ci, cj) = ((k % cols) as i64, (k / cols) as i64);
+        let g = node.g();
+        // u32 division: indices and columns stay below 2^27.
+        let (ci, cj) = ((k as u32 % cols) as i64, (k as u32 / cols) as i64);
         let mut mask = lattice.moves(k);
         while mask != 0 {
             let d = mask.trailing_zeros() as usize;
@@ -125,14 +139,11 @@ pub fn grid_search(
             let n = k.wrapping_add_signed(offsets[d]);
             let ng = g + COST[d];
             let next = &mut buffers.nodes[n];
-            if next.stamp == closed || (next.stamp == open && next.g <= ng) {
+            let stamp = next.stamp();
+            if stamp == closed || (stamp == open && next.g() <= ng) {
                 continue;
             }
-            *next = Node {
-                g: ng,
-                stamp: open,
-                dir: d as u8,
-            };
+            *next = Node::new(ng, open, d);
             let (di, dj) = DIRECTIONS[d];
             let h = octile(ci + di, cj + dj, gi, gj);
             buffers.heap.push(key(ng + h, h, n));
@@ -153,7 +164,7 @@ fn reconstruct(
     let mut cells = vec![lattice.cell_of(t)];
     let mut k = t;
     while k != s {
-        let d = buffers.nodes[k].dir as usize;
+        let d = buffers.nodes[k].dir();
         if is_diagonal(d) {
             diagonal += 1;
         } else {
@@ -164,7 +175,7 @@ fn reconstruct(
     }
     cells.reverse();
     debug_assert_eq!(
-        buffers.nodes[t].g,
+        buffers.nodes[t].g(),
         straight * STRAIGHT + diagonal * DIAGONAL
     );
     let cost = (straight as f64 + diagonal as f64 * std::f64::consts::SQRT_2) * lattice.cell_size();
@@ -200,7 +211,7 @@ mod tests {
         let lattice = Lattice::new(&Grid::new(4, 4, 1.0)).expect("small grid");
         let mut buf = SearchBuffers::new();
         grid_search(&lattice, (0, 0), (3, 3), &mut buf).expect("open");
-        buf.generation = u32::MAX - 3;
+        buf.generation = STAMP_MASK as u32 - 3;
         for _ in 0..3 {
             let (cost, _) = grid_search(&lattice, (3, 0), (0, 3), &mut buf).expect("open");
             assert!((cost - 3.0 * std::f64::consts::SQRT_2).abs() < 1e-12);
