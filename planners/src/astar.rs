@@ -27,6 +27,23 @@ use crate::planner::{Counters, Outcome, Planner, Prepared, QueryResult};
 pub use crate::astar_search::{DIAGONAL, STRAIGHT, SearchBuffers, grid_search};
 
 /// A grid ready for repeated A* searches: its [`Lattice`] and reusable [`SearchBuffers`].
+///
+/// ```
+/// use planners::AStarGrid;
+/// use scenarios::Grid;
+///
+/// let mut grid = Grid::new(4, 3, 1.0);
+/// grid.set_blocked(1, 0, true);
+/// grid.set_blocked(1, 1, true);
+/// let mut search = AStarGrid::new(&grid).expect("small grid");
+/// // Around the wall's top end: no diagonal may cut its corners, so 6 straight moves.
+/// assert_eq!(search.octile_cost((0, 0), (2, 0)), Some(6.0));
+/// // Right of the wall a diagonal is allowed: 1 straight + 1 diagonal move.
+/// let cost = search.octile_cost((2, 2), (3, 0)).expect("a path");
+/// assert!((cost - (1.0 + 2f64.sqrt())).abs() < 1e-12);
+/// grid.set_blocked(1, 2, true);
+/// assert_eq!(AStarGrid::new(&grid).expect("small grid").octile_cost((0, 0), (2, 0)), None);
+/// ```
 #[derive(Debug, Clone)]
 pub struct AStarGrid {
     lattice: Lattice,
