@@ -46,6 +46,7 @@ mod tests {
         for name in crate::config::ALL_PLANNERS {
             assert_eq!(planner(name).unwrap().name(), name);
         }
-        assert!(planners(&["nope".to_string()]).unwrap_err().contains("unknown planner `nope`"));
+        let err = planners(&["nope".to_string()]).err().unwrap_or_default();
+        assert!(err.contains("unknown planner `nope`"), "{err}");
     }
 }

@@ -217,7 +217,7 @@ fn bad_input_is_a_one_line_error_with_exit_2() {
     bad(&["gen", "--family", "lava"], "unknown family `lava`");
     let (code, err) = stderr_of(&["sweep", "--maps", "-3", "--out", &o]);
     assert_eq!(code, 2, "{err}");
-    assert!(err.contains("--maps"), "{err}");
+    assert!(err.contains("'-3'"), "{err}");
     // An unwritable output folder: a path under a regular file.
     let file = tmp.path().join("plain");
     std::fs::write(&file, "x").unwrap();
