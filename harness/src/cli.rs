@@ -62,7 +62,7 @@ pub struct SweepArgs {
     #[arg(long)]
     pub seed: Option<u64>,
     /// Worker threads; use 1 for published timings (nothing else of the sweep runs beside the
-    /// planner being timed) [default: 0 = one per core].
+    /// planner being timed); 0 means one per core.
     #[arg(long, default_value_t = 0)]
     pub threads: usize,
     /// Per-run time limit in seconds [default: the preset's, 10 s for most].

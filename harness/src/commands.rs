@@ -19,13 +19,23 @@ pub fn sweep(args: &SweepArgs, stop: Arc<AtomicBool>, command: String) -> Result
     let mut cfg = match (&args.preset, &args.config) {
         (_, Some(path)) => SweepConfig::from_file(path).map_err(Failure::Usage)?,
         (Some(name), None) => SweepConfig::preset(name).ok_or_else(|| {
-            Failure::Usage(format!("--preset: unknown preset `{name}` (known: {})", crate::config::PRESETS.join(", ")))
+            Failure::Usage(format!(
+                "--preset: unknown preset `{name}` (known: {})",
+                crate::config::PRESETS.join(", ")
+            ))
         })?,
-        (None, None) => SweepConfig::preset("fig14").ok_or_else(|| Failure::Usage("no fig14 preset".into()))?,
+        (None, None) => {
+            SweepConfig::preset("fig14").ok_or_else(|| Failure::Usage("no fig14 preset".into()))?
+        }
     };
     apply_overrides(&mut cfg, args);
     cfg.validate().map_err(Failure::Usage)?;
-    let shard = args.shard.as_deref().map(Shard::parse).transpose().map_err(Failure::Usage)?;
+    let shard = args
+        .shard
+        .as_deref()
+        .map(Shard::parse)
+        .transpose()
+        .map_err(Failure::Usage)?;
     let out = args.out.clone().unwrap_or_else(|| default_out(&cfg.name));
     let items = build_items(&cfg).map_err(Failure::Usage)?;
     let opts = SweepOptions {
@@ -72,7 +82,12 @@ pub fn default_out(name: &str) -> PathBuf {
     PathBuf::from("results").join(format!("{name}-{}-{}", &stamp[..8], &stamp[8..]))
 }
 
-fn single_config(name: &str, planners: &Option<Vec<String>>, repeats: u32, timeout: f64) -> SweepConfig {
+fn single_config(
+    name: &str,
+    planners: &Option<Vec<String>>,
+    repeats: u32,
+    timeout: f64,
+) -> SweepConfig {
     SweepConfig {
         name: name.to_string(),
         families: Vec::new(),
@@ -84,7 +99,9 @@ fn single_config(name: &str, planners: &Option<Vec<String>>, repeats: u32, timeo
         width: 100.0,
         height: 100.0,
         cell_size: 1.0,
-        planners: planners.clone().unwrap_or_else(|| ALL_PLANNERS.iter().map(|s| s.to_string()).collect()),
+        planners: planners
+            .clone()
+            .unwrap_or_else(|| ALL_PLANNERS.iter().map(|s| s.to_string()).collect()),
         timeout_s: timeout,
         min_clearance: None,
         min_separation: None,
@@ -95,35 +112,59 @@ fn single_config(name: &str, planners: &Option<Vec<String>>, repeats: u32, timeo
 
 /// `pathbench run SCENARIO.json`: every query of one file, records written, a table printed.
 pub fn run(args: &RunArgs, stop: Arc<AtomicBool>, command: String) -> Result<PathBuf, Failure> {
-    let scenario = scenarios::json::read_scenario(&args.scenario).map_err(|e| Failure::Usage(e.to_string()))?;
+    let scenario = scenarios::json::read_scenario(&args.scenario)
+        .map_err(|e| Failure::Usage(e.to_string()))?;
     let cfg = single_config("run", &args.planners, args.repeats, args.timeout);
     check_single(&cfg)?;
-    let out = args.out.clone().unwrap_or_else(|| default_out(&format!("run-{}", scenario.id)));
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| default_out(&format!("run-{}", scenario.id)));
     let item = SweepItem {
         obstacles: scenario.world.obstacles().len(),
         scen_optimal: vec![None; scenario.queries.len()],
         scenario: Arc::new(scenario),
     };
-    let opts = SweepOptions { out: out.clone(), resume: false, shard: None, threads: 1, command };
+    let opts = SweepOptions {
+        out: out.clone(),
+        resume: false,
+        shard: None,
+        threads: 1,
+        command,
+    };
     run_sweep(&cfg, vec![item], &opts, stop)?;
     print_table(&out)?;
     Ok(out)
 }
 
 /// `pathbench movingai --map --scen`: every scenario line, A* checked against the file.
-pub fn movingai(args: &MovingAiArgs, stop: Arc<AtomicBool>, command: String) -> Result<PathBuf, Failure> {
+pub fn movingai(
+    args: &MovingAiArgs,
+    stop: Arc<AtomicBool>,
+    command: String,
+) -> Result<PathBuf, Failure> {
     let cfg = single_config("movingai", &args.planners, args.repeats, args.timeout);
     check_single(&cfg)?;
     let item = movingai_item(&args.map, &args.scen, args.limit).map_err(Failure::Usage)?;
-    let out = args.out.clone().unwrap_or_else(|| default_out(&item.scenario.id));
-    let opts = SweepOptions { out: out.clone(), resume: false, shard: None, threads: args.threads, command };
+    let out = args
+        .out
+        .clone()
+        .unwrap_or_else(|| default_out(&item.scenario.id));
+    let opts = SweepOptions {
+        out: out.clone(),
+        resume: false,
+        shard: None,
+        threads: args.threads,
+        command,
+    };
     run_sweep(&cfg, vec![item], &opts, stop)?;
     print_table(&out)?;
     Ok(out)
 }
 
 fn check_single(cfg: &SweepConfig) -> Result<(), Failure> {
-    crate::registry::planners(&cfg.planners).map_err(|e| Failure::Usage(format!("--planners: {e}")))?;
+    crate::registry::planners(&cfg.planners)
+        .map_err(|e| Failure::Usage(format!("--planners: {e}")))?;
     if cfg.repeats == 0 {
         return Err(Failure::Usage("--repeats: at least 1".into()));
     }
@@ -137,7 +178,11 @@ fn check_single(cfg: &SweepConfig) -> Result<(), Failure> {
 pub fn gen_scenario(args: &GenArgs) -> Result<(), Failure> {
     let family = Family::from_name(&args.family).ok_or_else(|| {
         let known: Vec<_> = Family::ALL.iter().map(|f| f.name()).collect();
-        Failure::Usage(format!("--family: unknown family `{}` (known: {})", args.family, known.join(", ")))
+        Failure::Usage(format!(
+            "--family: unknown family `{}` (known: {})",
+            args.family,
+            known.join(", ")
+        ))
     })?;
     let mut params = GenParams::new(family, args.obstacles, args.seed);
     params.queries = args.queries;
@@ -146,7 +191,9 @@ pub fn gen_scenario(args: &GenArgs) -> Result<(), Failure> {
     params.cell_size = args.cell_size;
     let scenario = generate(&params).map_err(|e| Failure::Usage(e.to_string()))?;
     match &args.out {
-        Some(path) => scenarios::json::write_scenario(&scenario, path).map_err(|e| Failure::Io(e.to_string())),
+        Some(path) => {
+            scenarios::json::write_scenario(&scenario, path).map_err(|e| Failure::Io(e.to_string()))
+        }
         None => {
             println!("{}", scenarios::json::to_json_string(&scenario));
             Ok(())
@@ -157,7 +204,10 @@ pub fn gen_scenario(args: &GenArgs) -> Result<(), Failure> {
 /// Prints the records of a run folder as a table.
 fn print_table(dir: &Path) -> Result<(), Failure> {
     let records = read_runs(&dir.join("runs.csv")).map_err(|e| Failure::Io(e.to_string()))?;
-    println!("{:<12} {:>5} {:<11} {:>10} {:>10} {:>7} {:>11}  reason", "planner", "query", "status", "length", "optimal", "ratio", "query_us");
+    println!(
+        "{:<12} {:>5} {:<11} {:>10} {:>10} {:>7} {:>11}  reason",
+        "planner", "query", "status", "length", "optimal", "ratio", "query_us"
+    );
     let num = |x: Option<f64>, p: usize| x.map_or("-".to_string(), |v| format!("{v:.p$}"));
     for r in &records {
         println!(

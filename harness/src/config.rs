@@ -177,7 +177,10 @@ impl SweepConfig {
                     .iter()
                     .map(|f| f.name())
                     .collect();
-                return Err(format!("families: unknown family `{f}` (known: {})", known.join(", ")));
+                return Err(format!(
+                    "families: unknown family `{f}` (known: {})",
+                    known.join(", ")
+                ));
             }
         }
         for p in &self.planners {
@@ -198,7 +201,9 @@ impl SweepConfig {
             return Err("obstacles and maps: at least one count and one map are needed".into());
         }
         if let Some(&n) = self.obstacles.iter().find(|&&n| n > MAX_OBSTACLES) {
-            return Err(format!("obstacles: {n} obstacles is more than the {MAX_OBSTACLES} a sweep allows"));
+            return Err(format!(
+                "obstacles: {n} obstacles is more than the {MAX_OBSTACLES} a sweep allows"
+            ));
         }
         if self.queries == 0 {
             return Err("queries: at least 1".into());
@@ -207,7 +212,10 @@ impl SweepConfig {
             return Err("repeats: at least 1".into());
         }
         if !(self.timeout_s.is_finite() && self.timeout_s > 0.0) {
-            return Err(format!("timeout_s: must be positive, got {}", self.timeout_s));
+            return Err(format!(
+                "timeout_s: must be positive, got {}",
+                self.timeout_s
+            ));
         }
         scenarios::World::new(self.width, self.height, self.cell_size, Vec::new())
             .map_err(|e| format!("width/height/cell_size: {e}"))?;
@@ -233,21 +241,39 @@ mod tests {
     fn fig14_is_the_papers_sweep() {
         let cfg = SweepConfig::preset("fig14").unwrap();
         assert_eq!(cfg.families, vec!["mixed"]);
-        assert_eq!(cfg.obstacles, vec![5, 10, 20, 30, 40, 50, 60, 70, 80, 90, 100]);
-        assert_eq!((cfg.maps, cfg.repeats, cfg.width, cfg.cell_size), (10, 10, 100.0, 1.0));
+        assert_eq!(
+            cfg.obstacles,
+            vec![5, 10, 20, 30, 40, 50, 60, 70, 80, 90, 100]
+        );
+        assert_eq!(
+            (cfg.maps, cfg.repeats, cfg.width, cfg.cell_size),
+            (10, 10, 100.0, 1.0)
+        );
     }
 
     #[test]
     fn bad_values_name_the_field() {
         let mut cfg = SweepConfig::preset("smoke").unwrap();
         cfg.planners = vec!["dstar".into()];
-        assert!(cfg.validate().unwrap_err().starts_with("planners: unknown planner `dstar`"));
+        assert!(
+            cfg.validate()
+                .unwrap_err()
+                .starts_with("planners: unknown planner `dstar`")
+        );
         let mut cfg = SweepConfig::preset("smoke").unwrap();
         cfg.cell_size = 1e-5;
-        assert!(cfg.validate().unwrap_err().contains("limit of 100000000 cells"));
+        assert!(
+            cfg.validate()
+                .unwrap_err()
+                .contains("limit of 100000000 cells")
+        );
         let mut cfg = SweepConfig::preset("smoke").unwrap();
         cfg.families = vec!["volcanoes".into()];
-        assert!(cfg.validate().unwrap_err().starts_with("families: unknown family"));
+        assert!(
+            cfg.validate()
+                .unwrap_err()
+                .starts_with("families: unknown family")
+        );
     }
 
     #[test]
@@ -258,7 +284,11 @@ mod tests {
         let cfg = SweepConfig::preset("typical").unwrap();
         std::fs::write(&path, toml::to_string(&cfg).unwrap()).unwrap();
         assert_eq!(SweepConfig::from_file(&path).unwrap(), cfg);
-        std::fs::write(&path, "name = \"x\"\nfamilies = [\"mixed\"]\nobstacles = \"many\"\n").unwrap();
+        std::fs::write(
+            &path,
+            "name = \"x\"\nfamilies = [\"mixed\"]\nobstacles = \"many\"\n",
+        )
+        .unwrap();
         let err = SweepConfig::from_file(&path).unwrap_err();
         assert!(err.contains("c.toml:3"), "{err}");
         std::fs::remove_dir_all(&dir).unwrap();

@@ -9,7 +9,7 @@
 //! - [`validate`]: the exact validator (parry2d-f64) that decides `ok` versus `invalid`.
 //! - [`metrics`]: length, turning, ratios, medians.
 //! - [`output`]: streaming `runs.csv` / `paths.jsonl`, resume, atomic whole-file writes.
-//! - [`manifest`]: `manifest.json`.
+//! - [`manifest`]: the run manifest (`manifest.json`).
 //! - [`merge`]: joining shard folders.
 //! - [`report`]: summary, plots, gallery and `index.html` of a run folder.
 //! - [`registry`]: planner names.

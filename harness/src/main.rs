@@ -29,7 +29,9 @@ fn main() -> ExitCode {
         Command::Movingai(a) => commands::movingai(&a, stop, command).map(report_where),
         Command::Gen(a) => commands::gen_scenario(&a),
         Command::Merge(a) => harness::merge::merge(&a.dirs, &a.out).map(report_where),
-        Command::Report(a) => harness::report::draw_dir(&a.dir).map_err(Failure::Io).map(|_| report_where(a.dir)),
+        Command::Report(a) => harness::report::draw_dir(&a.dir)
+            .map_err(Failure::Io)
+            .map(|_| report_where(a.dir)),
     };
     match result {
         Ok(()) => ExitCode::SUCCESS,
@@ -41,14 +43,19 @@ fn main() -> ExitCode {
 }
 
 fn report_where(dir: std::path::PathBuf) {
-    println!("pathbench: records in {0}/runs.csv, report at {0}/index.html", dir.display());
+    println!(
+        "pathbench: records in {0}/runs.csv, report at {0}/index.html",
+        dir.display()
+    );
 }
 
 /// Planner panics are recorded as `panic` runs; keep their default message off the terminal.
 fn quiet_planner_panics() {
     let default = std::panic::take_hook();
     std::panic::set_hook(Box::new(move |info| {
-        let planner_thread = std::thread::current().name().is_some_and(|n| n.starts_with("planner-"));
+        let planner_thread = std::thread::current()
+            .name()
+            .is_some_and(|n| n.starts_with("planner-"));
         if !planner_thread {
             default(info);
         }

@@ -47,7 +47,13 @@ pub struct Manifest {
 
 impl Manifest {
     /// A manifest for a run starting now.
-    pub fn new(cfg: &SweepConfig, threads: usize, shard: Option<Shard>, command: &str, scenarios: Vec<String>) -> Manifest {
+    pub fn new(
+        cfg: &SweepConfig,
+        threads: usize,
+        shard: Option<Shard>,
+        command: &str,
+        scenarios: Vec<String>,
+    ) -> Manifest {
         Manifest {
             version: env!("CARGO_PKG_VERSION").to_string(),
             git_revision: env!("PATHBENCH_GIT_REV").to_string(),
@@ -83,7 +89,8 @@ impl Manifest {
     /// Reads `dir/manifest.json`.
     pub fn read(dir: &Path) -> Result<Manifest, String> {
         let path = dir.join("manifest.json");
-        let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let text =
+            std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
         serde_json::from_str(&text).map_err(|e| format!("{}:{}: {e}", path.display(), e.line()))
     }
 }
@@ -102,7 +109,9 @@ fn cpu_model() -> String {
 
 /// The current UTC time as `YYYY-MM-DDTHH:MM:SSZ`.
 pub fn utc_now() -> String {
-    let secs = SystemTime::now().duration_since(UNIX_EPOCH).map_or(0, |d| d.as_secs());
+    let secs = SystemTime::now()
+        .duration_since(UNIX_EPOCH)
+        .map_or(0, |d| d.as_secs());
     format_utc(secs)
 }
 
@@ -119,7 +128,12 @@ pub fn format_utc(secs: u64) -> String {
     let day = doy - (153 * mp + 2) / 5 + 1;
     let month = if mp < 10 { mp + 3 } else { mp - 9 };
     let year = yoe + era * 400 + i64::from(month <= 2);
-    format!("{year:04}-{month:02}-{day:02}T{:02}:{:02}:{:02}Z", rem / 3600, rem % 3600 / 60, rem % 60)
+    format!(
+        "{year:04}-{month:02}-{day:02}T{:02}:{:02}:{:02}Z",
+        rem / 3600,
+        rem % 3600 / 60,
+        rem % 60
+    )
 }
 
 #[cfg(test)]

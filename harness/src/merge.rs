@@ -13,7 +13,11 @@ use crate::output::{prepare_dir, read_path_lines, write_atomic};
 
 /// Merges `dirs` into `out` and draws its reports.
 pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<PathBuf, Failure> {
-    let manifests = dirs.iter().map(|d| Manifest::read(d)).collect::<Result<Vec<_>, _>>().map_err(Failure::Usage)?;
+    let manifests = dirs
+        .iter()
+        .map(|d| Manifest::read(d))
+        .collect::<Result<Vec<_>, _>>()
+        .map_err(Failure::Usage)?;
     let first = &manifests[0];
     for (m, d) in manifests.iter().zip(dirs).skip(1) {
         if m.config != first.config {
@@ -24,11 +28,22 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<PathBuf, Failure> {
             )));
         }
     }
-    let order: HashMap<&str, usize> = first.config.planners.iter().enumerate().map(|(k, p)| (p.as_str(), k)).collect();
+    let order: HashMap<&str, usize> = first
+        .config
+        .planners
+        .iter()
+        .enumerate()
+        .map(|(k, p)| (p.as_str(), k))
+        .collect();
     let mut records: BTreeMap<(String, usize, usize, String), RunRecord> = BTreeMap::new();
     for d in dirs {
         for r in read_runs(&d.join("runs.csv")).map_err(|e| Failure::Usage(e.to_string()))? {
-            let key = (r.scenario.clone(), r.query, order.get(r.planner.as_str()).copied().unwrap_or(usize::MAX), r.planner.clone());
+            let key = (
+                r.scenario.clone(),
+                r.query,
+                order.get(r.planner.as_str()).copied().unwrap_or(usize::MAX),
+                r.planner.clone(),
+            );
             if records.insert(key, r.clone()).is_some() {
                 return Err(Failure::Usage(format!(
                     "{}: run ({}, query {}, {}) is recorded twice among the shards",
@@ -41,29 +56,42 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<PathBuf, Failure> {
         }
     }
     prepare_dir(out, false).map_err(Failure::Usage)?;
-    write_runs(out, records.values()).map_err(|e| Failure::Io(format!("{}: {e}", out.join("runs.csv").display())))?;
+    write_runs(out, records.values())
+        .map_err(|e| Failure::Io(format!("{}: {e}", out.join("runs.csv").display())))?;
     merge_paths(dirs, out, &order)?;
     copy_scenarios(dirs, out)?;
     let mut manifest = first.clone();
     manifest.shard = None;
-    manifest.scenarios = manifests.iter().flat_map(|m| m.scenarios.iter().cloned()).collect();
+    manifest.scenarios = manifests
+        .iter()
+        .flat_map(|m| m.scenarios.iter().cloned())
+        .collect();
     manifest.scenarios.sort();
     manifest.complete = manifests.iter().all(|m| m.complete);
     manifest.interrupted = manifests.iter().any(|m| m.interrupted);
     manifest.command = format!("merge of {} shards", dirs.len());
-    manifest.write(out).map_err(|e| Failure::Io(e.to_string()))?;
+    manifest
+        .write(out)
+        .map_err(|e| Failure::Io(e.to_string()))?;
     crate::report::draw_dir(out).map_err(Failure::Io)?;
     Ok(out.to_path_buf())
 }
 
 /// Writes records as a whole `runs.csv`, atomically.
-pub fn write_runs<'a>(dir: &Path, records: impl Iterator<Item = &'a RunRecord>) -> std::io::Result<()> {
-    let mut w = csv::WriterBuilder::new().has_headers(false).from_writer(Vec::new());
+pub fn write_runs<'a>(
+    dir: &Path,
+    records: impl Iterator<Item = &'a RunRecord>,
+) -> std::io::Result<()> {
+    let mut w = csv::WriterBuilder::new()
+        .has_headers(false)
+        .from_writer(Vec::new());
     w.write_record(COLUMNS)?;
     for r in records {
         w.serialize(r)?;
     }
-    let bytes = w.into_inner().map_err(|e| std::io::Error::other(e.to_string()))?;
+    let bytes = w
+        .into_inner()
+        .map_err(|e| std::io::Error::other(e.to_string()))?;
     write_atomic(&dir.join("runs.csv"), &bytes)
 }
 
@@ -74,8 +102,11 @@ fn merge_paths(dirs: &[PathBuf], out: &Path, order: &HashMap<&str, usize>) -> Re
         if !path.exists() {
             continue;
         }
-        for line in read_path_lines(&path).map_err(|e| Failure::Io(format!("{}: {e}", path.display())))? {
-            let v: serde_json::Value = serde_json::from_str(&line).map_err(|e| Failure::Usage(format!("{}: {e}", path.display())))?;
+        for line in
+            read_path_lines(&path).map_err(|e| Failure::Io(format!("{}: {e}", path.display())))?
+        {
+            let v: serde_json::Value = serde_json::from_str(&line)
+                .map_err(|e| Failure::Usage(format!("{}: {e}", path.display())))?;
             let planner = v["planner"].as_str().unwrap_or_default();
             let key = (
                 v["scenario"].as_str().unwrap_or_default().to_string(),
@@ -97,7 +128,8 @@ fn copy_scenarios(dirs: &[PathBuf], out: &Path) -> Result<(), Failure> {
         };
         for e in entries.flatten() {
             let target = out.join("scenarios").join(e.file_name());
-            std::fs::copy(e.path(), &target).map_err(|err| Failure::Io(format!("{}: {err}", target.display())))?;
+            std::fs::copy(e.path(), &target)
+                .map_err(|err| Failure::Io(format!("{}: {err}", target.display())))?;
         }
     }
     Ok(())

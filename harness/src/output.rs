@@ -58,13 +58,21 @@ impl RecordSink {
         truncate_partial_line(&runs_path)?;
         truncate_partial_line(&paths_path)?;
         let fresh = std::fs::metadata(&runs_path).map_or(true, |m| m.len() == 0);
-        let file = OpenOptions::new().create(true).append(true).open(&runs_path)?;
-        let mut runs = csv::WriterBuilder::new().has_headers(false).from_writer(file);
+        let file = OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(&runs_path)?;
+        let mut runs = csv::WriterBuilder::new()
+            .has_headers(false)
+            .from_writer(file);
         if fresh {
             runs.write_record(COLUMNS)?;
             runs.flush()?;
         }
-        let paths = OpenOptions::new().create(true).append(true).open(&paths_path)?;
+        let paths = OpenOptions::new()
+            .create(true)
+            .append(true)
+            .open(&paths_path)?;
         Ok(RecordSink { runs, paths })
     }
 

@@ -17,24 +17,34 @@ use crate::output::scenario_path;
 pub fn draw_dir(dir: &Path) -> Result<(), String> {
     let records = read_runs(&dir.join("runs.csv")).map_err(|e| e.to_string())?;
     if records.is_empty() {
-        return Err(format!("{}: runs.csv holds no records", dir.join("runs.csv").display()));
+        return Err(format!(
+            "{}: runs.csv holds no records",
+            dir.join("runs.csv").display()
+        ));
     }
-    let manifest = std::fs::read_to_string(dir.join("manifest.json")).unwrap_or_else(|_| "{}".into());
+    let manifest =
+        std::fs::read_to_string(dir.join("manifest.json")).unwrap_or_else(|_| "{}".into());
     let per_count = serde_json::from_str::<serde_json::Value>(&manifest)
         .ok()
         .and_then(|m| m["config"]["gallery_per_count"].as_u64())
         .unwrap_or(1) as usize;
     let summary = reports::summary::summarise(&records);
-    reports::summary::write_summary(&summary, &dir.join("summary.csv")).map_err(|e| format!("{}: {e}", dir.join("summary.csv").display()))?;
+    reports::summary::write_summary(&summary, &dir.join("summary.csv"))
+        .map_err(|e| format!("{}: {e}", dir.join("summary.csv").display()))?;
     let mut plots = reports::plots::draw_all(&records, dir).map_err(|e| e.to_string())?;
     let items = gallery_items(dir, &records, per_count)?;
     plots.extend(draw_gallery(&items, dir).map_err(|e| e.to_string())?);
-    reports::html::write_index(dir, &manifest, &summary, &plots).map_err(|e| format!("{}: {e}", dir.join("index.html").display()))
+    reports::html::write_index(dir, &manifest, &summary, &plots)
+        .map_err(|e| format!("{}: {e}", dir.join("index.html").display()))
 }
 
 /// The gallery's maps: the first `per_count` scenarios of each (family, obstacle count), query 0,
 /// with every planner's path from `paths.jsonl`.
-fn gallery_items(dir: &Path, records: &[RunRecord], per_count: usize) -> Result<Vec<GalleryItem>, String> {
+fn gallery_items(
+    dir: &Path,
+    records: &[RunRecord],
+    per_count: usize,
+) -> Result<Vec<GalleryItem>, String> {
     let paths_file = dir.join("paths.jsonl");
     if per_count == 0 || !paths_file.exists() {
         return Ok(Vec::new());

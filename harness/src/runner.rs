@@ -113,21 +113,39 @@ impl Runner {
         }
     }
 
-    fn references(&self, item: &SweepItem, world: &Arc<scenarios::World>, validator: &Validator<'_>) -> Vec<Reference> {
+    fn references(
+        &self,
+        item: &SweepItem,
+        world: &Arc<scenarios::World>,
+        validator: &Validator<'_>,
+    ) -> Vec<Reference> {
         let queries = item.scenario.queries.clone();
         let n = queries.len();
-        let job = Job::start(self.reference.clone(), world.clone(), queries.clone(), 0, self.limit);
+        let job = Job::start(
+            self.reference.clone(),
+            world.clone(),
+            queries.clone(),
+            0,
+            self.limit,
+        );
         let mut refs = vec![Reference::Unknown; n];
         if !matches!(job.next(), Ok(Event::Prepared(Ok(_)))) {
             return refs;
         }
         for _ in 0..n {
-            let Ok(Event::Queried { index, result: Ok(r), .. }) = job.next() else {
+            let Ok(Event::Queried {
+                index,
+                result: Ok(r),
+                ..
+            }) = job.next()
+            else {
                 break;
             };
             let q = queries[index];
             refs[index] = match r.outcome {
-                Outcome::Path(p) if validator.check(&p, q.start, q.goal).is_ok() => Reference::Optimal(path_length(&p)),
+                Outcome::Path(p) if validator.check(&p, q.start, q.goal).is_ok() => {
+                    Reference::Optimal(path_length(&p))
+                }
                 Outcome::NoPath => Reference::Unsolvable,
                 _ => Reference::Unknown,
             };
@@ -143,40 +161,101 @@ impl Runner {
         pending: &[usize],
         sink: &(dyn Fn(RunOutput) + Sync),
     ) {
-        let queries: Vec<Query> = pending.iter().map(|&q| ctx.item.scenario.queries[q]).collect();
-        let job = Job::start(planner.clone(), world.clone(), queries, self.repeats, self.limit);
+        let queries: Vec<Query> = pending
+            .iter()
+            .map(|&q| ctx.item.scenario.queries[q])
+            .collect();
+        let job = Job::start(
+            planner.clone(),
+            world.clone(),
+            queries,
+            self.repeats,
+            self.limit,
+        );
         let limit_ns = job.limit().as_nanos() as u64;
         let model = match job.next() {
             Ok(Event::Prepared(Ok(t))) if t.warmup_ns <= limit_ns => t,
             Ok(Event::Prepared(Ok(t))) => {
-                let why = format!("prepare took {:.3} s, over the {:.3} s limit", t.warmup_ns as f64 * 1e-9, job.limit().as_secs_f64());
+                let why = format!(
+                    "prepare took {:.3} s, over the {:.3} s limit",
+                    t.warmup_ns as f64 * 1e-9,
+                    job.limit().as_secs_f64()
+                );
                 return self.fail_all(ctx, pending, Status::Timeout, &why, sink);
             }
-            Ok(Event::Prepared(Err(msg))) => return self.fail_all(ctx, pending, Status::Panic, &format!("prepare panicked: {msg}"), sink),
-            Ok(Event::Queried { .. }) | Err(Wait::Gone) => return self.fail_all(ctx, pending, Status::Panic, "planner thread ended", sink),
-            Err(Wait::Timeout) => return self.fail_all(ctx, pending, Status::Timeout, "prepare exceeded the time limit", sink),
+            Ok(Event::Prepared(Err(msg))) => {
+                return self.fail_all(
+                    ctx,
+                    pending,
+                    Status::Panic,
+                    &format!("prepare panicked: {msg}"),
+                    sink,
+                );
+            }
+            Ok(Event::Queried { .. }) | Err(Wait::Gone) => {
+                return self.fail_all(ctx, pending, Status::Panic, "planner thread ended", sink);
+            }
+            Err(Wait::Timeout) => {
+                return self.fail_all(
+                    ctx,
+                    pending,
+                    Status::Timeout,
+                    "prepare exceeded the time limit",
+                    sink,
+                );
+            }
         };
         for (k, &q) in pending.iter().enumerate() {
             let out = match job.next() {
-                Ok(Event::Queried { result: Ok(r), timing, peak_bytes, .. }) if timing.warmup_ns <= limit_ns => {
-                    ctx.from_result(q, r, model, timing, peak_bytes)
+                Ok(Event::Queried {
+                    result: Ok(r),
+                    timing,
+                    peak_bytes,
+                    ..
+                }) if timing.warmup_ns <= limit_ns => {
+                    ctx.with_result(q, r, model, timing, peak_bytes)
                 }
-                Ok(Event::Queried { result: Ok(_), timing, .. }) => {
-                    let why = format!("query took {:.3} s, over the {:.3} s limit", timing.warmup_ns as f64 * 1e-9, job.limit().as_secs_f64());
+                Ok(Event::Queried {
+                    result: Ok(_),
+                    timing,
+                    ..
+                }) => {
+                    let why = format!(
+                        "query took {:.3} s, over the {:.3} s limit",
+                        timing.warmup_ns as f64 * 1e-9,
+                        job.limit().as_secs_f64()
+                    );
                     ctx.bare(q, Status::Timeout, &why, model)
                 }
-                Ok(Event::Queried { result: Err(msg), .. }) => ctx.bare(q, Status::Panic, &msg, model),
-                Ok(Event::Prepared(_)) | Err(Wait::Gone) => ctx.bare(q, Status::Panic, "planner thread ended", model),
+                Ok(Event::Queried {
+                    result: Err(msg), ..
+                }) => ctx.bare(q, Status::Panic, &msg, model),
+                Ok(Event::Prepared(_)) | Err(Wait::Gone) => {
+                    ctx.bare(q, Status::Panic, "planner thread ended", model)
+                }
                 Err(Wait::Timeout) => {
                     sink(ctx.bare(q, Status::Timeout, "query exceeded the time limit", model));
-                    return self.fail_all(ctx, &pending[k + 1..], Status::Timeout, "not run: an earlier query of this map timed out", sink);
+                    return self.fail_all(
+                        ctx,
+                        &pending[k + 1..],
+                        Status::Timeout,
+                        "not run: an earlier query of this map timed out",
+                        sink,
+                    );
                 }
             };
             sink(out);
         }
     }
 
-    fn fail_all(&self, ctx: &Context<'_>, pending: &[usize], status: Status, why: &str, sink: &(dyn Fn(RunOutput) + Sync)) {
+    fn fail_all(
+        &self,
+        ctx: &Context<'_>,
+        pending: &[usize],
+        status: Status,
+        why: &str,
+        sink: &(dyn Fn(RunOutput) + Sync),
+    ) {
         for &q in pending {
             sink(ctx.bare(q, status, why, Timing::default()));
         }
@@ -235,7 +314,14 @@ impl Context<'_> {
         RunOutput { record, path: None }
     }
 
-    fn from_result(&self, q: usize, r: QueryResult, model: Timing, timing: Timing, peak: u64) -> RunOutput {
+    fn with_result(
+        &self,
+        q: usize,
+        r: QueryResult,
+        model: Timing,
+        timing: Timing,
+        peak: u64,
+    ) -> RunOutput {
         let query = self.item.scenario.queries[q];
         let unsolvable = self.references[q] == Reference::Unsolvable;
         let (status, reason, path) = match r.outcome {
@@ -245,10 +331,16 @@ impl Context<'_> {
             },
             Outcome::NoPath if unsolvable => (Status::Unsolvable, String::new(), None),
             Outcome::NoPath => {
-                let why = if self.optimal(q).is_some() { "the exact planner found a path" } else { "" };
+                let why = if self.optimal(q).is_some() {
+                    "the exact planner found a path"
+                } else {
+                    ""
+                };
                 (Status::NoPath, why.to_string(), None)
             }
-            Outcome::Failed(why) if unsolvable => (Status::Unsolvable, format!("failed: {why}"), None),
+            Outcome::Failed(why) if unsolvable => {
+                (Status::Unsolvable, format!("failed: {why}"), None)
+            }
             Outcome::Failed(why) => (Status::Failed, why.to_string(), None),
         };
         let mut out = self.bare(q, status, &reason, model);
@@ -271,17 +363,33 @@ impl Context<'_> {
 
     /// A valid path is `ok`, unless it is A*'s on a MovingAI query and its octile length differs
     /// from the `.scen` optimum (then `invalid`), or the reference called the query unsolvable.
-    fn judge_valid(&self, q: usize, p: &[Point], unsolvable: bool) -> (Status, String, Option<Vec<Point>>) {
+    fn judge_valid(
+        &self,
+        q: usize,
+        p: &[Point],
+        unsolvable: bool,
+    ) -> (Status, String, Option<Vec<Point>>) {
         let length = path_length(p);
-        if let (Some(scen), "astar") = (self.item.scen_optimal.get(q).copied().flatten(), self.planner) {
-            if (length - scen).abs() > 1e-4 {
-                let why = format!("octile length {length:.6} differs from the .scen optimum {scen:.6}");
-                return (Status::Invalid, why, Some(p.to_vec()));
-            }
+        let scen = self.item.scen_optimal.get(q).copied().flatten();
+        if let (Some(scen), "astar") = (scen, self.planner)
+            && (length - scen).abs() > scen_tolerance(scen)
+        {
+            let why = format!("octile length {length:.6} differs from the .scen optimum {scen:.6}");
+            return (Status::Invalid, why, Some(p.to_vec()));
         }
-        let reason = if unsolvable { "valid path where the exact planner found none" } else { "" };
+        let reason = if unsolvable {
+            "valid path where the exact planner found none"
+        } else {
+            ""
+        };
         (Status::Ok, reason.to_string(), Some(p.to_vec()))
     }
+}
+
+/// How far an octile length may differ from a `.scen` file's optimum: 1e-4, or the rounding of
+/// files that print six significant digits (rmtst01 writes `102.456`).
+pub fn scen_tolerance(scen: f64) -> f64 {
+    1e-4_f64.max(5e-6 * scen.abs())
 }
 
 fn set_counters(rec: &mut RunRecord, c: Counters) {

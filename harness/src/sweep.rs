@@ -32,7 +32,10 @@ impl Shard {
     pub fn parse(s: &str) -> Result<Shard, String> {
         let bad = || format!("--shard: expected K/N with 1 <= K <= N, got `{s}`");
         let (k, n) = s.split_once('/').ok_or_else(bad)?;
-        let (index, count) = (k.trim().parse().map_err(|_| bad())?, n.trim().parse().map_err(|_| bad())?);
+        let (index, count) = (
+            k.trim().parse().map_err(|_| bad())?,
+            n.trim().parse().map_err(|_| bad())?,
+        );
         if index == 0 || count == 0 || index > count {
             return Err(bad());
         }
@@ -49,7 +52,9 @@ impl Shard {
 /// (SplitMix64), so every map of a sweep differs and a map's seed does not depend on which other
 /// counts or families are swept.
 pub fn map_seed(base: u64, family: &str, count: usize, map: usize) -> u64 {
-    let tag = family.bytes().fold(0xcbf2_9ce4_8422_2325_u64, |h, b| (h ^ b as u64).wrapping_mul(0x100_0000_01b3));
+    let tag = family.bytes().fold(0xcbf2_9ce4_8422_2325_u64, |h, b| {
+        (h ^ b as u64).wrapping_mul(0x100_0000_01b3)
+    });
     splitmix(base ^ splitmix(tag ^ splitmix((count as u64) << 32 | map as u64)))
 }
 
@@ -64,10 +69,12 @@ fn splitmix(x: u64) -> u64 {
 pub fn build_items(cfg: &SweepConfig) -> Result<Vec<SweepItem>, String> {
     let mut items = Vec::new();
     for name in &cfg.families {
-        let family = Family::from_name(name).ok_or_else(|| format!("families: unknown family `{name}`"))?;
+        let family =
+            Family::from_name(name).ok_or_else(|| format!("families: unknown family `{name}`"))?;
         for &count in &cfg.obstacles {
             for map in 0..cfg.maps {
-                let mut params = GenParams::new(family, count, map_seed(cfg.seed, name, count, map));
+                let mut params =
+                    GenParams::new(family, count, map_seed(cfg.seed, name, count, map));
                 params.width = cfg.width;
                 params.height = cfg.height;
                 params.cell_size = cfg.cell_size;
@@ -78,7 +85,8 @@ pub fn build_items(cfg: &SweepConfig) -> Result<Vec<SweepItem>, String> {
                 if let Some(s) = cfg.min_separation {
                     params.min_separation = s;
                 }
-                let scenario = generate(&params).map_err(|e| format!("{name} with {count} obstacles, map {map}: {e}"))?;
+                let scenario = generate(&params)
+                    .map_err(|e| format!("{name} with {count} obstacles, map {map}: {e}"))?;
                 items.push(SweepItem {
                     scenario: Arc::new(scenario),
                     obstacles: count,
@@ -88,14 +96,22 @@ pub fn build_items(cfg: &SweepConfig) -> Result<Vec<SweepItem>, String> {
         }
     }
     for spec in &cfg.movingai {
-        items.push(movingai_item(Path::new(&spec.map), Path::new(&spec.scen), spec.limit)?);
+        items.push(movingai_item(
+            Path::new(&spec.map),
+            Path::new(&spec.scen),
+            spec.limit,
+        )?);
     }
     Ok(items)
 }
 
 /// A MovingAI map and its `.scen` rows as one sweep item: start and goal at the centres of their
 /// cells, the file's optimal length kept as `scen_optimal`.
-pub fn movingai_item(map_path: &Path, scen_path: &Path, limit: Option<usize>) -> Result<SweepItem, String> {
+pub fn movingai_item(
+    map_path: &Path,
+    scen_path: &Path,
+    limit: Option<usize>,
+) -> Result<SweepItem, String> {
     let map = MovingAiMap::read(map_path).map_err(|e| e.to_string())?;
     let rows = read_scen(scen_path).map_err(|e| e.to_string())?;
     let rows = &rows[..limit.unwrap_or(rows.len()).min(rows.len())];
@@ -110,7 +126,10 @@ pub fn movingai_item(map_path: &Path, scen_path: &Path, limit: Option<usize>) ->
         }
         for (what, (x, y)) in [("start", r.start), ("goal", r.goal)] {
             if !map.is_passable(x, y) {
-                return Err(format!("{scen}:{}: {what}: cell ({x}, {y}) is blocked in the map", r.line));
+                return Err(format!(
+                    "{scen}:{}: {what}: cell ({x}, {y}) is blocked in the map",
+                    r.line
+                ));
             }
         }
         queries.push(Query {
@@ -120,9 +139,22 @@ pub fn movingai_item(map_path: &Path, scen_path: &Path, limit: Option<usize>) ->
     }
     let world = map.to_world();
     let obstacles = world.obstacles().len();
-    let stem = map_path.file_stem().and_then(|s| s.to_str()).unwrap_or("map");
-    let id: String = format!("movingai-{stem}").chars().map(|c| if c.is_ascii_alphanumeric() || c == '-' || c == '_' { c } else { '_' }).collect();
-    let scenario = Scenario::new(id, "movingai", 0, world, queries).map_err(|e| format!("{scen}: {e}"))?;
+    let stem = map_path
+        .file_stem()
+        .and_then(|s| s.to_str())
+        .unwrap_or("map");
+    let id: String = format!("movingai-{stem}")
+        .chars()
+        .map(|c| {
+            if c.is_ascii_alphanumeric() || c == '-' || c == '_' {
+                c
+            } else {
+                '_'
+            }
+        })
+        .collect();
+    let scenario =
+        Scenario::new(id, "movingai", 0, world, queries).map_err(|e| format!("{scen}: {e}"))?;
     Ok(SweepItem {
         scenario: Arc::new(scenario),
         obstacles,
@@ -145,7 +177,12 @@ pub struct SweepOptions {
 }
 
 /// Runs a sweep into `opts.out`: records stream as runs finish; reports are drawn at the end.
-pub fn run_sweep(cfg: &SweepConfig, items: Vec<SweepItem>, opts: &SweepOptions, stop: Arc<AtomicBool>) -> Result<(), Failure> {
+pub fn run_sweep(
+    cfg: &SweepConfig,
+    items: Vec<SweepItem>,
+    opts: &SweepOptions,
+    stop: Arc<AtomicBool>,
+) -> Result<(), Failure> {
     prepare_dir(&opts.out, opts.resume).map_err(Failure::Usage)?;
     let planners = registry::planners(&cfg.planners).map_err(Failure::Usage)?;
     let items: Vec<SweepItem> = items
@@ -154,13 +191,30 @@ pub fn run_sweep(cfg: &SweepConfig, items: Vec<SweepItem>, opts: &SweepOptions, 
         .filter(|(k, _)| opts.shard.is_none_or(|s| s.owns(*k)))
         .map(|(_, it)| it)
         .collect();
-    let done = if opts.resume { done_keys(&opts.out).map_err(Failure::Usage)? } else { Default::default() };
+    let done = if opts.resume {
+        done_keys(&opts.out).map_err(Failure::Usage)?
+    } else {
+        Default::default()
+    };
     for it in &items {
-        scenarios::json::write_scenario(&it.scenario, &scenario_path(&opts.out, &it.scenario.id)).map_err(|e| Failure::Io(e.to_string()))?;
+        scenarios::json::write_scenario(&it.scenario, &scenario_path(&opts.out, &it.scenario.id))
+            .map_err(|e| Failure::Io(e.to_string()))?;
     }
-    let threads = if opts.threads == 0 { std::thread::available_parallelism().map_or(1, |n| n.get()) } else { opts.threads };
-    let mut manifest = Manifest::new(cfg, threads, opts.shard, &opts.command, items.iter().map(|i| i.scenario.id.clone()).collect());
-    manifest.write(&opts.out).map_err(|e| Failure::Io(e.to_string()))?;
+    let threads = if opts.threads == 0 {
+        std::thread::available_parallelism().map_or(1, |n| n.get())
+    } else {
+        opts.threads
+    };
+    let mut manifest = Manifest::new(
+        cfg,
+        threads,
+        opts.shard,
+        &opts.command,
+        items.iter().map(|i| i.scenario.id.clone()).collect(),
+    );
+    manifest
+        .write(&opts.out)
+        .map_err(|e| Failure::Io(e.to_string()))?;
     let runner = Runner {
         planners,
         reference: registry::reference(),
@@ -170,10 +224,16 @@ pub fn run_sweep(cfg: &SweepConfig, items: Vec<SweepItem>, opts: &SweepOptions, 
         stop: stop.clone(),
     };
     let total: usize = items.iter().map(|it| runner.pending(it)).sum();
-    let sink = Mutex::new(RecordSink::open(&opts.out).map_err(|e| Failure::Io(format!("{}: {e}", opts.out.display())))?);
+    let sink = Mutex::new(
+        RecordSink::open(&opts.out)
+            .map_err(|e| Failure::Io(format!("{}: {e}", opts.out.display())))?,
+    );
     let bar = progress_bar(total as u64);
     let write_error: Mutex<Option<String>> = Mutex::new(None);
-    let pool = rayon::ThreadPoolBuilder::new().num_threads(threads).build().map_err(|e| Failure::Io(e.to_string()))?;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .map_err(|e| Failure::Io(e.to_string()))?;
     pool.install(|| {
         items.par_iter().for_each(|item| {
             runner.run_item(item, &|out| {
@@ -188,11 +248,16 @@ pub fn run_sweep(cfg: &SweepConfig, items: Vec<SweepItem>, opts: &SweepOptions, 
     });
     bar.finish_and_clear();
     if let Some(e) = write_error.into_inner().unwrap_or_else(|p| p.into_inner()) {
-        return Err(Failure::Io(format!("{}: writing records: {e}", opts.out.display())));
+        return Err(Failure::Io(format!(
+            "{}: writing records: {e}",
+            opts.out.display()
+        )));
     }
     let interrupted = stop.load(Ordering::SeqCst);
     manifest.finish(interrupted);
-    manifest.write(&opts.out).map_err(|e| Failure::Io(e.to_string()))?;
+    manifest
+        .write(&opts.out)
+        .map_err(|e| Failure::Io(e.to_string()))?;
     if interrupted {
         return Err(Failure::Interrupted);
     }
@@ -218,7 +283,9 @@ mod tests {
 
     #[test]
     fn shards_partition_the_sweep() {
-        let shards: Vec<Shard> = (1..=3).map(|k| Shard::parse(&format!("{k}/3")).unwrap()).collect();
+        let shards: Vec<Shard> = (1..=3)
+            .map(|k| Shard::parse(&format!("{k}/3")).unwrap())
+            .collect();
         for k in 0..20 {
             assert_eq!(shards.iter().filter(|s| s.owns(k)).count(), 1);
         }

@@ -53,7 +53,11 @@ impl<'w> Validator<'w> {
             return Err("the path has no waypoints".into());
         };
         if (first - start).norm() > self.tol {
-            return Err(format!("starts at {} instead of {}", fmt(first), fmt(start)));
+            return Err(format!(
+                "starts at {} instead of {}",
+                fmt(first),
+                fmt(start)
+            ));
         }
         if (last - goal).norm() > self.tol {
             return Err(format!("ends at {} instead of {}", fmt(last), fmt(goal)));
@@ -66,8 +70,14 @@ impl<'w> Validator<'w> {
         }
         for k in 1..path.len().saturating_sub(1) {
             let (prev, here, next) = (path[k - 1], path[k], path[k + 1]);
-            if (here - prev).norm() > 0.0 && (next - here).norm() > 0.0 && self.gap_at(here, prev, next) {
-                return Err(format!("turns through a zero-width gap at waypoint {k} {}", fmt(here)));
+            if (here - prev).norm() > 0.0
+                && (next - here).norm() > 0.0
+                && self.gap_at(here, prev, next)
+            {
+                return Err(format!(
+                    "turns through a zero-width gap at waypoint {k} {}",
+                    fmt(here)
+                ));
             }
         }
         Ok(())
@@ -112,7 +122,10 @@ impl<'w> Validator<'w> {
     fn segment_near_box(&self, a: Point, b: Point, k: usize) -> bool {
         let (lo, hi) = self.boxes[k];
         let t = self.tol;
-        a.x.max(b.x) >= lo.x - t && a.x.min(b.x) <= hi.x + t && a.y.max(b.y) >= lo.y - t && a.y.min(b.y) <= hi.y + t
+        a.x.max(b.x) >= lo.x - t
+            && a.x.min(b.x) <= hi.x + t
+            && a.y.max(b.y) >= lo.y - t
+            && a.y.min(b.y) <= hi.y + t
     }
 
     /// The open piece between parameters `s0 < s1` meets no boundary, so a few samples decide
@@ -122,9 +135,13 @@ impl<'w> Validator<'w> {
             let m = a + (b - a) * (s0 + f * (s1 - s0));
             for (k, ob) in self.world.obstacles().iter().enumerate() {
                 if ob.locate(m) == Location::Inside {
-                    let depth = self.outlines[k].distance_to_local_point(Vector::new(m.x, m.y), false);
+                    let depth =
+                        self.outlines[k].distance_to_local_point(Vector::new(m.x, m.y), false);
                     if depth > self.tol {
-                        return Err(format!("enters obstacle {k} at {} (depth {depth:.3e})", fmt(m)));
+                        return Err(format!(
+                            "enters obstacle {k} at {} (depth {depth:.3e})",
+                            fmt(m)
+                        ));
                     }
                 }
             }
@@ -151,7 +168,11 @@ impl<'w> Validator<'w> {
         let mut sectors = Vec::new();
         for (k, ob) in self.world.obstacles().iter().enumerate() {
             let (lo, hi) = self.boxes[k];
-            if x.x < lo.x - self.tol || x.x > hi.x + self.tol || x.y < lo.y - self.tol || x.y > hi.y + self.tol {
+            if x.x < lo.x - self.tol
+                || x.x > hi.x + self.tol
+                || x.y < lo.y - self.tol
+                || x.y > hi.y + self.tol
+            {
                 continue;
             }
             obstacle_sectors(ob, x, self.tol, &mut sectors);
@@ -196,7 +217,11 @@ fn contacts(ob: &Obstacle, a: Point, b: Point, tol: f64, params: &mut Vec<f64>) 
     for (c, d) in ob.edges() {
         match segments_intersection2d(v(a), v(b), v(c), v(d), tol * 1e-3) {
             Some(SegmentsIntersection::Point { loc1, .. }) => params.push(param(loc1)),
-            Some(SegmentsIntersection::Segment { first_loc1, second_loc1, .. }) => {
+            Some(SegmentsIntersection::Segment {
+                first_loc1,
+                second_loc1,
+                ..
+            }) => {
                 params.push(param(first_loc1));
                 params.push(param(second_loc1));
             }
@@ -229,7 +254,10 @@ fn obstacle_sectors(ob: &Obstacle, x: Point, tol: f64, out: &mut Vec<(f64, f64)>
                 out.push((start, ccw_span(start, angle(prev - v))));
             } else {
                 let (a, b) = (v, next);
-                if (a - x).norm() > tol && (b - x).norm() > tol && near_param(a, b, x, tol).is_some() {
+                if (a - x).norm() > tol
+                    && (b - x).norm() > tol
+                    && near_param(a, b, x, tol).is_some()
+                {
                     let start = angle(b - a);
                     out.push((start, PI));
                 }
@@ -253,7 +281,11 @@ fn arcs_overlap(a: (f64, f64), b: (f64, f64)) -> bool {
     let overlap_from = |p: (f64, f64), q: (f64, f64)| {
         // How far q extends beyond p's start, measured inside p.
         let offset = ccw_span(p.0, q.0);
-        if offset < p.1 { (p.1 - offset).min(q.1) } else { 0.0 }
+        if offset < p.1 {
+            (p.1 - offset).min(q.1)
+        } else {
+            0.0
+        }
     };
     overlap_from(a, b).max(overlap_from(b, a)) > EPS
 }
@@ -269,10 +301,14 @@ pub fn clearance(world: &World, validator: &Validator<'_>, path: &[Point]) -> Op
     let mut best = border_distance(world, *first);
     for pair in path.windows(2) {
         let (a, b) = (pair[0], pair[1]);
-        best = best.min(border_distance(world, a)).min(border_distance(world, b));
+        best = best
+            .min(border_distance(world, a))
+            .min(border_distance(world, b));
         let seg = parry2d_f64::shape::Segment::new(Vector::new(a.x, a.y), Vector::new(b.x, b.y));
         for outline in &validator.outlines {
-            if let Ok(d) = parry2d_f64::query::distance(&Pose::IDENTITY, &seg, &Pose::IDENTITY, outline) {
+            if let Ok(d) =
+                parry2d_f64::query::distance(&Pose::IDENTITY, &seg, &Pose::IDENTITY, outline)
+            {
                 best = best.min(d.distance);
             }
         }
@@ -286,7 +322,9 @@ pub fn clearance(world: &World, validator: &Validator<'_>, path: &[Point]) -> Op
 }
 
 fn border_distance(world: &World, p: Point) -> f64 {
-    p.x.min(p.y).min(world.width() - p.x).min(world.height() - p.y)
+    p.x.min(p.y)
+        .min(world.width() - p.x)
+        .min(world.height() - p.y)
 }
 
 #[cfg(test)]
@@ -309,14 +347,19 @@ mod tests {
     fn straight_line_in_empty_world_is_valid() {
         let w = world(vec![]);
         let v = Validator::new(&w);
-        assert_eq!(v.check(&[p(1., 1.), p(9., 9.)], p(1., 1.), p(9., 9.)), Ok(()));
+        assert_eq!(
+            v.check(&[p(1., 1.), p(9., 9.)], p(1., 1.), p(9., 9.)),
+            Ok(())
+        );
     }
 
     #[test]
     fn crossing_an_obstacle_is_invalid() {
         let w = world(vec![rect(4., 4., 6., 6.)]);
         let v = Validator::new(&w);
-        let err = v.check(&[p(1., 5.), p(9., 5.)], p(1., 5.), p(9., 5.)).unwrap_err();
+        let err = v
+            .check(&[p(1., 5.), p(9., 5.)], p(1., 5.), p(9., 5.))
+            .unwrap_err();
         assert!(err.starts_with("enters obstacle 0"), "{err}");
     }
 
@@ -324,47 +367,89 @@ mod tests {
     fn running_along_an_edge_and_touching_a_corner_is_valid() {
         let w = world(vec![rect(4., 4., 6., 6.)]);
         let v = Validator::new(&w);
-        assert_eq!(v.check(&[p(1., 4.), p(9., 4.)], p(1., 4.), p(9., 4.)), Ok(()));
-        assert_eq!(v.check(&[p(1., 4.), p(6., 4.), p(9., 9.)], p(1., 4.), p(9., 9.)), Ok(()));
-        assert_eq!(v.check(&[p(2., 8.), p(8., 2.)], p(2., 8.), p(8., 2.)), Err("enters obstacle 0 at (5, 5) (depth 1.000e0)".into()));
-        assert_eq!(v.check(&[p(3., 7.), p(7., 3.)], p(3., 7.), p(7., 3.)).is_err(), true);
-        assert_eq!(v.check(&[p(4., 8.), p(4., 6.), p(2., 4.)], p(4., 8.), p(2., 4.)), Ok(()));
+        assert_eq!(
+            v.check(&[p(1., 4.), p(9., 4.)], p(1., 4.), p(9., 4.)),
+            Ok(())
+        );
+        assert_eq!(
+            v.check(&[p(1., 4.), p(6., 4.), p(9., 9.)], p(1., 4.), p(9., 9.)),
+            Ok(())
+        );
+        assert_eq!(
+            v.check(&[p(2., 8.), p(8., 2.)], p(2., 8.), p(8., 2.)),
+            Err("enters obstacle 0 at (5, 5) (depth 1.000e0)".into())
+        );
+        assert!(
+            v.check(&[p(3., 7.), p(7., 3.)], p(3., 7.), p(7., 3.))
+                .is_err()
+        );
+        assert_eq!(
+            v.check(&[p(4., 8.), p(4., 6.), p(2., 4.)], p(4., 8.), p(2., 4.)),
+            Ok(())
+        );
     }
 
     #[test]
     fn pinch_between_touching_squares_is_a_gap() {
         let w = world(vec![rect(2., 2., 4., 4.), rect(4., 4., 6., 6.)]);
         let v = Validator::new(&w);
-        let err = v.check(&[p(2., 6.), p(6., 2.)], p(2., 6.), p(6., 2.)).unwrap_err();
-        assert!(err.starts_with("passes a zero-width gap at (4, 4)"), "{err}");
+        let err = v
+            .check(&[p(2., 6.), p(6., 2.)], p(2., 6.), p(6., 2.))
+            .unwrap_err();
+        assert!(
+            err.starts_with("passes a zero-width gap at (4, 4)"),
+            "{err}"
+        );
         // Turning at the pinch point from one free quadrant into the other is a gap too.
-        let err = v.check(&[p(3., 6.), p(4., 4.), p(6., 3.)], p(3., 6.), p(6., 3.)).unwrap_err();
+        let err = v
+            .check(&[p(3., 6.), p(4., 4.), p(6., 3.)], p(3., 6.), p(6., 3.))
+            .unwrap_err();
         assert!(err.contains("zero-width gap at waypoint 1"), "{err}");
         // Bending round the pinch point on one side is fine.
-        assert_eq!(v.check(&[p(3., 6.), p(4., 4.), p(3., 4.5)], p(3., 6.), p(3., 4.5)), Ok(()));
+        assert_eq!(
+            v.check(&[p(3., 6.), p(4., 4.), p(3., 4.5)], p(3., 6.), p(3., 4.5)),
+            Ok(())
+        );
     }
 
     #[test]
     fn shared_edge_between_obstacles_is_a_gap() {
         let w = world(vec![rect(2., 2., 4., 4.), rect(2., 4., 4., 6.)]);
         let v = Validator::new(&w);
-        assert!(v.check(&[p(1., 4.), p(5., 4.)], p(1., 4.), p(5., 4.)).is_err());
+        assert!(
+            v.check(&[p(1., 4.), p(5., 4.)], p(1., 4.), p(5., 4.))
+                .is_err()
+        );
     }
 
     #[test]
     fn obstacle_touching_the_border_seals_it() {
         let w = world(vec![rect(4., 0., 6., 3.)]);
         let v = Validator::new(&w);
-        assert!(v.check(&[p(1., 0.), p(9., 0.)], p(1., 0.), p(9., 0.)).is_err());
-        assert_eq!(v.check(&[p(1., 3.), p(9., 3.)], p(1., 3.), p(9., 3.)), Ok(()));
+        assert!(
+            v.check(&[p(1., 0.), p(9., 0.)], p(1., 0.), p(9., 0.))
+                .is_err()
+        );
+        assert_eq!(
+            v.check(&[p(1., 3.), p(9., 3.)], p(1., 3.), p(9., 3.)),
+            Ok(())
+        );
     }
 
     #[test]
     fn wrong_endpoints_and_leaving_the_workspace() {
         let w = world(vec![]);
         let v = Validator::new(&w);
-        assert!(v.check(&[p(1., 1.), p(9., 9.)], p(1., 2.), p(9., 9.)).unwrap_err().starts_with("starts at"));
-        assert!(v.check(&[p(1., 1.), p(11., 5.), p(9., 9.)], p(1., 1.), p(9., 9.)).unwrap_err().contains("leaves the workspace"));
+        assert!(
+            v.check(&[p(1., 1.), p(9., 9.)], p(1., 2.), p(9., 9.))
+                .unwrap_err()
+                .starts_with("starts at")
+        );
+        assert!(
+            v.check(&[p(1., 1.), p(11., 5.), p(9., 9.)], p(1., 1.), p(9., 9.))
+                .unwrap_err()
+                .contains("leaves the workspace")
+        );
         assert!(v.check(&[], p(1., 1.), p(9., 9.)).is_err());
     }
 

@@ -25,7 +25,10 @@ fn run_ok(args: &[&str]) -> Output {
 
 fn stderr_of(args: &[&str]) -> (i32, String) {
     let out = bin().args(args).output().unwrap();
-    (out.status.code().unwrap_or(-1), String::from_utf8_lossy(&out.stderr).into_owned())
+    (
+        out.status.code().unwrap_or(-1),
+        String::from_utf8_lossy(&out.stderr).into_owned(),
+    )
 }
 
 /// The deterministic part of a record: everything but the timing and heap columns.
@@ -40,7 +43,11 @@ fn deterministic(r: &RunRecord) -> String {
 }
 
 fn keyed(dir: &Path) -> BTreeMap<(String, usize, String), String> {
-    read_runs(&dir.join("runs.csv")).unwrap().iter().map(|r| (r.key(), deterministic(r))).collect()
+    read_runs(&dir.join("runs.csv"))
+        .unwrap()
+        .iter()
+        .map(|r| (r.key(), deterministic(r)))
+        .collect()
 }
 
 #[test]
@@ -49,14 +56,23 @@ fn smoke_sweep_writes_every_output() {
     let out = tmp.path().join("s");
     let o = out.to_str().unwrap();
     run_ok(&["sweep", "--preset", "smoke", "--out", o]);
-    for f in ["runs.csv", "summary.csv", "paths.jsonl", "manifest.json", "index.html"] {
+    for f in [
+        "runs.csv",
+        "summary.csv",
+        "paths.jsonl",
+        "manifest.json",
+        "index.html",
+    ] {
         assert!(out.join(f).is_file(), "{f} missing");
     }
     let header = std::fs::read_to_string(out.join("runs.csv")).unwrap();
     assert_eq!(header.lines().next().unwrap(), COLUMNS.join(","));
     let records = read_runs(&out.join("runs.csv")).unwrap();
     for planner in ["heightmap", "heightmap+", "visgraph", "astar", "potential"] {
-        assert!(records.iter().any(|r| r.planner == planner), "no {planner} records");
+        assert!(
+            records.iter().any(|r| r.planner == planner),
+            "no {planner} records"
+        );
     }
     // 9 families x 2 counts x 1 map x 2 queries x 5 planners.
     assert_eq!(records.len(), 9 * 2 * 2 * 5);
@@ -67,16 +83,23 @@ fn smoke_sweep_writes_every_output() {
         }
     }
     for r in records.iter().filter(|r| r.status == Status::Ok) {
-        assert!(r.ratio.is_none_or(|x| x >= 1.0 - 1e-9), "shorter than the optimum: {r:?}");
+        assert!(
+            r.ratio.is_none_or(|x| x >= 1.0 - 1e-9),
+            "shorter than the optimum: {r:?}"
+        );
     }
     let paths = std::fs::read_to_string(out.join("paths.jsonl")).unwrap();
     assert_eq!(paths.lines().count(), records.len());
     let scenarios = std::fs::read_dir(out.join("scenarios")).unwrap().count();
     assert_eq!(scenarios, 18);
-    let manifest: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(out.join("manifest.json")).unwrap()).unwrap();
+    let manifest: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("manifest.json")).unwrap()).unwrap();
     assert_eq!(manifest["complete"], true);
     assert_eq!(manifest["config"]["name"], "smoke");
-    let plots: Vec<_> = std::fs::read_dir(out.join("plots")).unwrap().flatten().collect();
+    let plots: Vec<_> = std::fs::read_dir(out.join("plots"))
+        .unwrap()
+        .flatten()
+        .collect();
     assert!(plots.len() >= 4, "{plots:?}");
 }
 
@@ -94,13 +117,24 @@ fn run_on_a_hand_written_scenario_matches_an_independent_optimum() {
     let file = tmp.path().join("wall.json");
     std::fs::write(&file, text).unwrap();
     let out = tmp.path().join("r");
-    let o = run_ok(&["run", file.to_str().unwrap(), "--out", out.to_str().unwrap(), "--repeats", "1"]);
+    let o = run_ok(&[
+        "run",
+        file.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+        "--repeats",
+        "1",
+    ]);
     let table = String::from_utf8_lossy(&o.stdout);
     assert!(table.contains("visgraph"), "{table}");
     let records = read_runs(&out.join("runs.csv")).unwrap();
     let vg: Vec<_> = records.iter().filter(|r| r.planner == "visgraph").collect();
     let expected = 2.0 * 74f64.sqrt() + 2.0;
-    assert!((vg[0].length.unwrap() - expected).abs() < 1e-9, "{:?}", vg[0]);
+    assert!(
+        (vg[0].length.unwrap() - expected).abs() < 1e-9,
+        "{:?}",
+        vg[0]
+    );
     assert!((vg[1].length.unwrap() - 16.0).abs() < 1e-9, "{:?}", vg[1]);
     assert!(records.iter().all(|r| r.optimal.is_some()));
 }
@@ -117,7 +151,18 @@ fn wait_for_rows(file: &Path, rows: usize, limit: Duration) -> bool {
 }
 
 const INTERRUPT_SWEEP: [&str; 12] = [
-    "sweep", "--preset", "smoke", "--families", "mixed,traps,irregular", "--obstacles", "20,40", "--queries", "3", "--threads", "1", "--out",
+    "sweep",
+    "--preset",
+    "smoke",
+    "--families",
+    "mixed,traps,irregular",
+    "--obstacles",
+    "20,40",
+    "--queries",
+    "3",
+    "--threads",
+    "1",
+    "--out",
 ];
 
 #[test]
@@ -133,13 +178,24 @@ fn killed_sweep_keeps_whole_rows_and_resume_completes_it() {
     let cut_s = cut.to_str().unwrap().to_string();
     let mut args = INTERRUPT_SWEEP.to_vec();
     args.push(&cut_s);
-    let mut child = bin().args(&args).stdout(Stdio::null()).stderr(Stdio::null()).spawn().unwrap();
-    assert!(wait_for_rows(&cut.join("runs.csv"), 5, Duration::from_secs(60)), "no rows appeared");
+    let mut child = bin()
+        .args(&args)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    assert!(
+        wait_for_rows(&cut.join("runs.csv"), 5, Duration::from_secs(60)),
+        "no rows appeared"
+    );
     child.kill().unwrap();
     child.wait().unwrap();
     let partial = read_runs(&cut.join("runs.csv")).unwrap();
     let total = read_runs(&full.join("runs.csv")).unwrap().len();
-    assert!(partial.len() < total, "the sweep finished before it was killed");
+    assert!(
+        partial.len() < total,
+        "the sweep finished before it was killed"
+    );
     let mut args = args.clone();
     args.push("--resume");
     run_ok(&args);
@@ -153,9 +209,21 @@ fn ctrl_c_stops_cleanly_with_exit_130() {
     let dir_s = dir.to_str().unwrap().to_string();
     let mut args = INTERRUPT_SWEEP.to_vec();
     args.push(&dir_s);
-    let mut child = bin().args(&args).stdout(Stdio::null()).stderr(Stdio::null()).spawn().unwrap();
-    assert!(wait_for_rows(&dir.join("runs.csv"), 3, Duration::from_secs(60)));
-    let status = Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap();
+    let mut child = bin()
+        .args(&args)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    assert!(wait_for_rows(
+        &dir.join("runs.csv"),
+        3,
+        Duration::from_secs(60)
+    ));
+    let status = Command::new("kill")
+        .args(["-INT", &child.id().to_string()])
+        .status()
+        .unwrap();
     assert!(status.success());
     let code = child.wait().unwrap().code();
     let manifest = std::fs::read_to_string(dir.join("manifest.json")).unwrap();
@@ -171,7 +239,14 @@ fn ctrl_c_stops_cleanly_with_exit_130() {
 fn shards_merge_to_the_unsharded_records() {
     let tmp = tempfile::tempdir().unwrap();
     let p = |n: &str| tmp.path().join(n).to_str().unwrap().to_string();
-    let base = ["sweep", "--preset", "smoke", "--families", "mixed,types,mazes", "--out"];
+    let base = [
+        "sweep",
+        "--preset",
+        "smoke",
+        "--families",
+        "mixed,types,mazes",
+        "--out",
+    ];
     let (whole, a, b, merged) = (p("whole"), p("a"), p("b"), p("merged"));
     run_ok(&[&base[..], &[whole.as_str()]].concat());
     run_ok(&[&base[..], &[a.as_str(), "--shard", "1/2"]].concat());
@@ -188,8 +263,15 @@ fn shards_merge_to_the_unsharded_records() {
 fn bad(args: &[&str], needle: &str) {
     let (code, err) = stderr_of(args);
     assert_eq!(code, 2, "{args:?}: {err}");
-    assert!(err.contains(needle), "{args:?}: expected `{needle}` in: {err}");
-    assert_eq!(err.trim().lines().count(), 1, "{args:?}: not one line: {err}");
+    assert!(
+        err.contains(needle),
+        "{args:?}: expected `{needle}` in: {err}"
+    );
+    assert_eq!(
+        err.trim().lines().count(),
+        1,
+        "{args:?}: not one line: {err}"
+    );
     assert!(!err.contains("panicked"), "{err}");
 }
 
@@ -198,18 +280,69 @@ fn bad_input_is_a_one_line_error_with_exit_2() {
     let tmp = tempfile::tempdir().unwrap();
     let out = |n: &str| tmp.path().join(n).to_str().unwrap().to_string();
     let o = out("x");
-    bad(&["sweep", "--preset", "nope", "--out", &o], "unknown preset `nope`");
-    bad(&["sweep", "--preset", "smoke", "--planners", "dstar", "--out", &o], "unknown planner `dstar`");
-    bad(&["sweep", "--preset", "smoke", "--families", "lava", "--out", &o], "unknown family `lava`");
-    bad(&["sweep", "--preset", "smoke", "--maps", "0", "--out", &o], "maps");
-    bad(&["sweep", "--preset", "smoke", "--shard", "3/2", "--out", &o], "--shard");
-    bad(&["sweep", "--preset", "smoke", "--obstacles", "100000", "--out", &o], "100000 obstacles");
-    bad(&["sweep", "--config", &out("missing.toml"), "--out", &o], "missing.toml");
+    bad(
+        &["sweep", "--preset", "nope", "--out", &o],
+        "unknown preset `nope`",
+    );
+    bad(
+        &[
+            "sweep",
+            "--preset",
+            "smoke",
+            "--planners",
+            "dstar",
+            "--out",
+            &o,
+        ],
+        "unknown planner `dstar`",
+    );
+    bad(
+        &[
+            "sweep",
+            "--preset",
+            "smoke",
+            "--families",
+            "lava",
+            "--out",
+            &o,
+        ],
+        "unknown family `lava`",
+    );
+    bad(
+        &["sweep", "--preset", "smoke", "--maps", "0", "--out", &o],
+        "maps",
+    );
+    bad(
+        &["sweep", "--preset", "smoke", "--shard", "3/2", "--out", &o],
+        "--shard",
+    );
+    bad(
+        &[
+            "sweep",
+            "--preset",
+            "smoke",
+            "--obstacles",
+            "100000",
+            "--out",
+            &o,
+        ],
+        "100000 obstacles",
+    );
+    bad(
+        &["sweep", "--config", &out("missing.toml"), "--out", &o],
+        "missing.toml",
+    );
     let cfg = tmp.path().join("bad.toml");
     std::fs::write(&cfg, "name = \"b\"\nfamilies = [\"mixed\"]\nobstacles = [5]\nmaps = 1\nqueries = 1\nrepeats = 1\nseed = 1\nplanners = [\"astar\"]\ncell_size = 0.001\n").unwrap();
-    bad(&["sweep", "--config", cfg.to_str().unwrap(), "--out", &o], "cells");
+    bad(
+        &["sweep", "--config", cfg.to_str().unwrap(), "--out", &o],
+        "cells",
+    );
     std::fs::write(&cfg, "name = \"b\"\nfamilies = 5\n").unwrap();
-    bad(&["sweep", "--config", cfg.to_str().unwrap(), "--out", &o], "bad.toml:2");
+    bad(
+        &["sweep", "--config", cfg.to_str().unwrap(), "--out", &o],
+        "bad.toml:2",
+    );
     let scen = tmp.path().join("s.json");
     std::fs::write(&scen, "{\"id\": 1}").unwrap();
     bad(&["run", scen.to_str().unwrap(), "--out", &o], "s.json");
@@ -221,19 +354,48 @@ fn bad_input_is_a_one_line_error_with_exit_2() {
     // An unwritable output folder: a path under a regular file.
     let file = tmp.path().join("plain");
     std::fs::write(&file, "x").unwrap();
-    bad(&["sweep", "--preset", "smoke", "--out", file.join("sub").to_str().unwrap()], "cannot create the output folder");
-    assert!(!PathBuf::from(&o).join("runs.csv").exists(), "a failed run left records behind");
+    bad(
+        &[
+            "sweep",
+            "--preset",
+            "smoke",
+            "--out",
+            file.join("sub").to_str().unwrap(),
+        ],
+        "cannot create the output folder",
+    );
+    assert!(
+        !PathBuf::from(&o).join("runs.csv").exists(),
+        "a failed run left records behind"
+    );
 }
 
 #[test]
 fn gen_writes_a_scenario_that_run_accepts() {
     let tmp = tempfile::tempdir().unwrap();
     let file = tmp.path().join("g.json");
-    run_ok(&["gen", "--family", "traps", "--obstacles", "8", "--seed", "3", "--out", file.to_str().unwrap()]);
+    run_ok(&[
+        "gen",
+        "--family",
+        "traps",
+        "--obstacles",
+        "8",
+        "--seed",
+        "3",
+        "--out",
+        file.to_str().unwrap(),
+    ]);
     let s = scenarios::json::read_scenario(&file).unwrap();
     assert_eq!(s.family, "traps");
     let out = tmp.path().join("r");
-    run_ok(&["run", file.to_str().unwrap(), "--planners", "visgraph,astar", "--out", out.to_str().unwrap()]);
+    run_ok(&[
+        "run",
+        file.to_str().unwrap(),
+        "--planners",
+        "visgraph,astar",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
     assert_eq!(read_runs(&out.join("runs.csv")).unwrap().len(), 2);
 }
 
@@ -243,14 +405,26 @@ fn movingai_checks_astar_against_the_scen_file() {
     let tmp = tempfile::tempdir().unwrap();
     let out = tmp.path().join("m");
     run_ok(&[
-        "movingai", "--map", &format!("{fx}arena.map"), "--scen", &format!("{fx}arena.map.scen"), "--planners", "astar,visgraph", "--limit", "40", "--out",
+        "movingai",
+        "--map",
+        &format!("{fx}arena.map"),
+        "--scen",
+        &format!("{fx}arena.map.scen"),
+        "--planners",
+        "astar,visgraph",
+        "--limit",
+        "40",
+        "--out",
         out.to_str().unwrap(),
     ]);
     let records = read_runs(&out.join("runs.csv")).unwrap();
     assert_eq!(records.len(), 80);
     for r in records.iter().filter(|r| r.planner == "astar") {
         assert_eq!(r.status, Status::Ok, "{r:?}");
-        assert!((r.length.unwrap() - r.scen_optimal.unwrap()).abs() < 1e-4, "{r:?}");
+        assert!(
+            (r.length.unwrap() - r.scen_optimal.unwrap()).abs() < 1e-4,
+            "{r:?}"
+        );
         assert!(r.ratio.unwrap() >= 1.0 - 1e-9);
     }
 }

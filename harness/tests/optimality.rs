@@ -1,0 +1,60 @@
+//! The invariants every sweep relies on, over random scenarios of every generator family: every
+//! `visgraph` path is valid, and no valid path of any planner is shorter than `visgraph`'s
+//! optimum; `NoPath` from the exact planner means no other planner finds a valid path; and the
+//! grid planners' paths, which stay in free cells of the conservative raster, are all valid.
+
+use harness::metrics::path_length;
+use harness::registry;
+use harness::validate::Validator;
+use planners::Outcome;
+use proptest::prelude::*;
+use scenarios::generators::{Family, GenParams, generate};
+
+fn family() -> impl Strategy<Value = Family> {
+    (0..Family::ALL.len()).prop_map(|k| Family::ALL[k])
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig { cases: 256, ..ProptestConfig::default() })]
+
+    #[test]
+    fn no_planner_beats_the_exact_optimum(family in family(), obstacles in 1usize..40, seed in any::<u64>()) {
+        let mut params = GenParams::new(family, obstacles, seed);
+        params.queries = 2;
+        let Ok(scenario) = generate(&params) else { return Ok(()); };
+        let world = &scenario.world;
+        let validator = Validator::new(world);
+        let mut exact = registry::reference().prepare(world);
+        let others: Vec<_> = planners_under_test().iter().map(|p| (p.name(), p.prepare(world))).collect();
+        let mut others = others;
+        for q in &scenario.queries {
+            let optimum = match exact.query(q.start, q.goal).outcome {
+                Outcome::Path(p) => {
+                    prop_assert_eq!(validator.check(&p, q.start, q.goal), Ok(()), "visgraph path invalid on {}", scenario.id);
+                    Some(path_length(&p))
+                }
+                Outcome::NoPath => None,
+                Outcome::Failed(why) => panic!("visgraph failed ({why}) on {}", scenario.id),
+            };
+            for (name, planner) in others.iter_mut() {
+                if let Outcome::Path(p) = planner.query(q.start, q.goal).outcome {
+                    // Every planner here stays in free cells of the conservative raster, so its
+                    // paths must be valid in the exact world too.
+                    prop_assert_eq!(validator.check(&p, q.start, q.goal), Ok(()), "{} path invalid on {}", name, scenario.id);
+                    let Some(opt) = optimum else {
+                        panic!("{name} found a valid path where visgraph found none on {}", scenario.id);
+                    };
+                    let len = path_length(&p);
+                    prop_assert!(len >= opt - 1e-9 * opt.max(1.0), "{} length {} < optimum {} on {}", name, len, opt, scenario.id);
+                }
+            }
+        }
+    }
+}
+
+fn planners_under_test() -> Vec<std::sync::Arc<dyn planners::Planner>> {
+    ["heightmap", "heightmap+", "astar", "potential"]
+        .iter()
+        .filter_map(|n| registry::planner(n))
+        .collect()
+}
