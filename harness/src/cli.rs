@@ -28,6 +28,8 @@ pub enum Command {
     Merge(MergeArgs),
     /// Re-draw summary, plots and index.html of a run folder from its records.
     Report(ReportArgs),
+    /// Compare a run folder with a baseline of the same preset; exit 1 on a regression.
+    Compare(CompareArgs),
 }
 
 /// `pathbench sweep`.
@@ -173,4 +175,17 @@ pub struct MergeArgs {
 pub struct ReportArgs {
     /// The run folder (holding runs.csv).
     pub dir: PathBuf,
+}
+
+/// `pathbench compare`.
+#[derive(Debug, Args)]
+pub struct CompareArgs {
+    /// The baseline run folder (e.g. baselines/ci).
+    pub baseline: PathBuf,
+    /// The run folder to check.
+    pub current: PathBuf,
+    /// A planner's time (divided by the run's calibration time) may grow by this factor before
+    /// it counts as a regression.
+    #[arg(long, default_value_t = reports::compare::DEFAULT_TIME_TOLERANCE)]
+    pub time_tolerance: f64,
 }

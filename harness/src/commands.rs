@@ -8,7 +8,7 @@ use reports::read_runs;
 use scenarios::generators::{Family, GenParams, generate};
 
 use crate::Failure;
-use crate::cli::{GenArgs, MovingAiArgs, RunArgs, SweepArgs};
+use crate::cli::{CompareArgs, GenArgs, MovingAiArgs, RunArgs, SweepArgs};
 use crate::config::{ALL_PLANNERS, SweepConfig};
 use crate::manifest::utc_now;
 use crate::runner::SweepItem;
@@ -106,7 +106,6 @@ fn single_config(
         min_clearance: None,
         min_separation: None,
         movingai: Vec::new(),
-        gallery_per_count: 1,
     }
 }
 
@@ -222,5 +221,40 @@ fn print_table(dir: &Path) -> Result<(), Failure> {
             r.reason
         );
     }
+    Ok(())
+}
+
+/// `pathbench compare BASELINE CURRENT`: prints what changed; a regression is exit 1, folders
+/// that cannot be compared exit 2.
+pub fn compare(args: &CompareArgs) -> Result<(), Failure> {
+    use reports::compare::{compare, read_folder, render};
+    if !(args.time_tolerance.is_finite() && args.time_tolerance >= 1.0) {
+        return Err(Failure::Usage(
+            "--time-tolerance: must be at least 1".into(),
+        ));
+    }
+    let base = read_folder(&args.baseline).map_err(Failure::Usage)?;
+    let cur = read_folder(&args.current).map_err(Failure::Usage)?;
+    let cmp = compare(&base, &cur, args.time_tolerance).map_err(Failure::Usage)?;
+    print!("{}", render(&cmp, args.time_tolerance));
+    if cmp.regressed() {
+        let runs = cmp.changes.iter().filter(|c| c.worse).count();
+        let slow: Vec<_> = cmp
+            .times
+            .iter()
+            .filter(|t| t.worse)
+            .map(|t| t.planner.as_str())
+            .collect();
+        return Err(Failure::Found(format!(
+            "regressions: {runs} runs got worse; slower beyond {}x: {}",
+            args.time_tolerance,
+            if slow.is_empty() {
+                "none".to_string()
+            } else {
+                slow.join(", ")
+            }
+        )));
+    }
+    println!("no regressions");
     Ok(())
 }

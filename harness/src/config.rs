@@ -59,9 +59,6 @@ pub struct SweepConfig {
     /// MovingAI benchmarks to run too.
     #[serde(default)]
     pub movingai: Vec<MovingAiSpec>,
-    /// Gallery pictures per (family, count); 0 draws none.
-    #[serde(default = "default_gallery")]
-    pub gallery_per_count: usize,
 }
 
 fn default_side() -> f64 {
@@ -73,18 +70,27 @@ fn default_cell() -> f64 {
 fn default_timeout() -> f64 {
     10.0
 }
-fn default_gallery() -> usize {
-    1
-}
 
 /// The most obstacles one generated map may have.
 pub const MAX_OBSTACLES: usize = 10_000;
 
 /// The preset names, in `--help` order.
-pub const PRESETS: [&str; 4] = ["fig14", "typical", "optimality", "smoke"];
+pub const PRESETS: [&str; 5] = ["fig14", "typical", "optimality", "smoke", "ci"];
 
 /// Every planner the harness knows, in record order.
 pub const ALL_PLANNERS: [&str; 5] = ["heightmap", "heightmap+", "visgraph", "astar", "potential"];
+
+const ALL_FAMILIES: [&str; 9] = [
+    "rectangles",
+    "convex",
+    "circles",
+    "mixed",
+    "types",
+    "traps",
+    "irregular",
+    "one_on_the_way",
+    "mazes",
+];
 
 fn strings(v: &[&str]) -> Vec<String> {
     v.iter().map(|s| s.to_string()).collect()
@@ -109,7 +115,6 @@ impl SweepConfig {
             min_clearance: None,
             min_separation: None,
             movingai: Vec::new(),
-            gallery_per_count: 1,
         };
         match name {
             // The paper's Fig. 14: random mixed obstacles, 5 to 100, averaged over 10 runs.
@@ -120,7 +125,6 @@ impl SweepConfig {
                 obstacles: vec![10, 30],
                 maps: 2,
                 repeats: 5,
-                gallery_per_count: 2,
                 ..base
             }),
             // Many maps and queries per count, for length studies.
@@ -134,22 +138,28 @@ impl SweepConfig {
             }),
             // A few seconds: every family, two counts, one map each.
             "smoke" => Some(SweepConfig {
-                families: strings(&[
-                    "rectangles",
-                    "convex",
-                    "circles",
-                    "mixed",
-                    "types",
-                    "traps",
-                    "irregular",
-                    "one_on_the_way",
-                    "mazes",
-                ]),
+                families: strings(&ALL_FAMILIES),
                 obstacles: vec![5, 15],
                 maps: 1,
                 queries: 2,
                 repeats: 1,
                 timeout_s: 20.0,
+                ..base
+            }),
+            // Regression tracking: every family and planner plus a MovingAI map, under a minute.
+            // Run from the repository root (the MovingAI paths are relative to it).
+            "ci" => Some(SweepConfig {
+                families: strings(&ALL_FAMILIES),
+                obstacles: vec![10, 40],
+                maps: 2,
+                queries: 2,
+                repeats: 3,
+                timeout_s: 20.0,
+                movingai: vec![MovingAiSpec {
+                    map: "fixtures/movingai/arena.map".into(),
+                    scen: "fixtures/movingai/arena.map.scen".into(),
+                    limit: Some(20),
+                }],
                 ..base
             }),
             _ => None,

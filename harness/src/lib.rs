@@ -13,9 +13,11 @@
 //! - [`merge`]: joining shard folders.
 //! - [`report`]: summary, plots, gallery and `index.html` of a run folder.
 //! - [`registry`]: planner names.
+//! - [`calibrate`]: the fixed workload `compare` divides times by.
 //! - [`alloc_counter`]: the counting global allocator behind `peak_bytes`.
 
 pub mod alloc_counter;
+pub mod calibrate;
 pub mod cli;
 pub mod commands;
 pub mod config;

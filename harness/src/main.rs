@@ -29,6 +29,7 @@ fn main() -> ExitCode {
         Command::Movingai(a) => commands::movingai(&a, stop, command).map(report_where),
         Command::Gen(a) => commands::gen_scenario(&a),
         Command::Merge(a) => harness::merge::merge(&a.dirs, &a.out).map(report_where),
+        Command::Compare(a) => commands::compare(&a),
         Command::Report(a) => harness::report::draw_dir(&a.dir)
             .map_err(Failure::Io)
             .map(|_| report_where(a.dir)),

@@ -39,6 +39,9 @@ pub struct Manifest {
     pub complete: bool,
     /// True when Ctrl-C stopped the run (resume it with `--resume`).
     pub interrupted: bool,
+    /// The calibration workload's median time in this process, ns ([`crate::calibrate`]):
+    /// `compare` divides planner times by it.
+    pub calibration_ns: u64,
     /// Scenario ids of this run, in sweep order.
     pub scenarios: Vec<String>,
     /// The whole config.
@@ -68,6 +71,7 @@ impl Manifest {
             finished: None,
             complete: false,
             interrupted: false,
+            calibration_ns: 0,
             scenarios,
             config: cfg.clone(),
         }

@@ -94,6 +94,7 @@ impl Runner {
         let world = Arc::new(item.scenario.world.clone());
         let validator = Validator::new(&item.scenario.world);
         let references = self.references(item, &world, &validator);
+        let calibration_ns = crate::calibrate::calibrate(3);
         for planner in &self.planners {
             if self.stop.load(Ordering::SeqCst) {
                 return;
@@ -108,6 +109,7 @@ impl Runner {
                 validator: &validator,
                 references: &references,
                 repeats: self.repeats,
+                calibration_ns,
             };
             self.run_planner(&ctx, planner, &world, &pending, sink);
         }
@@ -269,6 +271,7 @@ struct Context<'a> {
     validator: &'a Validator<'a>,
     references: &'a [Reference],
     repeats: u32,
+    calibration_ns: u64,
 }
 
 impl Context<'_> {
@@ -310,6 +313,7 @@ impl Context<'_> {
             cells_walked: 0,
             peak_bytes: 0,
             scen_optimal: self.item.scen_optimal.get(q).copied().flatten(),
+            calibration_ns: self.calibration_ns,
         };
         RunOutput { record, path: None }
     }

@@ -205,6 +205,7 @@ pub fn run_sweep(
     } else {
         opts.threads
     };
+    let calibration_start = crate::calibrate::calibrate(5);
     let mut manifest = Manifest::new(
         cfg,
         threads,
@@ -254,6 +255,7 @@ pub fn run_sweep(
         )));
     }
     let interrupted = stop.load(Ordering::SeqCst);
+    manifest.calibration_ns = (calibration_start + crate::calibrate::calibrate(5)) / 2;
     manifest.finish(interrupted);
     manifest
         .write(&opts.out)

@@ -10,9 +10,12 @@
 //! - [`gallery`]: each map with its height map, obstacles and every planner's path.
 //! - [`html`]: `index.html`, one self-contained page; [`claims`] tests the paper's claims.
 //! - [`paths`]: `paths.jsonl`, the returned paths, read for the gallery.
+//! - [`compare`]: baseline comparison, exact for deterministic results, time as ratios to a
+//!   calibration measured in the same run.
 //! - [`report_dir`]: re-creates summary, plots and page of a sweep folder from its files.
 
 pub mod claims;
+pub mod compare;
 pub mod error;
 pub mod font;
 pub mod gallery;
@@ -27,7 +30,7 @@ pub mod summary_csv;
 
 pub use error::ReportError;
 pub use record::{COLUMNS, RecordError, RunRecord, Status, read_runs};
-pub use report::report_dir;
+pub use report::{report_dir, report_dir_with};
 
 #[cfg(test)]
 mod test_records;

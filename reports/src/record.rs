@@ -107,6 +107,9 @@ pub struct RunRecord {
     pub peak_bytes: u64,
     /// The optimal octile length a MovingAI `.scen` file gives for this query, if any.
     pub scen_optimal: Option<f64>,
+    /// The calibration workload's time measured just before this scenario's runs, on the same
+    /// worker, ns (`compare` divides times by it; 0 when not measured).
+    pub calibration_ns: u64,
 }
 
 impl RunRecord {
@@ -117,7 +120,7 @@ impl RunRecord {
 }
 
 /// The `runs.csv` column names, in order.
-pub const COLUMNS: [&str; 27] = [
+pub const COLUMNS: [&str; 28] = [
     "scenario",
     "family",
     "obstacles",
@@ -145,6 +148,7 @@ pub const COLUMNS: [&str; 27] = [
     "cells_walked",
     "peak_bytes",
     "scen_optimal",
+    "calibration_ns",
 ];
 
 /// Why `runs.csv` could not be read.
@@ -291,6 +295,7 @@ mod tests {
             cells_walked: 0,
             peak_bytes: 1024,
             scen_optimal: None,
+            calibration_ns: 0,
         }
     }
 
@@ -320,7 +325,7 @@ mod tests {
         std::fs::create_dir_all(&dir).unwrap();
         let path = dir.join("runs.csv");
         let mut text = COLUMNS.join(",") + "\n";
-        text += "s,f,5,1,1,0,astar,flying,,1,1,1,2,0,0,1,1,1,1,1,0,0,0,0,0,0,\n";
+        text += "s,f,5,1,1,0,astar,flying,,1,1,1,2,0,0,1,1,1,1,1,0,0,0,0,0,0,,0\n";
         std::fs::write(&path, text).unwrap();
         let err = read_runs(&path).unwrap_err().to_string();
         assert!(err.contains("runs.csv:2: status:"), "{err}");

@@ -2,7 +2,8 @@
 //! its files alone (`pathbench report DIR`).
 //!
 //! Decisions: the gallery is drawn when both `paths.jsonl` and `scenarios/` are present; no
-//! height map is stored in a sweep folder, so it is drawn without shading (the legend says so).
+//! height map is stored in a sweep folder, so [`report_dir`] draws it without shading (the legend
+//! says so) and [`report_dir_with`] takes the height field from its caller.
 //! With at most [`GALLERY_ALL`] map-query pairs every one is drawn (the `typical` preset);
 //! otherwise the first [`GALLERY_PER_COUNT`] of each obstacle count, in scenario-id order.
 //! Within a map the height-map planners' paths come first (drawn on top of the legend list).
@@ -15,15 +16,26 @@ use crate::gallery::{GalleryItem, draw_gallery};
 use crate::paths::{PathLine, read_paths};
 use crate::record::{RunRecord, read_runs};
 use crate::{html, plots, summary};
+use scenarios::Scenario;
 
 /// Up to this many map-query pairs, the gallery shows all of them.
 pub const GALLERY_ALL: usize = 24;
 /// Above [`GALLERY_ALL`], this many pairs per obstacle count.
 pub const GALLERY_PER_COUNT: usize = 3;
 
+/// The height field drawn under a gallery map: `(cols, rows, heights row-major)`, or `None`.
+pub type Shading<'a> = &'a dyn Fn(&Scenario) -> Option<(usize, usize, Vec<u32>)>;
+
 /// Reads `dir/runs.csv` (and `dir/manifest.json`, `dir/paths.jsonl`, `dir/scenarios/*.json` if
-/// present) and writes `dir/summary.csv`, `dir/plots/` and `dir/index.html`.
+/// present) and writes `dir/summary.csv`, `dir/plots/` and `dir/index.html`; gallery maps are
+/// drawn without height shading.
 pub fn report_dir(dir: &Path) -> Result<(), ReportError> {
+    report_dir_with(dir, &|_| None)
+}
+
+/// [`report_dir`], with `shade` giving each gallery map's height field (the harness passes the
+/// height-map planner's model, which this crate does not know).
+pub fn report_dir_with(dir: &Path, shade: Shading<'_>) -> Result<(), ReportError> {
     let records = read_runs(&dir.join("runs.csv"))?;
     let manifest_path = dir.join("manifest.json");
     let manifest = if manifest_path.exists() {
@@ -38,7 +50,7 @@ pub fn report_dir(dir: &Path) -> Result<(), ReportError> {
     let paths_file = dir.join("paths.jsonl");
     if paths_file.exists() && dir.join("scenarios").is_dir() {
         let lines = read_paths(&paths_file)?;
-        let items = gallery_items(dir, &records, lines)?;
+        let items = gallery_items(dir, &records, lines, shade)?;
         files.extend(draw_gallery(&items, dir)?);
     }
     let index = dir.join("index.html");
@@ -51,6 +63,7 @@ fn gallery_items(
     dir: &Path,
     records: &[RunRecord],
     lines: Vec<PathLine>,
+    shade: Shading<'_>,
 ) -> Result<Vec<GalleryItem>, ReportError> {
     let mut groups: BTreeMap<(String, usize), Vec<PathLine>> = BTreeMap::new();
     for l in lines {
@@ -86,9 +99,9 @@ fn gallery_items(
         let file = scenario_file(dir, &key.0);
         let scenario = scenarios::json::read_scenario(&file)?;
         items.push(GalleryItem {
+            heights: shade(&scenario),
             scenario,
             query: key.1,
-            heights: None,
             paths: group
                 .into_iter()
                 .map(|l| (l.planner, l.status, l.length, l.path))

@@ -44,5 +44,6 @@ pub fn record(
         cells_walked: 0,
         peak_bytes: 0,
         scen_optimal: None,
+        calibration_ns: 100,
     }
 }

@@ -49,6 +49,7 @@ fn record(scenario: &str, family: &str, n: usize, seed: u64, planner: &str) -> R
         cells_walked: 0,
         peak_bytes: 0,
         scen_optimal: None,
+        calibration_ns: 100,
     }
 }
 

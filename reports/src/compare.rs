@@ -1,0 +1,423 @@
+//! Baseline comparison (`pathbench compare BASELINE CURRENT`): what changed between two run
+//! folders of the same preset, and whether any change is a regression.
+//!
+//! - Deterministic results are compared run by run, exactly (within 1e-9): status, length and
+//!   the work counters (expansions, segment checks, regions handled, corner points, cells
+//!   walked). Every change is listed; a change for the worse is a regression: a run that was
+//!   `ok` and is not, a run that became `invalid`, `panic` or `timeout`, a longer path, more work,
+//!   or a run that disappeared.
+//! - Times are compared only as ratios that survive a noisy shared machine: each planner's
+//!   median over its runs of total time (prepare + query) divided by the calibration time
+//!   measured on the same worker just before that scenario (`calibration_ns`, a fixed workload;
+//!   the manifest's whole-run figure when a record has none), so load that comes and goes
+//!   during a run divides out.
+//!   A planner whose normalised time grew by more than the tolerance (default 2x) regressed;
+//!   faster is reported, never a failure.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use crate::record::{RunRecord, Status, read_runs};
+use crate::stats;
+
+/// The default slowdown factor a normalised time may grow by before it counts as a regression.
+pub const DEFAULT_TIME_TOLERANCE: f64 = 2.0;
+
+/// Deterministic values count as changed when they differ by more than this.
+pub const EXACT: f64 = 1e-9;
+
+/// One change between baseline and current.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Change {
+    /// Planner.
+    pub planner: String,
+    /// Family.
+    pub family: String,
+    /// What changed, in words.
+    pub what: String,
+    /// True when the change is for the worse.
+    pub worse: bool,
+}
+
+/// Per planner and family, the aggregate numbers on both sides.
+#[derive(Debug, Clone, PartialEq)]
+pub struct GroupRow {
+    /// Planner.
+    pub planner: String,
+    /// Family.
+    pub family: String,
+    /// Runs (baseline, current).
+    pub runs: (usize, usize),
+    /// `ok` runs.
+    pub ok: (usize, usize),
+    /// Sum of expansions.
+    pub expansions: (u64, u64),
+    /// Sum of lengths over runs `ok` on both sides.
+    pub length: (f64, f64),
+}
+
+/// Per planner, the normalised times.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TimeRow {
+    /// Planner.
+    pub planner: String,
+    /// Median total time / calibration time (baseline, current).
+    pub normalised: (f64, f64),
+    /// current / baseline.
+    pub factor: f64,
+    /// True when `factor` exceeds the tolerance.
+    pub worse: bool,
+}
+
+/// The result of a comparison.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Comparison {
+    /// Aggregates per planner and family.
+    pub groups: Vec<GroupRow>,
+    /// Normalised times per planner.
+    pub times: Vec<TimeRow>,
+    /// Every run-level change.
+    pub changes: Vec<Change>,
+}
+
+impl Comparison {
+    /// True when anything got worse.
+    pub fn regressed(&self) -> bool {
+        self.changes.iter().any(|c| c.worse) || self.times.iter().any(|t| t.worse)
+    }
+}
+
+/// A run folder's records and what compare needs of its manifest.
+pub struct RunFolder {
+    /// The records.
+    pub records: Vec<RunRecord>,
+    /// The preset or config name.
+    pub name: String,
+    /// The calibration time, ns.
+    pub calibration_ns: f64,
+}
+
+/// Reads a run folder for comparison; the error names the file and what is missing.
+pub fn read_folder(dir: &Path) -> Result<RunFolder, String> {
+    let records = read_runs(&dir.join("runs.csv")).map_err(|e| e.to_string())?;
+    let path = dir.join("manifest.json");
+    let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    let m: serde_json::Value =
+        serde_json::from_str(&text).map_err(|e| format!("{}:{}: {e}", path.display(), e.line()))?;
+    let name = m["config"]["name"]
+        .as_str()
+        .ok_or_else(|| format!("{}: config.name: missing", path.display()))?;
+    let calibration_ns = m["calibration_ns"]
+        .as_f64()
+        .filter(|c| *c > 0.0)
+        .ok_or_else(|| {
+            format!(
+                "{}: calibration_ns: missing or not positive",
+                path.display()
+            )
+        })?;
+    Ok(RunFolder {
+        records,
+        name: name.to_string(),
+        calibration_ns,
+    })
+}
+
+/// Compares two run folders of the same preset; `Err` when they cannot be compared.
+pub fn compare(
+    base: &RunFolder,
+    cur: &RunFolder,
+    time_tolerance: f64,
+) -> Result<Comparison, String> {
+    if base.name != cur.name {
+        return Err(format!(
+            "the folders hold different presets (`{}` and `{}`)",
+            base.name, cur.name
+        ));
+    }
+    let index = |rs: &[RunRecord]| {
+        rs.iter()
+            .map(|r| (r.key(), r.clone()))
+            .collect::<BTreeMap<_, _>>()
+    };
+    let (b, c) = (index(&base.records), index(&cur.records));
+    let mut changes = Vec::new();
+    for (key, rb) in &b {
+        match c.get(key) {
+            Some(rc) => run_changes(rb, rc, &mut changes),
+            None => changes.push(change(
+                rb,
+                format!(
+                    "{} query {}: missing from the current run",
+                    rb.scenario, rb.query
+                ),
+                true,
+            )),
+        }
+    }
+    for (key, rc) in &c {
+        if !b.contains_key(key) {
+            changes.push(change(
+                rc,
+                format!(
+                    "{} query {}: new run ({})",
+                    rc.scenario,
+                    rc.query,
+                    rc.status.name()
+                ),
+                false,
+            ));
+        }
+    }
+    Ok(Comparison {
+        groups: groups(&b, &c),
+        times: times(base, cur, time_tolerance),
+        changes,
+    })
+}
+
+fn change(r: &RunRecord, what: String, worse: bool) -> Change {
+    Change {
+        planner: r.planner.clone(),
+        family: r.family.clone(),
+        what,
+        worse,
+    }
+}
+
+fn run_changes(b: &RunRecord, c: &RunRecord, out: &mut Vec<Change>) {
+    let at = format!("{} query {}", b.scenario, b.query);
+    if b.status != c.status {
+        let broke = matches!(c.status, Status::Invalid | Status::Panic | Status::Timeout);
+        let worse = (b.status == Status::Ok) || broke;
+        let why = if c.reason.is_empty() {
+            String::new()
+        } else {
+            format!(" ({})", c.reason)
+        };
+        out.push(change(
+            b,
+            format!(
+                "{at}: status {} -> {}{why}",
+                b.status.name(),
+                c.status.name()
+            ),
+            worse,
+        ));
+    }
+    if let (Some(lb), Some(lc)) = (b.length, c.length)
+        && (lc - lb).abs() > EXACT * lb.abs().max(1.0)
+    {
+        out.push(change(
+            b,
+            format!("{at}: length {lb:.9} -> {lc:.9}"),
+            lc > lb,
+        ));
+    }
+    let counters = [
+        ("expansions", b.expansions, c.expansions),
+        ("segment_checks", b.segment_checks, c.segment_checks),
+        (
+            "obstacles_handled",
+            b.obstacles_handled,
+            c.obstacles_handled,
+        ),
+        ("corner_points", b.corner_points, c.corner_points),
+        ("cells_walked", b.cells_walked, c.cells_walked),
+    ];
+    for (name, vb, vc) in counters {
+        if vb != vc {
+            out.push(change(b, format!("{at}: {name} {vb} -> {vc}"), vc > vb));
+        }
+    }
+}
+
+type Index = BTreeMap<(String, usize, String), RunRecord>;
+
+fn groups(b: &Index, c: &Index) -> Vec<GroupRow> {
+    let mut rows: BTreeMap<(String, String), GroupRow> = BTreeMap::new();
+    let mut add = |r: &RunRecord, side: usize, other: Option<&RunRecord>| {
+        let row = rows
+            .entry((r.planner.clone(), r.family.clone()))
+            .or_insert_with(|| GroupRow {
+                planner: r.planner.clone(),
+                family: r.family.clone(),
+                runs: (0, 0),
+                ok: (0, 0),
+                expansions: (0, 0),
+                length: (0.0, 0.0),
+            });
+        let both_ok = r.status == Status::Ok && other.is_some_and(|o| o.status == Status::Ok);
+        let len = if both_ok {
+            r.length.unwrap_or(0.0)
+        } else {
+            0.0
+        };
+        let ok = usize::from(r.status == Status::Ok);
+        if side == 0 {
+            row.runs.0 += 1;
+            row.ok.0 += ok;
+            row.expansions.0 += r.expansions;
+            row.length.0 += len;
+        } else {
+            row.runs.1 += 1;
+            row.ok.1 += ok;
+            row.expansions.1 += r.expansions;
+            row.length.1 += len;
+        }
+    };
+    for (k, r) in b {
+        add(r, 0, c.get(k));
+    }
+    for (k, r) in c {
+        add(r, 1, b.get(k));
+    }
+    rows.into_values().collect()
+}
+
+fn normalised_by_planner(f: &RunFolder) -> BTreeMap<String, f64> {
+    let mut per: BTreeMap<String, Vec<f64>> = BTreeMap::new();
+    for r in &f.records {
+        let cal = if r.calibration_ns > 0 {
+            r.calibration_ns as f64
+        } else {
+            f.calibration_ns
+        };
+        per.entry(r.planner.clone())
+            .or_default()
+            .push((r.model_ns + r.query_ns) as f64 / cal);
+    }
+    per.into_iter()
+        .filter_map(|(p, v)| stats::median(&v).map(|m| (p, m)))
+        .collect()
+}
+
+fn times(base: &RunFolder, cur: &RunFolder, tolerance: f64) -> Vec<TimeRow> {
+    let (nb, nc) = (normalised_by_planner(base), normalised_by_planner(cur));
+    nb.iter()
+        .filter_map(|(p, &tb)| {
+            let tc = *nc.get(p)?;
+            let factor = if tb > 0.0 { tc / tb } else { 1.0 };
+            Some(TimeRow {
+                planner: p.clone(),
+                normalised: (tb, tc),
+                factor,
+                worse: factor > tolerance,
+            })
+        })
+        .collect()
+}
+
+/// The comparison as text: the group table, the time table, then every change (worse first).
+pub fn render(cmp: &Comparison, tolerance: f64) -> String {
+    let mut s = String::new();
+    s += &format!(
+        "{:<12} {:<15} {:>11} {:>11} {:>23} {:>27}\n",
+        "planner", "family", "runs", "ok", "expansions", "length (both ok)"
+    );
+    for g in &cmp.groups {
+        s += &format!(
+            "{:<12} {:<15} {:>5}->{:<5} {:>5}->{:<5} {:>11}->{:<11} {:>13.3}->{:<13.3}\n",
+            g.planner,
+            g.family,
+            g.runs.0,
+            g.runs.1,
+            g.ok.0,
+            g.ok.1,
+            g.expansions.0,
+            g.expansions.1,
+            g.length.0,
+            g.length.1
+        );
+    }
+    s += &format!(
+        "\n{:<12} {:>14} {:>14} {:>8}  (time / calibration, tolerance {tolerance}x)\n",
+        "planner", "baseline", "current", "factor"
+    );
+    for t in &cmp.times {
+        let flag = if t.worse { "  SLOWER" } else { "" };
+        s += &format!(
+            "{:<12} {:>14.4} {:>14.4} {:>7.2}x{flag}\n",
+            t.planner, t.normalised.0, t.normalised.1, t.factor
+        );
+    }
+    let mut changes: Vec<&Change> = cmp.changes.iter().collect();
+    changes.sort_by_key(|c| !c.worse);
+    if !changes.is_empty() {
+        s += &format!(
+            "\n{} changes ({} for the worse):\n",
+            changes.len(),
+            changes.iter().filter(|c| c.worse).count()
+        );
+    }
+    for c in changes {
+        let tag = if c.worse { "WORSE" } else { "     " };
+        s += &format!("{tag} {} [{}] {}\n", c.planner, c.family, c.what);
+    }
+    s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::test_records::record;
+
+    fn folder(records: Vec<RunRecord>, cal: f64) -> RunFolder {
+        RunFolder {
+            records,
+            name: "ci".into(),
+            calibration_ns: cal,
+        }
+    }
+
+    #[test]
+    fn identical_folders_have_no_changes() {
+        let rs = vec![record("mixed", 10, "astar", Status::Ok, Some(1.2), 1_000)];
+        let cmp = compare(&folder(rs.clone(), 100.0), &folder(rs, 100.0), 2.0).unwrap();
+        assert!(cmp.changes.is_empty());
+        assert!(!cmp.regressed());
+    }
+
+    #[test]
+    fn slower_machine_is_not_a_regression_but_a_slower_planner_is() {
+        let b = vec![record("mixed", 10, "astar", Status::Ok, Some(1.2), 1_000)];
+        let mut slow = b.clone();
+        slow[0].query_ns *= 3;
+        slow[0].model_ns *= 3;
+        // Everything 3x slower, the calibration measured beside it too: no regression.
+        let mut slow_machine = slow.clone();
+        slow_machine[0].calibration_ns *= 3;
+        let cmp = compare(&folder(b.clone(), 100.0), &folder(slow_machine, 100.0), 2.0).unwrap();
+        assert!(!cmp.regressed());
+        // The planner 3x slower on the same machine: a regression.
+        let cmp = compare(&folder(b, 100.0), &folder(slow, 100.0), 2.0).unwrap();
+        assert!(cmp.regressed());
+        assert!(render(&cmp, 2.0).contains("SLOWER"));
+    }
+
+    #[test]
+    fn fewer_expansions_is_a_change_not_a_regression() {
+        let mut b = vec![record("mixed", 10, "astar", Status::Ok, Some(1.2), 1_000)];
+        b[0].expansions = 50;
+        let mut c = b.clone();
+        c[0].expansions = 40;
+        let cmp = compare(&folder(b.clone(), 1.0), &folder(c.clone(), 1.0), 2.0).unwrap();
+        assert_eq!(cmp.changes.len(), 1);
+        assert!(!cmp.regressed());
+        let cmp = compare(&folder(c, 1.0), &folder(b, 1.0), 2.0).unwrap();
+        assert!(cmp.regressed());
+        let cmp = compare(&folder(vec![], 1.0), &folder(vec![], 1.0), 2.0).unwrap();
+        assert!(cmp.changes.is_empty());
+    }
+
+    #[test]
+    fn different_presets_cannot_be_compared() {
+        let mut other = folder(vec![], 1.0);
+        other.name = "smoke".into();
+        assert!(
+            compare(&folder(vec![], 1.0), &other, 2.0)
+                .unwrap_err()
+                .contains("different presets")
+        );
+    }
+}
