@@ -3,7 +3,7 @@
 //! every region, and the corner points the planner steers by.
 //!
 //! - A **region** is an 8-connected component of blocked cells (DESIGN.md), found by one flood
-//!   fill over the flat cell array.
+//!   pass of run-based union-find over the flat cell array ([`crate::runs`]).
 //! - Its **type** counts the grid sides its bounding box reaches: type 1 none (free-standing),
 //!   type 2 one side, type 3 two or more (paper Fig. 1).
 //! - **Heights** (Rule 1: free cells 0; Rule 2: blocked cells positive; Rule 3 with Steps 1-3):
@@ -21,6 +21,7 @@
 //!   lowest-then-leftmost, in world units (`(i c, j c)`), strictly convex (no collinear vertex).
 
 use crate::region_hull::hull_corners;
+use crate::runs::{Run, label_runs};
 use crate::supercover::Occupancy;
 use scenarios::{Grid, Point};
 
@@ -67,28 +68,27 @@ pub struct HeightMap {
     rows: usize,
     cell: f64,
     label: Vec<u32>,
-    height: Vec<u32>,
     regions: Vec<Region>,
     corners: Vec<Point>,
 }
 
 impl HeightMap {
-    /// Builds the height map of `grid`. Linear in the number of cells (plus a sort of each
-    /// region's row extremes for its hull).
+    /// Builds the height map of `grid`: one scan of the cells, then work per run of blocked
+    /// cells (labels, boxes, highest points, hull candidates) and a sort per region's hull.
     pub fn build(grid: &Grid) -> HeightMap {
         let (cols, rows) = (grid.cols(), grid.rows());
+        let (runs, count) = label_runs(grid.cells(), cols, rows, true, true);
         let mut hm = HeightMap {
             cols,
             rows,
             cell: grid.cell_size(),
             label: vec![FREE; cols * rows],
-            height: vec![0; cols * rows],
-            regions: Vec::new(),
+            regions: Vec::with_capacity(count as usize),
             corners: Vec::new(),
         };
-        hm.label_regions(grid.cells());
-        hm.assign_heights();
-        let ranges = hull_corners(&hm.label, cols, rows, hm.regions.len(), &mut hm.corners);
+        hm.label_regions(&runs, count);
+        hm.find_highest_points(&runs);
+        let ranges = hull_corners(&runs, hm.regions.len(), &mut hm.corners);
         let c = hm.cell;
         for p in hm.corners.iter_mut() {
             *p = Point::new(p.x * c, p.y * c);
@@ -130,9 +130,17 @@ impl HeightMap {
         }
     }
 
-    /// The height of cell `(i, j)` (in bounds): 0 when free.
+    /// The height of cell `(i, j)` (in bounds): 0 when free, else `r(i) + s(j)` over its
+    /// region's bounding box (computed on demand from the labels; nothing per cell is stored).
     pub fn height(&self, i: usize, j: usize) -> u32 {
-        self.height[j * self.cols + i]
+        match self.label[j * self.cols + i] {
+            FREE => 0,
+            r => {
+                let reg = &self.regions[r as usize];
+                rank(i as u32, reg.imin, reg.imax, self.cols)
+                    + rank(j as u32, reg.jmin, reg.jmax, self.rows)
+            }
+        }
     }
 
     /// The corner points of region `r` (a valid label), world units, counter-clockwise.
@@ -157,84 +165,68 @@ impl HeightMap {
         &self.label
     }
 
-    fn label_regions(&mut self, blocked: &[bool]) {
-        let (cols, rows) = (self.cols as i64, self.rows as i64);
-        let mut stack: Vec<u32> = Vec::new();
-        for start in 0..blocked.len() {
-            if !blocked[start] || self.label[start] != FREE {
-                continue;
-            }
-            let r = self.regions.len() as u32;
-            let (si, sj) = ((start as i64 % cols) as u32, (start as i64 / cols) as u32);
-            let mut reg = Region {
-                imin: si,
-                imax: si,
-                jmin: sj,
-                jmax: sj,
-                kind: RegionType::FreeStanding,
-                cells: 0,
-                max_height: 0,
-                highest: Point::origin(),
-                corners: (0, 0),
-            };
-            self.label[start] = r;
-            stack.push(start as u32);
-            while let Some(k) = stack.pop() {
-                let (i, j) = (k as i64 % cols, k as i64 / cols);
-                reg.cells += 1;
-                reg.imin = reg.imin.min(i as u32);
-                reg.imax = reg.imax.max(i as u32);
-                reg.jmin = reg.jmin.min(j as u32);
-                reg.jmax = reg.jmax.max(j as u32);
-                for (di, dj) in NEIGHBOURS_8 {
-                    let (ni, nj) = (i + di, j + dj);
-                    if ni < 0 || nj < 0 || ni >= cols || nj >= rows {
-                        continue;
-                    }
-                    let n = (nj * cols + ni) as usize;
-                    if blocked[n] && self.label[n] == FREE {
-                        self.label[n] = r;
-                        stack.push(n as u32);
-                    }
-                }
-            }
+    /// Fills the cell labels and each region's bounding box, cell count and type.
+    fn label_regions(&mut self, runs: &[Run], count: u32) {
+        let empty = Region {
+            imin: u32::MAX,
+            imax: 0,
+            jmin: u32::MAX,
+            jmax: 0,
+            kind: RegionType::FreeStanding,
+            cells: 0,
+            max_height: 0,
+            highest: Point::origin(),
+            corners: (0, 0),
+        };
+        self.regions = vec![empty; count as usize];
+        for run in runs {
+            let row = run.j as usize * self.cols;
+            self.label[row + run.s as usize..row + run.e as usize].fill(run.label);
+            let reg = &mut self.regions[run.label as usize];
+            reg.imin = reg.imin.min(run.s);
+            reg.imax = reg.imax.max(run.e - 1);
+            reg.jmin = reg.jmin.min(run.j);
+            reg.jmax = reg.jmax.max(run.j);
+            reg.cells += run.e - run.s;
+        }
+        let (cols, rows) = (self.cols as u32, self.rows as u32);
+        for reg in &mut self.regions {
             let sides = [
                 reg.imin == 0,
-                reg.imax as usize == self.cols - 1,
+                reg.imax + 1 == cols,
                 reg.jmin == 0,
-                reg.jmax as usize == self.rows - 1,
+                reg.jmax + 1 == rows,
             ];
             reg.kind = match sides.iter().filter(|&&s| s).count() {
                 0 => RegionType::FreeStanding,
                 1 => RegionType::OneSide,
                 _ => RegionType::TwoOrMoreSides,
             };
-            self.regions.push(reg);
         }
     }
 
-    fn assign_heights(&mut self) {
-        let n = self.regions.len();
-        let mut sums = vec![(0.0f64, 0.0f64, 0u32); n];
-        for j in 0..self.rows {
-            for i in 0..self.cols {
-                let k = j * self.cols + i;
-                let r = self.label[k];
-                if r == FREE {
-                    continue;
-                }
-                let reg = &mut self.regions[r as usize];
-                let h = rank(i as u32, reg.imin, reg.imax, self.cols)
-                    + rank(j as u32, reg.jmin, reg.jmax, self.rows);
-                self.height[k] = h;
-                let s = &mut sums[r as usize];
-                if h > reg.max_height {
-                    reg.max_height = h;
-                    *s = (0.0, 0.0, 0);
-                }
-                if h == reg.max_height {
-                    *s = (s.0 + i as f64 + 0.5, s.1 + j as f64 + 0.5, s.2 + 1);
-                }
+    /// Each region's maximum height and highest point, run by run: along a run the row rank is
+    /// constant and the column rank unimodal, so its maximum cells form one short interval.
+    fn find_highest_points(&mut self, runs: &[Run]) {
+        let mut sums = vec![(0.0f64, 0.0f64, 0u32); self.regions.len()];
+        for run in runs {
+            let reg = &mut self.regions[run.label as usize];
+            let (lo, hi) = argmax_interval(run.s, run.e - 1, reg.imin, reg.imax, self.cols);
+            let h = rank(lo, reg.imin, reg.imax, self.cols)
+                + rank(run.j, reg.jmin, reg.jmax, self.rows);
+            let s = &mut sums[run.label as usize];
+            if h > reg.max_height {
+                reg.max_height = h;
+                *s = (0.0, 0.0, 0);
+            }
+            if h == reg.max_height {
+                let n = hi - lo + 1;
+                let xs = f64::from(n) * (f64::from(lo) + f64::from(hi) + 1.0) / 2.0;
+                *s = (
+                    s.0 + xs,
+                    s.1 + f64::from(n) * (f64::from(run.j) + 0.5),
+                    s.2 + n,
+                );
             }
         }
         for (reg, s) in self.regions.iter_mut().zip(sums) {
@@ -258,16 +250,22 @@ impl Occupancy for HeightMap {
     }
 }
 
-const NEIGHBOURS_8: [(i64, i64); 8] = [
-    (-1, -1),
-    (0, -1),
-    (1, -1),
-    (-1, 0),
-    (1, 0),
-    (-1, 1),
-    (0, 1),
-    (1, 1),
-];
+/// The cells of `[a, b]` (inside a region spanning `[lo, hi]` on an axis of `n` cells) where
+/// [`rank`] is largest: `rank` rises to a plateau `[p1, p2]` and falls after it.
+fn argmax_interval(a: u32, b: u32, lo: u32, hi: u32, n: usize) -> (u32, u32) {
+    let (p1, p2) = match (lo == 0, hi as usize == n - 1) {
+        (true, false) => (lo, lo),
+        (false, true) => (hi, hi),
+        _ => ((lo + hi) / 2, (lo + hi).div_ceil(2)),
+    };
+    if b < p1 {
+        (b, b)
+    } else if a > p2 {
+        (a, a)
+    } else {
+        (a.max(p1), b.min(p2))
+    }
+}
 
 /// The rank of index `x` in a region spanning `[lo, hi]` on an axis of `n` cells (Steps 2-3):
 /// rising towards the one border the region reaches, else from 1 at both edges inwards.

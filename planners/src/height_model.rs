@@ -10,6 +10,7 @@
 
 use crate::height_map::HeightMap;
 use crate::planner::Counters;
+use crate::runs::label_runs;
 use crate::supercover::{Occupancy, walk};
 use scenarios::{Point, World, rasterise};
 
@@ -28,35 +29,15 @@ const NONE: u32 = u32::MAX;
 impl Model {
     /// Rasterises `world` and builds its height map and free-space components.
     pub fn new(world: &World) -> Model {
-        let hm = HeightMap::build(&rasterise(world));
+        let grid = rasterise(world);
+        let hm = HeightMap::build(&grid);
         let (cols, rows) = (hm.cols(), hm.rows());
         let tol = 1e-9 * (cols.max(rows) as f64) * hm.cell_size();
         let mut comp = vec![NONE; cols * rows];
-        let labels = hm.labels();
-        let mut stack = Vec::new();
-        let mut next = 0;
-        for s in 0..comp.len() {
-            if labels[s] != crate::height_map::FREE || comp[s] != NONE {
-                continue;
-            }
-            comp[s] = next;
-            stack.push(s);
-            while let Some(k) = stack.pop() {
-                let (i, j) = (k % cols, k / cols);
-                let around = [
-                    (i > 0).then(|| k - 1),
-                    (i + 1 < cols).then(|| k + 1),
-                    (j > 0).then(|| k - cols),
-                    (j + 1 < rows).then(|| k + cols),
-                ];
-                for n in around.into_iter().flatten() {
-                    if labels[n] == crate::height_map::FREE && comp[n] == NONE {
-                        comp[n] = next;
-                        stack.push(n);
-                    }
-                }
-            }
-            next += 1;
+        let (runs, _) = label_runs(grid.cells(), cols, rows, false, false);
+        for run in &runs {
+            let row = run.j as usize * cols;
+            comp[row + run.s as usize..row + run.e as usize].fill(run.label);
         }
         Model { hm, comp, tol }
     }

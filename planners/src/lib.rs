@@ -6,6 +6,7 @@
 //!   points and path shortening.
 //! - [`height_map`]: the three-dimensional-like map (regions, types, heights, highest points,
 //!   corner points); [`region_hull`]: the regions' convex hull corners.
+//! - [`runs`]: run-based union-find labelling of grid components.
 //! - [`height_model`]: what both height-map planners share (model, segment check, marks).
 //! - [`supercover`]: the supercover walk of a segment over a grid.
 //!
@@ -18,6 +19,7 @@ pub mod heightmap;
 pub mod heightmap_plus;
 pub mod planner;
 pub mod region_hull;
+pub mod runs;
 pub mod supercover;
 
 pub use heightmap::HeightMapPlanner;

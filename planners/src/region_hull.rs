@@ -1,51 +1,28 @@
 //! Corner points of the height map's regions: the convex hull of each region's cell corners,
-//! from one pass over the rows (each row's leftmost and rightmost cell of a region are the only
+//! from the runs of blocked cells (each row's leftmost and rightmost cell of a region are the only
 //! candidates) and Andrew's monotone chain on integer grid vertices.
 
-use crate::height_map::FREE;
+use crate::runs::Run;
 use scenarios::Point;
 
 /// Appends to `out` the strictly convex hull vertices (counter-clockwise, starting from the
-/// lowest-x-then-lowest-y vertex) of every region `0..regions` of the row-major `label` array
-/// (`cols x rows`, [`FREE`] or a region index), in cell units, and returns each region's index
+/// lowest-x-then-lowest-y vertex) of every region `0..regions`, given the runs of blocked cells
+/// in row-major order with their region labels, in cell units, and returns each region's index
 /// range in `out`.
-pub fn hull_corners(
-    label: &[u32],
-    cols: usize,
-    rows: usize,
-    regions: usize,
-    out: &mut Vec<Point>,
-) -> Vec<(u32, u32)> {
-    // Row extremes per region, grouped by region with a counting sort (rows stay in order).
-    let mut runs: Vec<(u32, u32, u32, u32)> = Vec::new();
-    for j in 0..rows {
-        let row = &label[j * cols..(j + 1) * cols];
-        let mut i = 0;
-        while i < cols {
-            let r = row[i];
-            if r == FREE {
-                i += 1;
-                continue;
-            }
-            let s = i;
-            while i < cols && row[i] != FREE {
-                i += 1;
-            }
-            runs.push((r, j as u32, s as u32, i as u32));
-        }
-    }
+pub fn hull_corners(runs: &[Run], regions: usize, out: &mut Vec<Point>) -> Vec<(u32, u32)> {
+    // Runs grouped by region with a counting sort (rows stay in order).
     let mut start = vec![0u32; regions + 1];
-    for &(r, ..) in &runs {
-        start[r as usize + 1] += 1;
+    for run in runs {
+        start[run.label as usize + 1] += 1;
     }
     for r in 0..regions {
         start[r + 1] += start[r];
     }
     let mut fill = start.clone();
-    let mut sorted = vec![(0u32, 0u32, 0u32, 0u32); runs.len()];
-    for &run in &runs {
-        let slot = &mut fill[run.0 as usize];
-        sorted[*slot as usize] = run;
+    let mut sorted = vec![(0u32, 0u32, 0u32); runs.len()];
+    for run in runs {
+        let slot = &mut fill[run.label as usize];
+        sorted[*slot as usize] = (run.j, run.s, run.e);
         *slot += 1;
     }
     let mut pts: Vec<(i64, i64)> = Vec::new();
@@ -56,11 +33,11 @@ pub fn hull_corners(
         let group = &sorted[start[r] as usize..start[r + 1] as usize];
         let mut k = 0;
         while k < group.len() {
-            let j = group[k].1;
-            let (mut lo, mut hi) = (group[k].2, group[k].3);
-            while k < group.len() && group[k].1 == j {
-                lo = lo.min(group[k].2);
-                hi = hi.max(group[k].3);
+            let j = group[k].0;
+            let (mut lo, mut hi) = (group[k].1, group[k].2);
+            while k < group.len() && group[k].0 == j {
+                lo = lo.min(group[k].1);
+                hi = hi.max(group[k].2);
                 k += 1;
             }
             let (j, lo, hi) = (i64::from(j), i64::from(lo), i64::from(hi));
@@ -110,24 +87,26 @@ mod tests {
 
     #[test]
     fn rectangle_and_l_shape() {
-        // 5 x 4 grid; region 0: cells (1..=2, 1..=2); region 1: an L at (4, 0..=2) + (3, 0).
-        let mut label = vec![FREE; 20];
-        for (i, j) in [(1, 1), (2, 1), (1, 2), (2, 2)] {
-            label[j * 5 + i] = 0;
+        // 6 x 4 grid: a square at (1..=2, 1..=2) and an L at (5, 0..=2) + (4, 0).
+        let mut cells = vec![false; 24];
+        let square = [(1, 1), (2, 1), (1, 2), (2, 2)];
+        let l_shape = [(5, 0), (5, 1), (5, 2), (4, 0)];
+        for (i, j) in square.into_iter().chain(l_shape) {
+            cells[j * 6 + i] = true;
         }
-        for (i, j) in [(4, 0), (4, 1), (4, 2), (3, 0)] {
-            label[j * 5 + i] = 1;
-        }
+        let (runs, n) = crate::runs::label_runs(&cells, 6, 4, true, true);
+        assert_eq!(n, 2);
         let mut out = Vec::new();
-        let ranges = hull_corners(&label, 5, 4, 2, &mut out);
+        let ranges = hull_corners(&runs, 2, &mut out);
         let p = |x: f64, y: f64| Point::new(x, y);
+        // Region 0 is the L (its first cell, (4, 0), comes first row by row).
         assert_eq!(
             out[ranges[0].0 as usize..ranges[0].1 as usize],
-            [p(1., 1.), p(3., 1.), p(3., 3.), p(1., 3.)]
+            [p(4., 0.), p(6., 0.), p(6., 3.), p(5., 3.), p(4., 1.)]
         );
         assert_eq!(
             out[ranges[1].0 as usize..ranges[1].1 as usize],
-            [p(3., 0.), p(5., 0.), p(5., 3.), p(4., 3.), p(3., 1.)]
+            [p(1., 1.), p(3., 1.), p(3., 3.), p(1., 3.)]
         );
     }
 }

@@ -1,0 +1,58 @@
+//! Criterion benches of `heightmap` and `heightmap+`: prepare (rasterise + height map) and query,
+//! at 10, 50, 100 and 200 random rectangles on 100 x 100 and 500 x 500 grids (cell 1).
+//! A query bench cycles through the scenario's queries, one query per iteration.
+
+use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use planners::{HeightMapPlanner, HeightMapPlusPlanner, Planner};
+use scenarios::Scenario;
+use scenarios::generators::{Family, GenParams, generate};
+use std::hint::black_box;
+use std::time::Duration;
+
+const COUNTS: [usize; 4] = [10, 50, 100, 200];
+const SIZES: [f64; 2] = [100.0, 500.0];
+const QUERIES: usize = 16;
+
+fn scenario(size: f64, obstacles: usize) -> Scenario {
+    let mut params = GenParams::new(Family::Rectangles, obstacles, 7);
+    params.width = size;
+    params.height = size;
+    params.queries = QUERIES;
+    generate(&params).expect("rectangles scenario")
+}
+
+fn benches(c: &mut Criterion) {
+    let planners: [&dyn Planner; 2] = [&HeightMapPlanner, &HeightMapPlusPlanner];
+    for size in SIZES {
+        for n in COUNTS {
+            let sc = scenario(size, n);
+            let id = format!("{size}x{size}/n{n}");
+            let mut g = c.benchmark_group("heightmap");
+            g.bench_with_input(BenchmarkId::new("prepare", &id), &sc, |b, sc| {
+                b.iter(|| HeightMapPlanner.prepare(black_box(&sc.world)))
+            });
+            for planner in planners {
+                let mut prepared = planner.prepare(&sc.world);
+                let mut k = 0;
+                let name = format!("query/{}", planner.name());
+                g.bench_with_input(BenchmarkId::new(name, &id), &sc, |b, sc| {
+                    b.iter(|| {
+                        let q = &sc.queries[k % sc.queries.len()];
+                        k += 1;
+                        prepared.query(black_box(q.start), black_box(q.goal))
+                    })
+                });
+            }
+            g.finish();
+        }
+    }
+}
+
+criterion_group! {
+    name = heightmap;
+    config = Criterion::default()
+        .warm_up_time(Duration::from_millis(500))
+        .measurement_time(Duration::from_secs(2));
+    targets = benches
+}
+criterion_main!(heightmap);
