@@ -1,9 +1,12 @@
 //! Criterion benches of `heightmap` and `heightmap+`: prepare (rasterise + height map) and query,
 //! at 10, 50, 100 and 200 random rectangles on 100 x 100 and 500 x 500 grids (cell 1).
-//! A query bench cycles through the scenario's queries, one query per iteration.
+//! A query bench cycles through up to 16 queries the grid can solve (start and goal in one
+//! free-space component, drawn from 256 generated queries on the same seeded world), one query
+//! per iteration; dense maps where fewer are solvable use what there is, and maps with none use
+//! the unsolvable ones (then every query is a prompt `NoPath`).
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
-use planners::{HeightMapPlanner, HeightMapPlusPlanner, Planner};
+use planners::{HeightMapPlanner, HeightMapPlusPlanner, Outcome, Planner};
 use scenarios::Scenario;
 use scenarios::generators::{Family, GenParams, generate};
 use std::hint::black_box;
@@ -17,8 +20,24 @@ fn scenario(size: f64, obstacles: usize) -> Scenario {
     let mut params = GenParams::new(Family::Rectangles, obstacles, 7);
     params.width = size;
     params.height = size;
-    params.queries = QUERIES;
-    generate(&params).expect("rectangles scenario")
+    params.queries = 256;
+    let mut sc = generate(&params).expect("rectangles scenario");
+    let mut prepared = HeightMapPlusPlanner.prepare(&sc.world);
+    let solvable: Vec<_> = (sc.queries.iter())
+        .filter(|q| prepared.query(q.start, q.goal).outcome != Outcome::NoPath)
+        .take(QUERIES)
+        .cloned()
+        .collect();
+    eprintln!(
+        "{size} x {size}, {obstacles} obstacles: {} solvable queries",
+        solvable.len()
+    );
+    if solvable.is_empty() {
+        sc.queries.truncate(QUERIES);
+    } else {
+        sc.queries = solvable;
+    }
+    sc
 }
 
 fn benches(c: &mut Criterion) {
@@ -28,10 +47,11 @@ fn benches(c: &mut Criterion) {
             let sc = scenario(size, n);
             let id = format!("{size}x{size}/n{n}");
             let mut g = c.benchmark_group("heightmap");
-            g.bench_with_input(BenchmarkId::new("prepare", &id), &sc, |b, sc| {
-                b.iter(|| HeightMapPlanner.prepare(black_box(&sc.world)))
-            });
             for planner in planners {
+                let name = format!("prepare/{}", planner.name());
+                g.bench_with_input(BenchmarkId::new(name, &id), &sc, |b, sc| {
+                    b.iter(|| planner.prepare(black_box(&sc.world)))
+                });
                 let mut prepared = planner.prepare(&sc.world);
                 let mut k = 0;
                 let name = format!("query/{}", planner.name());

@@ -202,15 +202,22 @@ mod property {
     use scenarios::generators::{Family, GenParams, generate};
 
     proptest! {
-        #![proptest_config(ProptestConfig { cases: 72, ..ProptestConfig::default() })]
+        #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
 
         /// Over random scenarios of every family: every path either planner returns starts and
         /// ends at the query's points and stays in free cells (independent walk); every query
         /// terminates with a path, `NoPath` or a named failure, and repeats identically.
         #[test]
-        fn paths_stay_free(family in 0..Family::ALL.len(), obstacles in 1usize..80, seed: u64) {
+        fn paths_stay_free(
+            family in 0..Family::ALL.len(),
+            obstacles in 1usize..80,
+            seed: u64,
+            cell in prop::sample::select(vec![1.0, 1.0, 0.7, 2.5]),
+        ) {
             let mut params = GenParams::new(Family::ALL[family], obstacles, seed);
             params.queries = 3;
+            params.cell_size = cell;
+            params.min_clearance = 1.5 * cell;
             let Ok(scenario) = generate(&params) else { return Ok(()) };
             for planner in [&HeightMapPlanner as &dyn Planner, &HeightMapPlusPlanner] {
                 let mut prepared = planner.prepare(&scenario.world);
