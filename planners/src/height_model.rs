@@ -195,3 +195,75 @@ pub fn peak_side(m: &Model, r: usize, a: Point, b: Point) -> f64 {
     }
     if balance < 0 { -1.0 } else { 1.0 }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use scenarios::Obstacle;
+
+    fn model(obstacles: Vec<Obstacle>) -> Model {
+        Model::new(&World::new(20.0, 20.0, 1.0, obstacles).unwrap())
+    }
+
+    fn rect(x0: f64, y0: f64, x1: f64, y1: f64) -> Obstacle {
+        Obstacle::rectangle(x0, y0, x1, y1).unwrap()
+    }
+
+    #[test]
+    fn marks_count_fresh_items_per_query() {
+        let mut m = Marks::default();
+        m.reset(3);
+        assert!(m.mark(1) && !m.mark(1) && m.mark(2));
+        assert_eq!(m.count(), 2);
+        m.reset(3);
+        assert!(!m.is_marked(1) && m.mark(1));
+        assert_eq!(m.count(), 1);
+    }
+
+    #[test]
+    fn components_and_corners() {
+        let m = model(vec![rect(-1.0, 8.0, 21.0, 10.0), rect(4.0, 2.0, 6.0, 4.0)]);
+        assert!(!m.connected(Point::new(2.0, 2.0), Point::new(2.0, 15.0)));
+        assert!(m.connected(Point::new(2.0, 2.0), Point::new(15.0, 5.0)));
+        assert!(
+            !m.connected(Point::new(5.0, 3.0), Point::new(15.0, 5.0)),
+            "inside a block"
+        );
+        assert!(m.corner_is_free(Point::new(4.0, 2.0)));
+        assert!(!m.corner_is_free(Point::new(5.0, 3.0)));
+        assert!(
+            !m.corner_is_free(Point::new(0.0, 9.0)),
+            "buried in the wall and the border"
+        );
+    }
+
+    #[test]
+    fn scan_lists_regions_in_the_order_met() {
+        let m = model(vec![rect(12.0, 4.0, 14.0, 6.0), rect(4.0, 4.0, 6.0, 6.0)]);
+        let (a, b) = (Point::new(1.0, 5.5), Point::new(19.0, 5.5));
+        let mut scan = Scan::default();
+        let mut k = Counters::default();
+        assert!(!scan.check(&m, a, b, true, &mut k));
+        let first = m.hm.region_at(4, 5).unwrap() as u32;
+        let second = m.hm.region_at(12, 5).unwrap() as u32;
+        assert_eq!(scan.met, [first, second]);
+        assert!(!scan.check(&m, b, a, false, &mut k));
+        assert_eq!(scan.met, [second]);
+        assert!(scan.check(&m, a, Point::new(1.0, 19.0), true, &mut k));
+        assert_eq!(k.segment_checks, 3);
+    }
+
+    #[test]
+    fn peak_on_the_line_puts_the_inferior_side_where_fewer_cells_are() {
+        // An upside-down L; the horizontal line through its highest point has more of its
+        // cells above than below.
+        let m = model(vec![rect(4.0, 2.0, 6.0, 12.0), rect(6.0, 10.0, 12.0, 12.0)]);
+        let peak = m.hm.regions()[0].highest;
+        let (a, b) = (Point::new(0.0, peak.y), Point::new(20.0, peak.y));
+        assert!(peak.y < 9.0, "{peak:?}");
+        // More cells lie above (left of a -> b) than below, so the peak counts as left (+1).
+        let above = scenarios::math::orient(a, b, Point::new(9.0, 11.0)).signum();
+        assert_eq!(peak_side(&m, 0, a, b), above);
+        assert_eq!(peak_side(&m, 0, b, a), -above);
+    }
+}

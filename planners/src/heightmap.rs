@@ -188,3 +188,49 @@ impl Prepared for PreparedHeightMap {
         QueryResult { outcome, counters }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use scenarios::Obstacle;
+
+    fn model(obstacles: Vec<Obstacle>) -> Model {
+        Model::new(&World::new(40.0, 40.0, 1.0, obstacles).unwrap())
+    }
+
+    #[test]
+    fn farthest_inferior_corner_and_ties() {
+        let m = model(vec![Obstacle::rectangle(15.0, 10.0, 25.0, 22.0).unwrap()]);
+        let mut k = Counters::default();
+        // Peak (20, 16) above the line y = 14: the lower corners tie; the one met first wins.
+        let (a, b) = (Point::new(5.0, 14.0), Point::new(35.0, 14.0));
+        let (_, c) = farthest_inferior(&m, 0, a, b, &mut k).unwrap();
+        assert_eq!(c, Point::new(15.0, 10.0));
+        let (_, c) = farthest_inferior(&m, 0, b, a, &mut k).unwrap();
+        assert_eq!(c, Point::new(25.0, 10.0));
+        assert_eq!(k.corner_points, 8);
+        // A line along the bottom edge has no corner strictly below it.
+        let (a, b) = (Point::new(5.0, 10.0), Point::new(35.0, 10.0));
+        assert_eq!(
+            farthest_inferior(&m, 0, a, b, &mut k),
+            Err("no_inferior_corner")
+        );
+    }
+
+    #[test]
+    fn queries_repeat_identically() {
+        let w = World::new(
+            40.0,
+            40.0,
+            1.0,
+            vec![Obstacle::rectangle(15.0, 10.0, 25.0, 22.0).unwrap()],
+        )
+        .unwrap();
+        let mut p = HeightMapPlanner.prepare(&w);
+        let (s, g) = (Point::new(5.0, 14.0), Point::new(35.0, 17.0));
+        let first = p.query(s, g);
+        assert!(matches!(first.outcome, Outcome::Path(_)));
+        assert_eq!(p.query(s, g), first);
+        assert_eq!(HeightMapPlanner.name(), "heightmap");
+    }
+}

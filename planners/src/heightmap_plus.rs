@@ -303,3 +303,34 @@ fn boundary_corners(m: &Model) -> (Vec<Point>, Vec<(u32, u32)>) {
     }
     (found.into_iter().map(|e| e.1).collect(), ranges)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use scenarios::Obstacle;
+
+    #[test]
+    fn convex_boundary_corners_of_a_u() {
+        let r = |x0, y0, x1, y1| Obstacle::rectangle(x0, y0, x1, y1).unwrap();
+        let u = vec![
+            r(10.0, 10.0, 30.0, 13.0),
+            r(10.0, 13.0, 13.0, 30.0),
+            r(27.0, 13.0, 30.0, 30.0),
+        ];
+        let m = Model::new(&World::new(40.0, 40.0, 1.0, u).unwrap());
+        let (pts, ranges) = boundary_corners(&m);
+        assert_eq!(ranges, [(0, 6)]);
+        let p = |x, y| Point::new(x, y);
+        for q in [
+            p(10., 10.),
+            p(30., 10.),
+            p(10., 30.),
+            p(13., 30.),
+            p(27., 30.),
+            p(30., 30.),
+        ] {
+            assert!(pts.contains(&q), "{q:?}");
+        }
+        assert_eq!(HeightMapPlusPlanner.name(), "heightmap+");
+    }
+}
