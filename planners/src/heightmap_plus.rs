@@ -30,7 +30,7 @@
 
 use crate::height_model::{Marks, Model, Scan, peak_side};
 use crate::planner::{Counters, Outcome, Planner, Prepared, QueryResult};
-use crate::supercover::Occupancy;
+use crate::region_hull::boundary_corners;
 use scenarios::math::orient;
 use scenarios::{Point, World};
 
@@ -80,7 +80,7 @@ impl PreparedHeightMapPlus {
     /// Models `world` and lists every region's convex boundary corners.
     pub fn new(world: &World) -> Self {
         let model = Model::new(world);
-        let (boundary, ranges) = boundary_corners(&model);
+        let (boundary, ranges) = boundary_corners(&model.hm);
         PreparedHeightMapPlus {
             model,
             boundary,
@@ -272,65 +272,5 @@ impl Prepared for PreparedHeightMapPlus {
             Err(reason) => Outcome::Failed(reason),
         };
         QueryResult { outcome, counters }
-    }
-}
-
-/// Every grid vertex with exactly one blocked cell around it (cells outside the grid count as
-/// blocked), grouped by that cell's region: points in world units and each region's range.
-fn boundary_corners(m: &Model) -> (Vec<Point>, Vec<(u32, u32)>) {
-    let hm = &m.hm;
-    let c = hm.cell_size();
-    let mut found: Vec<(u32, Point)> = Vec::new();
-    for y in 0..=hm.rows() as i64 {
-        for x in 0..=hm.cols() as i64 {
-            let around = [(x - 1, y - 1), (x, y - 1), (x - 1, y), (x, y)];
-            let mut blocked = around.iter().filter(|&&(i, j)| hm.blocked(i, j));
-            if let (Some(&(i, j)), None) = (blocked.next(), blocked.next())
-                && let Some(r) = hm.region_at(i, j)
-            {
-                found.push((r as u32, Point::new(x as f64 * c, y as f64 * c)));
-            }
-        }
-    }
-    found.sort_by_key(|e| e.0);
-    let mut ranges = vec![(0u32, 0u32); hm.regions().len()];
-    for (n, &(r, _)) in found.iter().enumerate() {
-        let e = &mut ranges[r as usize];
-        if e.1 == 0 {
-            e.0 = n as u32;
-        }
-        e.1 = n as u32 + 1;
-    }
-    (found.into_iter().map(|e| e.1).collect(), ranges)
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-    use scenarios::Obstacle;
-
-    #[test]
-    fn convex_boundary_corners_of_a_u() {
-        let r = |x0, y0, x1, y1| Obstacle::rectangle(x0, y0, x1, y1).unwrap();
-        let u = vec![
-            r(10.0, 10.0, 30.0, 13.0),
-            r(10.0, 13.0, 13.0, 30.0),
-            r(27.0, 13.0, 30.0, 30.0),
-        ];
-        let m = Model::new(&World::new(40.0, 40.0, 1.0, u).unwrap());
-        let (pts, ranges) = boundary_corners(&m);
-        assert_eq!(ranges, [(0, 6)]);
-        let p = |x, y| Point::new(x, y);
-        for q in [
-            p(10., 10.),
-            p(30., 10.),
-            p(10., 30.),
-            p(13., 30.),
-            p(27., 30.),
-            p(30., 30.),
-        ] {
-            assert!(pts.contains(&q), "{q:?}");
-        }
-        assert_eq!(HeightMapPlusPlanner.name(), "heightmap+");
     }
 }
