@@ -1,11 +1,13 @@
 //! Criterion benches of `heightmap` and `heightmap+`: prepare (rasterise + height map) and query,
 //! at 10, 50, 100 and 200 random rectangles on 100 x 100 and 500 x 500 grids (cell 1).
+//! `rasterise` and `height_map` split the prepare time of `heightmap` into its two main parts.
 //! A query bench cycles through up to 16 queries the grid can solve (start and goal in one
 //! free-space component, drawn from 256 generated queries on the same seeded world), one query
 //! per iteration; dense maps where fewer are solvable use what there is, and maps with none use
 //! the unsolvable ones (then every query is a prompt `NoPath`).
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use planners::height_map::HeightMap;
 use planners::{HeightMapPlanner, HeightMapPlusPlanner, Outcome, Planner};
 use scenarios::Scenario;
 use scenarios::generators::{Family, GenParams, generate};
@@ -47,6 +49,13 @@ fn benches(c: &mut Criterion) {
             let sc = scenario(size, n);
             let id = format!("{size}x{size}/n{n}");
             let mut g = c.benchmark_group("heightmap");
+            let grid = scenarios::rasterise(&sc.world);
+            g.bench_with_input(BenchmarkId::new("rasterise", &id), &sc, |b, sc| {
+                b.iter(|| scenarios::rasterise(black_box(&sc.world)))
+            });
+            g.bench_with_input(BenchmarkId::new("height_map", &id), &grid, |b, grid| {
+                b.iter(|| HeightMap::build(black_box(grid)))
+            });
             for planner in planners {
                 let name = format!("prepare/{}", planner.name());
                 g.bench_with_input(BenchmarkId::new(name, &id), &sc, |b, sc| {
