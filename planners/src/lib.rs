@@ -6,6 +6,7 @@
 //!   points and path shortening.
 //! - [`height_map`]: the three-dimensional-like map (regions, types, heights, highest points,
 //!   corner points); [`region_hull`]: the regions' convex hull corners.
+//! - [`runs`]: run-based union-find labelling of grid components.
 //! - [`height_model`]: what both height-map planners share (model, segment check, marks).
 //! - [`supercover`]: the supercover walk of a segment over a grid.
 //! - [`visgraph`]: visibility graph + A*, the exact Euclidean optimum in the polygon world;
@@ -34,6 +35,7 @@ pub mod lattice;
 pub mod planner;
 pub mod potential;
 pub mod region_hull;
+pub mod runs;
 pub mod sectors;
 pub mod supercover;
 pub mod visgraph;
