@@ -24,6 +24,7 @@ pub struct Edge {
 pub struct EdgeGrid {
     edges: Vec<Edge>,
     cell: f64,
+    inv_cell: f64,
     pad: f64,
     cols: usize,
     rows: usize,
@@ -45,6 +46,7 @@ impl EdgeGrid {
         let mut grid = EdgeGrid {
             edges,
             cell,
+            inv_cell: 1.0 / cell,
             pad,
             cols,
             rows,
@@ -98,9 +100,10 @@ impl EdgeGrid {
         Some((c0, c1, r0, r1))
     }
 
-    /// Cell indices covering `[lo, hi]` along one axis with `n` cells, clamped.
+    /// Cell indices covering `[lo, hi]` along one axis with `n` cells, clamped (the cast
+    /// truncates, which is the floor for non-negative values and saturates negatives to 0).
     fn span(&self, lo: f64, hi: f64, n: usize) -> (usize, usize) {
-        let clamp = |v: f64| ((v / self.cell).floor().max(0.0) as usize).min(n - 1);
+        let clamp = |v: f64| ((v * self.inv_cell) as usize).min(n - 1);
         (clamp(lo), clamp(hi))
     }
 
@@ -139,36 +142,34 @@ impl EdgeGrid {
     /// of, walking from `p`'s end towards `q`'s; stops early, returning false, when `visit` does.
     /// An id may be reported by several cells.
     pub fn along_segment(&self, p: Point, q: Point, mut visit: impl FnMut(&[u32]) -> bool) -> bool {
-        let (c0, c1) = self.span(p.x.min(q.x) - self.pad, p.x.max(q.x) + self.pad, self.cols);
-        let dx = q.x - p.x;
-        let forward = dx >= 0.0;
+        let (xmin, xmax) = (p.x.min(q.x), p.x.max(q.x));
+        let (c0, c1) = self.span(xmin - self.pad, xmax + self.pad, self.cols);
+        let (dx, dy) = (q.x - p.x, q.y - p.y);
+        let slope = if dx == 0.0 { 0.0 } else { dy / dx };
+        let (forward, up) = (dx >= 0.0, dy >= 0.0);
+        let (ymin, ymax) = (p.y.min(q.y), p.y.max(q.y));
         for k in 0..=(c1 - c0) {
             let c = if forward { c0 + k } else { c1 - k };
-            let (ylo, yhi) = self.column_y_range(p, q, c);
+            let (ylo, yhi) = if dx == 0.0 {
+                (ymin, ymax)
+            } else {
+                let lo = (c as f64 * self.cell - self.pad).max(xmin);
+                let hi = ((c + 1) as f64 * self.cell + self.pad).min(xmax);
+                let (ya, yb) = (p.y + slope * (lo - p.x), p.y + slope * (hi - p.x));
+                (ya.min(yb).max(ymin), ya.max(yb).min(ymax))
+            };
             let (r0, r1) = self.span(ylo - self.pad, yhi + self.pad, self.rows);
-            let up = q.y >= p.y;
+            let base = r0 * self.cols + c;
             for m in 0..=(r1 - r0) {
-                let r = if up { r0 + m } else { r1 - m };
-                if !visit(self.cell_items(c, r)) {
+                let r = if up { m } else { r1 - r0 - m };
+                let cell = base + r * self.cols;
+                let ids = &self.items[self.offsets[cell] as usize..self.offsets[cell + 1] as usize];
+                if !ids.is_empty() && !visit(ids) {
                     return false;
                 }
             }
         }
         true
-    }
-
-    /// The y range the segment covers inside column `c` (padded in x).
-    fn column_y_range(&self, p: Point, q: Point, c: usize) -> (f64, f64) {
-        let (xmin, xmax) = (p.x.min(q.x), p.x.max(q.x));
-        let lo = (c as f64 * self.cell - self.pad).max(xmin);
-        let hi = ((c + 1) as f64 * self.cell + self.pad).min(xmax);
-        let dx = q.x - p.x;
-        if dx == 0.0 || lo > hi {
-            return (p.y.min(q.y), p.y.max(q.y));
-        }
-        let y_at = |x: f64| p.y + (q.y - p.y) * ((x - p.x) / dx).clamp(0.0, 1.0);
-        let (ya, yb) = (y_at(lo), y_at(hi));
-        (ya.min(yb), ya.max(yb))
     }
 }
 
