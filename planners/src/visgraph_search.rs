@@ -9,7 +9,10 @@ use scenarios::Point;
 
 use crate::planner::{Counters, Outcome};
 use crate::visgraph::Node;
-use crate::visibility::Visibility;
+use crate::visibility::{Sight, Visibility};
+
+/// How many recent blocking edges the build tries before a full segment check.
+const BLOCKERS: usize = 4;
 
 /// The visibility graph between vertex nodes (compressed adjacency rows, Euclidean costs).
 #[derive(Debug, Clone)]
@@ -24,14 +27,39 @@ impl Graph {
     pub fn build(nodes: Vec<Node>, vis: &mut Visibility) -> Self {
         let n = nodes.len();
         let mut rows: Vec<Vec<(u32, f64)>> = vec![Vec::new(); n];
+        let mut cands: Vec<(f64, u32)> = Vec::new();
         for i in 0..n {
             let (a, pa) = (&nodes[i], nodes[i].pos);
+            cands.clear();
             for (j, b) in nodes.iter().enumerate().skip(i + 1) {
                 let r = b.pos - pa;
-                if a.is_tangent(r) && b.is_tangent(r) && vis.segment_is_free(pa, b.pos) {
-                    let c = r.norm();
-                    rows[i].push((j as u32, c));
-                    rows[j].push((i as u32, c));
+                if a.is_tangent(r) && b.is_tangent(r) {
+                    cands.push((pseudo_angle(r.x, r.y), j as u32));
+                }
+            }
+            // In angular order around `a`, consecutive candidates tend to share their blocker.
+            cands.sort_unstable_by(|x, y| x.0.total_cmp(&y.0));
+            let mut blockers = [u32::MAX; BLOCKERS];
+            let mut next = 0;
+            for &(_, j) in &cands {
+                let pb = nodes[j as usize].pos;
+                if blockers
+                    .iter()
+                    .any(|&e| e != u32::MAX && vis.crosses(e, pa, pb))
+                {
+                    continue;
+                }
+                match vis.check(pa, pb) {
+                    Sight::Free => {
+                        let c = (pb - pa).norm();
+                        rows[i].push((j, c));
+                        rows[j as usize].push((i as u32, c));
+                    }
+                    Sight::Crossed(e) => {
+                        blockers[next] = e;
+                        next = (next + 1) % BLOCKERS;
+                    }
+                    Sight::Touched => {}
                 }
             }
         }
@@ -62,6 +90,13 @@ impl Graph {
     fn row(&self, k: usize) -> &[(u32, f64)] {
         &self.targets[self.offsets[k] as usize..self.offsets[k + 1] as usize]
     }
+}
+
+/// A monotone stand-in for the angle of `(x, y)` in `[0, 4)` (the "diamond angle"), cheaper
+/// than `atan2`; only used to order candidates.
+fn pseudo_angle(x: f64, y: f64) -> f64 {
+    let t = y / (x.abs() + y.abs());
+    if x < 0.0 { 2.0 - t } else { (4.0 + t) % 4.0 }
 }
 
 /// An open-list entry; `checked` is false for a start or goal edge not yet tested.

@@ -12,10 +12,22 @@
 //! boundary, so each is wholly free or wholly inside, and deciding the rules of
 //! [`crate::sectors`] at every contact point decides the segment (`p` itself must be free).
 
-use scenarios::{Point, Vector, World, math::orient};
+use scenarios::math::{orient, segments_cross_properly};
+use scenarios::{Point, Vector, World};
 
 use crate::edge_grid::{Edge, EdgeGrid};
 use crate::sectors::{Ray, blocks_departure, blocks_passage};
+
+/// The verdict on one segment.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Sight {
+    /// The segment is free.
+    Free,
+    /// It crosses this edge (an index into [`EdgeGrid::edges`]) properly.
+    Crossed(u32),
+    /// It is blocked at a contact point (enters material there, or passes a zero-width gap).
+    Touched,
+}
 
 /// Segment checks and point queries over one world's edges, with reusable buffers.
 #[derive(Debug, Clone)]
@@ -84,9 +96,23 @@ impl Visibility {
     /// True when the segment `p q` is free. Contract: `p` and `q` are free points (in the
     /// closed workspace and in no obstacle's interior); a degenerate segment (`p == q`) is free.
     pub fn segment_is_free(&mut self, p: Point, q: Point) -> bool {
+        self.check(p, q) == Sight::Free
+    }
+
+    /// True when the segment `p q` crosses edge `id` properly (then it is blocked, whatever
+    /// else it meets): the cheap first test against a cached blocker.
+    pub fn crosses(&self, id: u32, p: Point, q: Point) -> bool {
+        let e = &self.grid.edges()[id as usize];
+        segments_cross_properly(p, q, e.a, e.b)
+    }
+
+    /// Decides the segment `p q` (same contract as [`Visibility::segment_is_free`]), naming the
+    /// edge it crosses properly when that is why it is blocked.
+    pub fn check(&mut self, p: Point, q: Point) -> Sight {
         if p == q {
-            return true;
+            return Sight::Free;
         }
+        let mut crossed = u32::MAX;
         let stamp = self.next_stamp();
         let Visibility {
             grid,
@@ -106,12 +132,19 @@ impl Visibility {
                 }
                 *slot = stamp;
                 if !classify(&edges[id as usize], p, q, contacts, collinear) {
+                    crossed = id;
                     return false;
                 }
             }
             true
         });
-        clear && contacts_allow(&mut self.contacts, &self.collinear, &mut self.rays, p, q)
+        if !clear {
+            Sight::Crossed(crossed)
+        } else if contacts_allow(&mut self.contacts, &self.collinear, &mut self.rays, p, q) {
+            Sight::Free
+        } else {
+            Sight::Touched
+        }
     }
 
     /// Appends to `out` the boundary rays of every edge (and border) through `x`, sorted by
