@@ -1,5 +1,5 @@
 //! Integration tests of `visgraph`: a brute-force property test on small degenerate worlds,
-//! named edge cases, and the any-angle optimum on arena.map.
+//! named edge cases, every generator family, and the any-angle optimum on arena.map.
 
 #[path = "visgraph/arena.rs"]
 mod arena;
@@ -7,6 +7,8 @@ mod arena;
 mod brute;
 #[path = "visgraph/cases.rs"]
 mod cases;
+#[path = "visgraph/families.rs"]
+mod families;
 
 use planners::{Outcome, Planner, VisGraph};
 use proptest::prelude::*;

@@ -43,6 +43,18 @@ impl<'a> Brute<'a> {
         !self.world.is_free(p)
     }
 
+    /// Material farther than the validator's tolerance `1e-9 max(W, H)` from every edge (a
+    /// midpoint computed in floating point may fall a rounding error inside its own edge).
+    fn deep_material(&self, p: Point) -> bool {
+        let tol = 1e-9 * self.world.width().max(self.world.height());
+        let near = |&(a, b): &(Point, Point)| {
+            let ab: Vector = b - a;
+            let t = ((p - a).dot(&ab) / ab.norm_squared()).clamp(0.0, 1.0);
+            (a + ab * t - p).norm() <= tol
+        };
+        self.material(p) && !self.edges.iter().any(near)
+    }
+
     /// The angles of every boundary ray at `x` (obstacle edges and workspace border).
     fn boundary_angles(&self, x: Point) -> Vec<f64> {
         let mut out = Vec::new();
@@ -133,7 +145,7 @@ impl<'a> Brute<'a> {
         let th = angle(d);
         for w in ts.windows(2) {
             let mid = at((w[0] + w[1]) / 2.0);
-            if self.material(mid) || self.passage_blocked(mid, th) {
+            if self.deep_material(mid) || self.passage_blocked(mid, th) {
                 return false;
             }
         }
