@@ -151,3 +151,49 @@ pub fn convex_nodes(world: &World, vis: &mut Visibility) -> Vec<Node> {
     }
     nodes
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use scenarios::Obstacle;
+
+    fn prepared(obstacles: Vec<Obstacle>) -> VisGraphPrepared {
+        VisGraphPrepared::new(&World::new(10.0, 10.0, 1.0, obstacles).unwrap())
+    }
+
+    #[test]
+    fn square_gives_four_nodes_and_its_sides() {
+        let p = prepared(vec![Obstacle::rectangle(4., 4., 6., 6.).unwrap()]);
+        assert_eq!(p.nodes().len(), 4);
+        assert_eq!(p.edge_count(), 4, "diagonals cross the square");
+    }
+
+    #[test]
+    fn overlap_drops_inside_vertices_and_border_corners_are_not_nodes() {
+        let p = prepared(vec![
+            Obstacle::rectangle(2., 2., 6., 6.).unwrap(),
+            Obstacle::rectangle(4., 4., 8., 8.).unwrap(),
+            Obstacle::rectangle(0., 0., 1., 1.).unwrap(),
+        ]);
+        let has = |x, y| p.nodes().iter().any(|n| n.pos == Point::new(x, y));
+        assert!(!has(4., 4.) && !has(6., 6.), "inside the other square");
+        assert!(!has(6., 4.) && !has(4., 6.), "reflex corners of the union");
+        assert!(has(2., 2.) && has(8., 8.) && has(1., 1.));
+        assert!(!has(0., 0.) && !has(1., 0.) && !has(0., 1.));
+    }
+
+    #[test]
+    fn query_counts_and_failures() {
+        let mut p = prepared(vec![Obstacle::rectangle(4., 4., 6., 6.).unwrap()]);
+        let r = p.query(Point::new(5., 1.), Point::new(5., 9.));
+        let Outcome::Path(path) = &r.outcome else {
+            panic!("expected a path, got {:?}", r.outcome);
+        };
+        let len: f64 = path.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+        assert_eq!(path.len(), 4);
+        assert!((len - (2.0 + 2.0 * 10f64.sqrt())).abs() < 1e-12);
+        assert!(r.counters.expansions >= 3 && r.counters.segment_checks >= 2);
+        let bad = p.query(Point::new(5., 5.), Point::new(1., 1.)).outcome;
+        assert_eq!(bad, Outcome::Failed("endpoint_not_free"));
+    }
+}

@@ -248,3 +248,34 @@ impl Search {
         path
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pseudo_angle_is_monotone_in_the_true_angle() {
+        let mut last = -1.0;
+        for k in 0..360 {
+            let a = (k as f64).to_radians();
+            let v = pseudo_angle(a.cos(), a.sin());
+            assert!(v > last && (0.0..4.0).contains(&v), "{k}: {v}");
+            last = v;
+        }
+    }
+
+    #[test]
+    fn open_list_pops_smallest_f_then_largest_g() {
+        let e = |f, g| Entry {
+            f,
+            g,
+            node: 0,
+            parent: 0,
+            checked: true,
+        };
+        let mut heap = BinaryHeap::from(vec![e(3.0, 1.0), e(2.0, 0.5), e(2.0, 1.5)]);
+        assert_eq!(heap.pop().map(|x| x.g), Some(1.5));
+        assert_eq!(heap.pop().map(|x| x.g), Some(0.5));
+        assert_eq!(heap.pop().map(|x| x.f), Some(3.0));
+    }
+}

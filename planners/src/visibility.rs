@@ -277,3 +277,62 @@ fn contacts_allow(
     }
     true
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use scenarios::Obstacle;
+
+    fn vis(obstacles: Vec<Obstacle>) -> Visibility {
+        Visibility::new(&World::new(10.0, 10.0, 1.0, obstacles).unwrap())
+    }
+
+    #[test]
+    fn crossing_an_obstacle_names_the_edge() {
+        let mut v = vis(vec![Obstacle::rectangle(4., 4., 6., 6.).unwrap()]);
+        let (p, q) = (Point::new(0., 5.), Point::new(10., 5.));
+        let Sight::Crossed(e) = v.check(p, q) else {
+            panic!("expected a crossing");
+        };
+        assert!(v.crosses(e, p, q));
+        assert!(v.segment_is_free(Point::new(0., 6.), Point::new(10., 6.)));
+        assert!(v.segment_is_free(Point::new(4., 4.), Point::new(6., 4.)));
+        assert!(!v.segment_is_free(Point::new(4., 4.), Point::new(6., 6.)));
+    }
+
+    #[test]
+    fn border_contacts_seal() {
+        let mut v = vis(vec![Obstacle::rectangle(4., 8., 6., 10.).unwrap()]);
+        assert_eq!(
+            v.check(Point::new(0., 10.), Point::new(10., 10.)),
+            Sight::Touched
+        );
+        assert!(v.segment_is_free(Point::new(0., 0.), Point::new(10., 0.)));
+        let mut v = vis(vec![
+            Obstacle::new(vec![
+                Point::new(5., 10.),
+                Point::new(4., 8.),
+                Point::new(6., 8.),
+            ])
+            .unwrap(),
+        ]);
+        assert_eq!(
+            v.check(Point::new(0., 10.), Point::new(10., 10.)),
+            Sight::Touched
+        );
+        assert!(v.segment_is_free(Point::new(0., 10.), Point::new(5., 10.)));
+    }
+
+    #[test]
+    fn rays_at_a_shared_corner() {
+        let mut v = vis(vec![
+            Obstacle::rectangle(2., 2., 5., 5.).unwrap(),
+            Obstacle::rectangle(5., 5., 8., 8.).unwrap(),
+        ]);
+        let mut rays = Vec::new();
+        v.rays_at(Point::new(5., 5.), &mut rays);
+        assert_eq!(rays.len(), 4);
+        assert!(rays.windows(2).all(|w| w[0].obstacle <= w[1].obstacle));
+        assert!(!v.segment_is_free(Point::new(3., 7.), Point::new(7., 3.)));
+    }
+}
