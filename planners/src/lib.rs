@@ -1,14 +1,15 @@
 //! The planners pathbench evaluates, behind one object-safe [`Planner`] trait.
 //!
 //! - [`planner`]: the [`Planner`] / [`Prepared`] traits, [`Outcome`] and work [`Counters`].
-//! - [`visgraph`]: visibility graph + A*, the exact Euclidean optimum in the polygon world;
-//!   helpers [`visibility`] (the segment-in-free-space predicate), [`sectors`] (local material
-//!   around a boundary point), [`edge_grid`] (uniform-grid edge index) and [`visgraph_search`]
-//!   (graph and lazy A*).
+//! - [`visgraph`]: visibility graph + A*, the exact Euclidean optimum in the polygon world.
+//!   Its helpers: [`visibility`] (the segment-in-free-space predicate), [`contacts`] (a
+//!   segment's contacts with the edges), [`sectors`] (local material around a boundary point),
+//!   [`edge_grid`] (uniform-grid edge index) and [`visgraph_search`] (graph and lazy A*).
 //!
 //! Algorithms are plain functions over plain data (grids, point lists); the trait objects only
 //! wrap them so the harness can hold a list of planners.
 
+pub mod contacts;
 pub mod edge_grid;
 pub mod planner;
 pub mod sectors;
