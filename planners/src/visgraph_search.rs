@@ -38,7 +38,7 @@ impl Graph {
                 }
             }
             // In angular order around `a`, consecutive candidates tend to share their blocker.
-            cands.sort_unstable_by(|x, y| x.0.total_cmp(&y.0));
+            cands.sort_unstable_by_key(|c| c.0.to_bits());
             let mut blockers = [u32::MAX; BLOCKERS];
             let mut next = 0;
             for &(_, j) in &cands {
@@ -96,7 +96,13 @@ impl Graph {
 /// than `atan2`; only used to order candidates.
 fn pseudo_angle(x: f64, y: f64) -> f64 {
     let t = y / (x.abs() + y.abs());
-    if x < 0.0 { 2.0 - t } else { (4.0 + t) % 4.0 }
+    if x < 0.0 {
+        2.0 - t
+    } else if t < 0.0 {
+        4.0 + t
+    } else {
+        t + 0.0 // turns -0.0 into 0.0, so the bit patterns sort like the values
+    }
 }
 
 /// An open-list entry; `checked` is false for a start or goal edge not yet tested.

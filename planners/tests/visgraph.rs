@@ -1,5 +1,6 @@
 //! Integration tests of `visgraph`: a brute-force property test on small degenerate worlds,
-//! named edge cases, every generator family, and the any-angle optimum on arena.map.
+//! named edge cases, every generator family, the any-angle optimum on arena.map, and bounds on every MovingAI
+//! development-set scenario.
 
 #[path = "visgraph/arena.rs"]
 mod arena;
@@ -9,6 +10,8 @@ mod brute;
 mod cases;
 #[path = "visgraph/families.rs"]
 mod families;
+#[path = "visgraph/movingai.rs"]
+mod movingai;
 
 use planners::{Outcome, Planner, VisGraph};
 use proptest::prelude::*;
