@@ -64,6 +64,7 @@ impl Node {
 #[derive(Debug, Clone)]
 pub struct VisGraphPrepared {
     world: World,
+    boxes: Vec<(Point, Point)>,
     vis: Visibility,
     graph: Graph,
     search: Search,
@@ -78,6 +79,7 @@ impl VisGraphPrepared {
         let search = Search::new(graph.nodes().len());
         VisGraphPrepared {
             world: world.clone(),
+            boxes: world.obstacles().iter().map(|o| o.bbox()).collect(),
             vis,
             graph,
             search,
@@ -101,7 +103,13 @@ impl Prepared for VisGraphPrepared {
             corner_points: self.graph.nodes().len() as u64,
             ..Counters::default()
         };
-        if self.world.check_endpoint(start).is_err() || self.world.check_endpoint(goal).is_err() {
+        let free = |p: Point| {
+            p.x.is_finite()
+                && p.y.is_finite()
+                && self.world.in_workspace(p)
+                && !inside_any(&self.world, &self.boxes, p)
+        };
+        if !free(start) || !free(goal) {
             return QueryResult {
                 outcome: Outcome::Failed("endpoint_not_free"),
                 counters,
@@ -120,6 +128,17 @@ impl Prepared for VisGraphPrepared {
     }
 }
 
+/// True when `p` lies in the open interior of an obstacle (`boxes` are their bounding boxes).
+fn inside_any(world: &World, boxes: &[(Point, Point)], p: Point) -> bool {
+    boxes.iter().enumerate().any(|(k, (lo, hi))| {
+        p.x > lo.x
+            && p.x < hi.x
+            && p.y > lo.y
+            && p.y < hi.y
+            && world.obstacles()[k].locate(p) == Location::Inside
+    })
+}
+
 /// The convex free-space vertices of `world`, deduplicated, in a stable order.
 pub fn convex_nodes(world: &World, vis: &mut Visibility) -> Vec<Node> {
     let mut points: Vec<Point> = world
@@ -134,14 +153,7 @@ pub fn convex_nodes(world: &World, vis: &mut Visibility) -> Vec<Node> {
     let mut rays: Vec<Ray> = Vec::new();
     let mut nodes = Vec::new();
     for p in points {
-        let inside = boxes.iter().enumerate().any(|(k, (lo, hi))| {
-            p.x > lo.x
-                && p.x < hi.x
-                && p.y > lo.y
-                && p.y < hi.y
-                && world.obstacles()[k].locate(p) == Location::Inside
-        });
-        if inside {
+        if inside_any(world, &boxes, p) {
             continue;
         }
         vis.rays_at(p, &mut rays);

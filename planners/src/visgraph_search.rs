@@ -180,15 +180,24 @@ impl Search {
             _ => goal,
         };
         let h = |p: Point| (goal - p).norm();
-        self.heap.clear();
-        let direct = h(start);
-        self.push(t, s, direct, 0.0, false);
+        // All start edges at once: heapify is linear, pushing one by one is not.
+        let mut open = std::mem::take(&mut self.heap).into_vec();
+        open.clear();
+        let entry = |node, g: f64, h: f64| Entry {
+            f: g + h,
+            g,
+            node,
+            parent: s,
+            checked: false,
+        };
+        open.push(entry(t, h(start), 0.0));
         for (v, node) in graph.nodes.iter().enumerate() {
             let r = start - node.pos;
             if node.pos != start && node.is_tangent(r) {
-                self.push(v as u32, s, r.norm(), h(node.pos), false);
+                open.push(entry(v as u32, r.norm(), h(node.pos)));
             }
         }
+        self.heap = BinaryHeap::from(open);
         self.closed[s as usize] = self.stamp;
         while let Some(e) = self.heap.pop() {
             let k = e.node as usize;
