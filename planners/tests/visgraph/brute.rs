@@ -125,32 +125,32 @@ impl<'a> Brute<'a> {
         }
         let d = q - p;
         let len2 = d.norm_squared();
-        let mut ts = vec![0.0, 1.0];
+        // Contact parameters with their exact points (vertices are used as they are, so the
+        // rules are applied at the true contact, not at a rounded re-computation of it).
+        let mut ts: Vec<(f64, Point)> = vec![(0.0, p), (1.0, q)];
         for &(a, b) in &self.edges {
             for v in [a, b] {
                 if on_segment(v, p, q) {
-                    ts.push((v - p).dot(&d) / len2);
+                    ts.push(((v - p).dot(&d) / len2, v));
                 }
             }
             let (oa, ob) = (orient(p, q, a), orient(p, q, b));
             if segments_cross_properly(p, q, a, b) {
-                let t = oa / (oa - ob);
-                let x = a + (b - a) * t;
-                ts.push(((x - p).dot(&d) / len2).clamp(0.0, 1.0));
+                let x = a + (b - a) * (oa / (oa - ob));
+                ts.push((((x - p).dot(&d) / len2).clamp(0.0, 1.0), x));
             }
         }
-        ts.sort_by(f64::total_cmp);
-        ts.dedup();
-        let at = |t: f64| p + d * t;
+        ts.sort_by(|x, y| x.0.total_cmp(&y.0));
+        ts.dedup_by(|x, y| x.1 == y.1);
         let th = angle(d);
         for w in ts.windows(2) {
-            let mid = at((w[0] + w[1]) / 2.0);
+            let mid = Point::from((w[0].1.coords + w[1].1.coords) / 2.0);
             if self.deep_material(mid) || self.passage_blocked(mid, th) {
                 return false;
             }
         }
-        for &t in &ts[1..ts.len() - 1] {
-            if self.passage_blocked(at(t), th) {
+        for &(_, x) in &ts[1..ts.len() - 1] {
+            if self.passage_blocked(x, th) {
                 return false;
             }
         }
