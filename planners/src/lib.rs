@@ -19,12 +19,17 @@
 //!   named failures ([`PotentialField`]).
 //! - [`lattice`]: the 8-connected move masks both grid baselines share; [`astar_search`]: the
 //!   A* core; [`distance_transform`]: the exact Euclidean distance transform of a grid.
+//! - [`visgraph`]: visibility graph + A*, the exact Euclidean optimum in the polygon world.
+//!   Its helpers: [`visibility`] (the segment-in-free-space predicate), [`contacts`] (a
+//!   segment's contacts with the edges), [`sectors`] (local material around a boundary point),
+//!   [`edge_grid`] (uniform-grid edge index) and [`visgraph_search`] (graph and lazy A*).
 //!
 //! Algorithms are plain functions over plain data (grids, point lists); the trait objects only
 //! wrap them so the harness can hold a list of planners.
 
 pub mod astar;
 pub mod astar_search;
+pub mod contacts;
 pub mod distance_transform;
 pub mod edge_grid;
 pub mod height_map;

@@ -64,6 +64,7 @@ impl Node {
 #[derive(Debug, Clone)]
 pub struct VisGraphPrepared {
     world: World,
+    boxes: Vec<(Point, Point)>,
     vis: Visibility,
     graph: Graph,
     search: Search,
@@ -78,6 +79,7 @@ impl VisGraphPrepared {
         let search = Search::new(graph.nodes().len());
         VisGraphPrepared {
             world: world.clone(),
+            boxes: world.obstacles().iter().map(|o| o.bbox()).collect(),
             vis,
             graph,
             search,
@@ -101,7 +103,13 @@ impl Prepared for VisGraphPrepared {
             corner_points: self.graph.nodes().len() as u64,
             ..Counters::default()
         };
-        if self.world.check_endpoint(start).is_err() || self.world.check_endpoint(goal).is_err() {
+        let free = |p: Point| {
+            p.x.is_finite()
+                && p.y.is_finite()
+                && self.world.in_workspace(p)
+                && !inside_any(&self.world, &self.boxes, p)
+        };
+        if !free(start) || !free(goal) {
             return QueryResult {
                 outcome: Outcome::Failed("endpoint_not_free"),
                 counters,
@@ -120,6 +128,17 @@ impl Prepared for VisGraphPrepared {
     }
 }
 
+/// True when `p` lies in the open interior of an obstacle (`boxes` are their bounding boxes).
+fn inside_any(world: &World, boxes: &[(Point, Point)], p: Point) -> bool {
+    boxes.iter().enumerate().any(|(k, (lo, hi))| {
+        p.x > lo.x
+            && p.x < hi.x
+            && p.y > lo.y
+            && p.y < hi.y
+            && world.obstacles()[k].locate(p) == Location::Inside
+    })
+}
+
 /// The convex free-space vertices of `world`, deduplicated, in a stable order.
 pub fn convex_nodes(world: &World, vis: &mut Visibility) -> Vec<Node> {
     let mut points: Vec<Point> = world
@@ -134,14 +153,7 @@ pub fn convex_nodes(world: &World, vis: &mut Visibility) -> Vec<Node> {
     let mut rays: Vec<Ray> = Vec::new();
     let mut nodes = Vec::new();
     for p in points {
-        let inside = boxes.iter().enumerate().any(|(k, (lo, hi))| {
-            p.x > lo.x
-                && p.x < hi.x
-                && p.y > lo.y
-                && p.y < hi.y
-                && world.obstacles()[k].locate(p) == Location::Inside
-        });
-        if inside {
+        if inside_any(world, &boxes, p) {
             continue;
         }
         vis.rays_at(p, &mut rays);
@@ -150,4 +162,50 @@ pub fn convex_nodes(world: &World, vis: &mut Visibility) -> Vec<Node> {
         }
     }
     nodes
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use scenarios::Obstacle;
+
+    fn prepared(obstacles: Vec<Obstacle>) -> VisGraphPrepared {
+        VisGraphPrepared::new(&World::new(10.0, 10.0, 1.0, obstacles).unwrap())
+    }
+
+    #[test]
+    fn square_gives_four_nodes_and_its_sides() {
+        let p = prepared(vec![Obstacle::rectangle(4., 4., 6., 6.).unwrap()]);
+        assert_eq!(p.nodes().len(), 4);
+        assert_eq!(p.edge_count(), 4, "diagonals cross the square");
+    }
+
+    #[test]
+    fn overlap_drops_inside_vertices_and_border_corners_are_not_nodes() {
+        let p = prepared(vec![
+            Obstacle::rectangle(2., 2., 6., 6.).unwrap(),
+            Obstacle::rectangle(4., 4., 8., 8.).unwrap(),
+            Obstacle::rectangle(0., 0., 1., 1.).unwrap(),
+        ]);
+        let has = |x, y| p.nodes().iter().any(|n| n.pos == Point::new(x, y));
+        assert!(!has(4., 4.) && !has(6., 6.), "inside the other square");
+        assert!(!has(6., 4.) && !has(4., 6.), "reflex corners of the union");
+        assert!(has(2., 2.) && has(8., 8.) && has(1., 1.));
+        assert!(!has(0., 0.) && !has(1., 0.) && !has(0., 1.));
+    }
+
+    #[test]
+    fn query_counts_and_failures() {
+        let mut p = prepared(vec![Obstacle::rectangle(4., 4., 6., 6.).unwrap()]);
+        let r = p.query(Point::new(5., 1.), Point::new(5., 9.));
+        let Outcome::Path(path) = &r.outcome else {
+            panic!("expected a path, got {:?}", r.outcome);
+        };
+        let len: f64 = path.windows(2).map(|w| (w[1] - w[0]).norm()).sum();
+        assert_eq!(path.len(), 4);
+        assert!((len - (2.0 + 2.0 * 10f64.sqrt())).abs() < 1e-12);
+        assert!(r.counters.expansions >= 3 && r.counters.segment_checks >= 2);
+        let bad = p.query(Point::new(5., 5.), Point::new(1., 1.)).outcome;
+        assert_eq!(bad, Outcome::Failed("endpoint_not_free"));
+    }
 }

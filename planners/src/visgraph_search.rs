@@ -9,7 +9,10 @@ use scenarios::Point;
 
 use crate::planner::{Counters, Outcome};
 use crate::visgraph::Node;
-use crate::visibility::Visibility;
+use crate::visibility::{Sight, Visibility};
+
+/// How many recent blocking edges the build tries before a full segment check.
+const BLOCKERS: usize = 4;
 
 /// The visibility graph between vertex nodes (compressed adjacency rows, Euclidean costs).
 #[derive(Debug, Clone)]
@@ -24,14 +27,39 @@ impl Graph {
     pub fn build(nodes: Vec<Node>, vis: &mut Visibility) -> Self {
         let n = nodes.len();
         let mut rows: Vec<Vec<(u32, f64)>> = vec![Vec::new(); n];
+        let mut cands: Vec<(f64, u32)> = Vec::new();
         for i in 0..n {
             let (a, pa) = (&nodes[i], nodes[i].pos);
+            cands.clear();
             for (j, b) in nodes.iter().enumerate().skip(i + 1) {
                 let r = b.pos - pa;
-                if a.is_tangent(r) && b.is_tangent(r) && vis.segment_is_free(pa, b.pos) {
-                    let c = r.norm();
-                    rows[i].push((j as u32, c));
-                    rows[j].push((i as u32, c));
+                if a.is_tangent(r) && b.is_tangent(r) {
+                    cands.push((pseudo_angle(r.x, r.y), j as u32));
+                }
+            }
+            // In angular order around `a`, consecutive candidates tend to share their blocker.
+            cands.sort_unstable_by_key(|c| c.0.to_bits());
+            let mut blockers = [u32::MAX; BLOCKERS];
+            let mut next = 0;
+            for &(_, j) in &cands {
+                let pb = nodes[j as usize].pos;
+                if blockers
+                    .iter()
+                    .any(|&e| e != u32::MAX && vis.crosses(e, pa, pb))
+                {
+                    continue;
+                }
+                match vis.check(pa, pb) {
+                    Sight::Free => {
+                        let c = (pb - pa).norm();
+                        rows[i].push((j, c));
+                        rows[j as usize].push((i as u32, c));
+                    }
+                    Sight::Crossed(e) => {
+                        blockers[next] = e;
+                        next = (next + 1) % BLOCKERS;
+                    }
+                    Sight::Touched => {}
                 }
             }
         }
@@ -61,6 +89,19 @@ impl Graph {
 
     fn row(&self, k: usize) -> &[(u32, f64)] {
         &self.targets[self.offsets[k] as usize..self.offsets[k + 1] as usize]
+    }
+}
+
+/// A monotone stand-in for the angle of `(x, y)` in `[0, 4)` (the "diamond angle"), cheaper
+/// than `atan2`; only used to order candidates.
+fn pseudo_angle(x: f64, y: f64) -> f64 {
+    let t = y / (x.abs() + y.abs());
+    if x < 0.0 {
+        2.0 - t
+    } else if t < 0.0 {
+        4.0 + t
+    } else {
+        t + 0.0 // turns -0.0 into 0.0, so the bit patterns sort like the values
     }
 }
 
@@ -139,15 +180,24 @@ impl Search {
             _ => goal,
         };
         let h = |p: Point| (goal - p).norm();
-        self.heap.clear();
-        let direct = h(start);
-        self.push(t, s, direct, 0.0, false);
+        // All start edges at once: heapify is linear, pushing one by one is not.
+        let mut open = std::mem::take(&mut self.heap).into_vec();
+        open.clear();
+        let entry = |node, g: f64, h: f64| Entry {
+            f: g + h,
+            g,
+            node,
+            parent: s,
+            checked: false,
+        };
+        open.push(entry(t, h(start), 0.0));
         for (v, node) in graph.nodes.iter().enumerate() {
             let r = start - node.pos;
             if node.pos != start && node.is_tangent(r) {
-                self.push(v as u32, s, r.norm(), h(node.pos), false);
+                open.push(entry(v as u32, r.norm(), h(node.pos)));
             }
         }
+        self.heap = BinaryHeap::from(open);
         self.closed[s as usize] = self.stamp;
         while let Some(e) = self.heap.pop() {
             let k = e.node as usize;
@@ -211,5 +261,36 @@ impl Search {
         }
         path.reverse();
         path
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn pseudo_angle_is_monotone_in_the_true_angle() {
+        let mut last = -1.0;
+        for k in 0..360 {
+            let a = (k as f64).to_radians();
+            let v = pseudo_angle(a.cos(), a.sin());
+            assert!(v > last && (0.0..4.0).contains(&v), "{k}: {v}");
+            last = v;
+        }
+    }
+
+    #[test]
+    fn open_list_pops_smallest_f_then_largest_g() {
+        let e = |f, g| Entry {
+            f,
+            g,
+            node: 0,
+            parent: 0,
+            checked: true,
+        };
+        let mut heap = BinaryHeap::from(vec![e(3.0, 1.0), e(2.0, 0.5), e(2.0, 1.5)]);
+        assert_eq!(heap.pop().map(|x| x.g), Some(1.5));
+        assert_eq!(heap.pop().map(|x| x.g), Some(0.5));
+        assert_eq!(heap.pop().map(|x| x.f), Some(3.0));
     }
 }

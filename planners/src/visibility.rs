@@ -12,10 +12,23 @@
 //! boundary, so each is wholly free or wholly inside, and deciding the rules of
 //! [`crate::sectors`] at every contact point decides the segment (`p` itself must be free).
 
-use scenarios::{Point, Vector, World, math::orient};
+use scenarios::math::segments_cross_properly;
+use scenarios::{Point, World};
 
+use crate::contacts::{classify, contacts_allow, push_rays};
 use crate::edge_grid::{Edge, EdgeGrid};
-use crate::sectors::{Ray, blocks_departure, blocks_passage};
+use crate::sectors::Ray;
+
+/// The verdict on one segment.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Sight {
+    /// The segment is free.
+    Free,
+    /// It crosses this edge (an index into [`EdgeGrid::edges`]) properly.
+    Crossed(u32),
+    /// It is blocked at a contact point (enters material there, or passes a zero-width gap).
+    Touched,
+}
 
 /// Segment checks and point queries over one world's edges, with reusable buffers.
 #[derive(Debug, Clone)]
@@ -84,9 +97,23 @@ impl Visibility {
     /// True when the segment `p q` is free. Contract: `p` and `q` are free points (in the
     /// closed workspace and in no obstacle's interior); a degenerate segment (`p == q`) is free.
     pub fn segment_is_free(&mut self, p: Point, q: Point) -> bool {
+        self.check(p, q) == Sight::Free
+    }
+
+    /// True when the segment `p q` crosses edge `id` properly (then it is blocked, whatever
+    /// else it meets): the cheap first test against a cached blocker.
+    pub fn crosses(&self, id: u32, p: Point, q: Point) -> bool {
+        let e = &self.grid.edges()[id as usize];
+        segments_cross_properly(p, q, e.a, e.b)
+    }
+
+    /// Decides the segment `p q` (same contract as [`Visibility::segment_is_free`]), naming the
+    /// edge it crosses properly when that is why it is blocked.
+    pub fn check(&mut self, p: Point, q: Point) -> Sight {
         if p == q {
-            return true;
+            return Sight::Free;
         }
+        let mut crossed = u32::MAX;
         let stamp = self.next_stamp();
         let Visibility {
             grid,
@@ -106,12 +133,19 @@ impl Visibility {
                 }
                 *slot = stamp;
                 if !classify(&edges[id as usize], p, q, contacts, collinear) {
+                    crossed = id;
                     return false;
                 }
             }
             true
         });
-        clear && contacts_allow(&mut self.contacts, &self.collinear, &mut self.rays, p, q)
+        if !clear {
+            Sight::Crossed(crossed)
+        } else if contacts_allow(&mut self.contacts, &self.collinear, &mut self.rays, p, q) {
+            Sight::Free
+        } else {
+            Sight::Touched
+        }
     }
 
     /// Appends to `out` the boundary rays of every edge (and border) through `x`, sorted by
@@ -134,113 +168,61 @@ impl Visibility {
     }
 }
 
-/// Rays of edge `e` at a point `x` on the closed edge (nothing when `x` is off it).
-fn push_rays(e: &Edge, x: Point, out: &mut Vec<Ray>) {
-    for_rays(e, x, |r| out.push(r));
-}
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use scenarios::Obstacle;
 
-/// Calls `f` with each ray of edge `e` at a point `x` on the closed edge.
-fn for_rays(e: &Edge, x: Point, mut f: impl FnMut(Ray)) {
-    let ray = |dir: Vector, ccw_material| Ray {
-        dir,
-        obstacle: e.obstacle,
-        ccw_material,
-    };
-    if x == e.a {
-        f(ray(e.b - e.a, true));
-    } else if x == e.b {
-        f(ray(e.a - e.b, false));
-    } else if orient(e.a, e.b, x) == 0.0 && within_box(x, e.a, e.b) {
-        f(ray(e.b - e.a, true));
-        f(ray(e.a - e.b, false));
+    fn vis(obstacles: Vec<Obstacle>) -> Visibility {
+        Visibility::new(&World::new(10.0, 10.0, 1.0, obstacles).unwrap())
     }
-}
 
-/// True when `x` lies in the bounding box of `a b` (used after an exact collinearity test).
-fn within_box(x: Point, a: Point, b: Point) -> bool {
-    x.x >= a.x.min(b.x) && x.x <= a.x.max(b.x) && x.y >= a.y.min(b.y) && x.y <= a.y.max(b.y)
-}
-
-/// Classifies edge `e` against segment `p q`: false on a proper crossing, else records its
-/// contacts (edge vertices on the segment, segment ends on the edge) with their rays, and keeps
-/// an edge overlapping the segment in `collinear` (it passes through every contact inside the
-/// overlap, not only its own).
-fn classify(
-    e: &Edge,
-    p: Point,
-    q: Point,
-    contacts: &mut Vec<(Point, Ray)>,
-    collinear: &mut Vec<Edge>,
-) -> bool {
-    let (oa, ob) = (orient(p, q, e.a), orient(p, q, e.b));
-    if (oa > 0.0 && ob > 0.0) || (oa < 0.0 && ob < 0.0) {
-        return true;
-    }
-    let (op, oq) = (orient(e.a, e.b, p), orient(e.a, e.b, q));
-    if (op > 0.0 && oq > 0.0) || (op < 0.0 && oq < 0.0) {
-        return true;
-    }
-    if oa * ob < 0.0 && op * oq < 0.0 {
-        return false;
-    }
-    let before = contacts.len();
-    let mut touch = |x: Point| for_rays(e, x, |r| contacts.push((x, r)));
-    if oa == 0.0 && within_box(e.a, p, q) {
-        touch(e.a);
-    }
-    if ob == 0.0 && within_box(e.b, p, q) {
-        touch(e.b);
-    }
-    if op == 0.0 && within_box(p, e.a, e.b) {
-        touch(p);
-    }
-    if oq == 0.0 && within_box(q, e.a, e.b) {
-        touch(q);
-    }
-    if oa == 0.0 && ob == 0.0 && contacts.len() > before {
-        collinear.push(*e);
-    }
-    true
-}
-
-/// Applies the passage rule at every contact strictly inside `p q` and the departure rule at
-/// the two ends.
-fn contacts_allow(
-    contacts: &mut [(Point, Ray)],
-    collinear: &[Edge],
-    rays: &mut Vec<Ray>,
-    p: Point,
-    q: Point,
-) -> bool {
-    if contacts.is_empty() {
-        return true;
-    }
-    contacts.sort_by(|(x, r), (y, s)| {
-        x.x.total_cmp(&y.x)
-            .then(x.y.total_cmp(&y.y))
-            .then(r.obstacle.cmp(&s.obstacle))
-    });
-    let d = q - p;
-    for group in contacts.chunk_by(|a, b| a.0 == b.0) {
-        let x = group[0].0;
-        rays.clear();
-        rays.extend(group.iter().map(|(_, r)| *r));
-        if !collinear.is_empty() {
-            for e in collinear {
-                for_rays(e, x, |r| rays.push(r));
-            }
-            rays.sort_by_key(|r| r.obstacle);
-        }
-        let blocked = if x == p {
-            blocks_departure(rays, d)
-        } else if x == q {
-            blocks_departure(rays, -d)
-        } else {
-            blocks_passage(rays, d)
+    #[test]
+    fn crossing_an_obstacle_names_the_edge() {
+        let mut v = vis(vec![Obstacle::rectangle(4., 4., 6., 6.).unwrap()]);
+        let (p, q) = (Point::new(0., 5.), Point::new(10., 5.));
+        let Sight::Crossed(e) = v.check(p, q) else {
+            panic!("expected a crossing");
         };
-        if blocked {
-            return false;
-        }
+        assert!(v.crosses(e, p, q));
+        assert!(v.segment_is_free(Point::new(0., 6.), Point::new(10., 6.)));
+        assert!(v.segment_is_free(Point::new(4., 4.), Point::new(6., 4.)));
+        assert!(!v.segment_is_free(Point::new(4., 4.), Point::new(6., 6.)));
     }
-    true
+
+    #[test]
+    fn border_contacts_seal() {
+        let mut v = vis(vec![Obstacle::rectangle(4., 8., 6., 10.).unwrap()]);
+        assert_eq!(
+            v.check(Point::new(0., 10.), Point::new(10., 10.)),
+            Sight::Touched
+        );
+        assert!(v.segment_is_free(Point::new(0., 0.), Point::new(10., 0.)));
+        let mut v = vis(vec![
+            Obstacle::new(vec![
+                Point::new(5., 10.),
+                Point::new(4., 8.),
+                Point::new(6., 8.),
+            ])
+            .unwrap(),
+        ]);
+        assert_eq!(
+            v.check(Point::new(0., 10.), Point::new(10., 10.)),
+            Sight::Touched
+        );
+        assert!(v.segment_is_free(Point::new(0., 10.), Point::new(5., 10.)));
+    }
+
+    #[test]
+    fn rays_at_a_shared_corner() {
+        let mut v = vis(vec![
+            Obstacle::rectangle(2., 2., 5., 5.).unwrap(),
+            Obstacle::rectangle(5., 5., 8., 8.).unwrap(),
+        ]);
+        let mut rays = Vec::new();
+        v.rays_at(Point::new(5., 5.), &mut rays);
+        assert_eq!(rays.len(), 4);
+        assert!(rays.windows(2).all(|w| w[0].obstacle <= w[1].obstacle));
+        assert!(!v.segment_is_free(Point::new(3., 7.), Point::new(7., 3.)));
+    }
 }
