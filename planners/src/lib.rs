@@ -9,10 +9,6 @@
 //! - [`runs`]: run-based union-find labelling of grid components.
 //! - [`height_model`]: what both height-map planners share (model, segment check, marks).
 //! - [`supercover`]: the supercover walk of a segment over a grid.
-//! - [`visgraph`]: visibility graph + A*, the exact Euclidean optimum in the polygon world;
-//!   helpers [`visibility`] (the segment-in-free-space predicate), [`sectors`] (local material
-//!   around a boundary point), [`edge_grid`] (uniform-grid edge index) and [`visgraph_search`]
-//!   (graph and lazy A*).
 //! - [`astar`]: grid A* (8-connected, octile, no corner cutting) on the height-map planner's
 //!   raster; its cell-path cost is the MovingAI octile optimum ([`AStar`], [`AStarGrid`]).
 //! - [`potential`]: Khatib artificial potential field, steepest descent over 8 neighbours, with
