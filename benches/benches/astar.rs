@@ -1,6 +1,8 @@
 //! `astar` throughput: one corner-to-corner search on seeded random grids (20% blocked) of
 //! 100 x 100, 500 x 500 and 1000 x 1000 cells, and every scenario of each MovingAI `.scen`
-//! file. Throughput is counted in expansions, so criterion's "elem/s" is expansions per second.
+//! file, plus the planner's prepare (rasterise and lattice) on random worlds. Throughput is
+//! counted in expansions, so criterion's "elem/s" is expansions per second. Every fixture's
+//! answer is checked once before it is timed: MovingAI costs against the `.scen` optimum.
 
 use std::hint::black_box;
 use std::path::Path;
@@ -32,6 +34,21 @@ fn random_grid(n: usize, density: f64, seed: u64) -> Grid {
     grid
 }
 
+/// The octile cost of a cell path (straight 1, diagonal sqrt 2).
+fn path_cost(cells: &[(usize, usize)]) -> f64 {
+    cells
+        .windows(2)
+        .map(|w| {
+            let diagonal = w[0].0 != w[1].0 && w[0].1 != w[1].1;
+            if diagonal {
+                std::f64::consts::SQRT_2
+            } else {
+                1.0
+            }
+        })
+        .sum()
+}
+
 fn random_grids(c: &mut Criterion) {
     let mut group = c.benchmark_group("astar/random20");
     for n in [100, 500, 1000] {
@@ -43,7 +60,15 @@ fn random_grids(c: &mut Criterion) {
                 found.then_some((l, (n - 1, n - 1)))
             })
             .expect("some seed connects the corners");
-        grid_search(&lattice, (0, 0), goal, &mut buffers);
+        let (cost, cells) = grid_search(&lattice, (0, 0), goal, &mut buffers).expect("connected");
+        // A fast wrong answer must not pass: the octile cost is at least the octile distance of
+        // the corners and equals the cost of the cells returned.
+        let octile = (n - 1) as f64 * std::f64::consts::SQRT_2;
+        assert!(cost >= octile - 1e-9, "{cost} < {octile}");
+        assert!(
+            (path_cost(&cells) - cost).abs() < 1e-6,
+            "path cost differs from the reported one"
+        );
         group.throughput(Throughput::Elements(buffers.expansions()));
         group.bench_function(format!("{n}x{n}"), |b| {
             b.iter(|| black_box(grid_search(&lattice, (0, 0), goal, &mut buffers)))
@@ -71,6 +96,20 @@ fn movingai(c: &mut Criterion) {
             .map(|e| ((e.start.0, h - 1 - e.start.1), (e.goal.0, h - 1 - e.goal.1)))
             .collect();
         let mut buffers = SearchBuffers::new();
+        for (e, &(s, g)) in entries.iter().zip(&pairs) {
+            let found = grid_search(&lattice, s, g, &mut buffers).map(|(cost, _)| cost);
+            let unreachable = e.optimal == 0.0 && e.start != e.goal;
+            match found {
+                Some(cost) => assert!(
+                    (cost - e.optimal).abs() <= 1e-4_f64.max(5e-6 * e.optimal),
+                    "{}:{}: A* {cost} vs the file's {}",
+                    scen.display(),
+                    e.line,
+                    e.optimal
+                ),
+                None => assert!(unreachable, "{}:{}: no path found", scen.display(), e.line),
+            }
+        }
         let run = |buffers: &mut SearchBuffers| {
             let mut expansions = 0;
             for &(s, g) in &pairs {
@@ -86,5 +125,27 @@ fn movingai(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, random_grids, movingai);
+fn prepare(c: &mut Criterion) {
+    use planners::{AStar, Planner};
+    use scenarios::generators::{Family, GenParams, generate};
+    let mut group = c.benchmark_group("astar/prepare");
+    for side in [100.0, 500.0, 1000.0] {
+        let mut params = GenParams::new(Family::Rectangles, 100, 7);
+        (params.width, params.height) = (side, side);
+        let world = generate(&params).expect("rectangles").world;
+        let mut prepared = AStar.prepare(&world);
+        let q = generate(&params).expect("rectangles").queries[0];
+        let outcome = prepared.query(q.start, q.goal).outcome;
+        assert!(
+            !matches!(outcome, planners::Outcome::Failed(_)),
+            "{outcome:?}"
+        );
+        group.bench_function(criterion::BenchmarkId::from_parameter(side as usize), |b| {
+            b.iter(|| black_box(AStar.prepare(&world)))
+        });
+    }
+    group.finish();
+}
+
+criterion_group!(benches, random_grids, movingai, prepare);
 criterion_main!(benches);
