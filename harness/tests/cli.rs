@@ -96,11 +96,65 @@ fn smoke_sweep_writes_every_output() {
         serde_json::from_str(&std::fs::read_to_string(out.join("manifest.json")).unwrap()).unwrap();
     assert_eq!(manifest["complete"], true);
     assert_eq!(manifest["config"]["name"], "smoke");
-    let plots: Vec<_> = std::fs::read_dir(out.join("plots"))
+    check_plots(&out);
+}
+
+/// Every chart of a sweep exists as SVG and PNG, each a valid file of non-trivial size, and
+/// the page embeds them without anything external.
+fn check_plots(out: &Path) {
+    let charts = [
+        "fig14_runtime",
+        "optimality",
+        "success",
+        "handled",
+        "query_box",
+    ];
+    let gallery: Vec<PathBuf> = std::fs::read_dir(out.join("plots/gallery"))
         .unwrap()
         .flatten()
+        .map(|e| e.path())
         .collect();
-    assert!(plots.len() >= 4, "{plots:?}");
+    assert!(
+        gallery
+            .iter()
+            .any(|p| p.extension().is_some_and(|e| e == "png")),
+        "no gallery PNG"
+    );
+    let mut files: Vec<PathBuf> = charts
+        .iter()
+        .flat_map(|c| ["svg", "png"].map(|e| out.join(format!("plots/{c}.{e}"))))
+        .collect();
+    files.extend(gallery);
+    for f in &files {
+        let bytes = std::fs::read(f).unwrap_or_else(|e| panic!("{}: {e}", f.display()));
+        if f.extension().is_some_and(|e| e == "png") {
+            assert!(
+                bytes.len() > 2048 && bytes.starts_with(b"\x89PNG\r\n\x1a\n"),
+                "{}",
+                f.display()
+            );
+            let (w, h) = (
+                u32::from_be_bytes(bytes[16..20].try_into().unwrap()),
+                u32::from_be_bytes(bytes[20..24].try_into().unwrap()),
+            );
+            assert!(w >= 400 && h >= 300, "{}: {w} x {h}", f.display());
+        } else {
+            let text = String::from_utf8(bytes).unwrap();
+            assert!(
+                text.len() > 1024 && text.contains("<svg") && text.trim_end().ends_with("</svg>"),
+                "{}",
+                f.display()
+            );
+        }
+    }
+    let page = std::fs::read_to_string(out.join("index.html")).unwrap();
+    assert!(
+        !page.contains("<script src") && !page.contains("src=\"http"),
+        "external content in index.html"
+    );
+    for c in charts {
+        assert!(page.contains(c), "index.html lacks {c}");
+    }
 }
 
 #[test]
