@@ -1,10 +1,14 @@
 //! Criterion benches of `visgraph`: graph build (`prepare`) and one query, on 10, 50, 100 and
 //! 200 random non-overlapping rectangles in a 1000 x 1000 workspace (seeded, built outside the
-//! timed loops). Queries cycle through 32 fixed free start/goal pairs.
+//! timed loops). Queries cycle through 32 fixed free start/goal pairs. The same groups run for
+//! the frozen plain implementation (`visgraph-reference/...`), so one run gives the speed-up.
 
 use std::hint::black_box;
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
+use std::time::Duration;
+
+use planners::visgraph_reference::ReferenceVisGraph;
 use planners::{Planner, VisGraph};
 use scenarios::{Obstacle, Point, World};
 
@@ -55,19 +59,23 @@ fn fixture(count: usize, seed: u64) -> (World, Vec<(Point, Point)>) {
     (world, queries)
 }
 
-fn bench_visgraph(c: &mut Criterion) {
-    let mut build = c.benchmark_group("visgraph/build");
+fn bench_planner(c: &mut Criterion, planner: &dyn Planner) {
+    let mut build = c.benchmark_group(format!("{}/build", planner.name()));
+    build.warm_up_time(Duration::from_secs(1));
+    build.measurement_time(Duration::from_secs(3));
     for n in [10, 50, 100, 200] {
         let (world, _) = fixture(n, 7 + n as u64);
         build.bench_with_input(BenchmarkId::from_parameter(n), &world, |b, w| {
-            b.iter(|| black_box(VisGraph.prepare(black_box(w))))
+            b.iter(|| black_box(planner.prepare(black_box(w))))
         });
     }
     build.finish();
-    let mut query = c.benchmark_group("visgraph/query");
+    let mut query = c.benchmark_group(format!("{}/query", planner.name()));
+    query.warm_up_time(Duration::from_secs(1));
+    query.measurement_time(Duration::from_secs(3));
     for n in [10, 50, 100, 200] {
         let (world, queries) = fixture(n, 7 + n as u64);
-        let mut prepared = VisGraph.prepare(&world);
+        let mut prepared = planner.prepare(&world);
         let mut k = 0;
         query.bench_function(BenchmarkId::from_parameter(n), |b| {
             b.iter(|| {
@@ -78,6 +86,11 @@ fn bench_visgraph(c: &mut Criterion) {
         });
     }
     query.finish();
+}
+
+fn bench_visgraph(c: &mut Criterion) {
+    bench_planner(c, &VisGraph);
+    bench_planner(c, &ReferenceVisGraph);
 }
 
 criterion_group!(benches, bench_visgraph);

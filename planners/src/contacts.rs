@@ -31,7 +31,7 @@ pub fn for_rays(e: &Edge, x: Point, mut f: impl FnMut(Ray)) {
 }
 
 /// True when `x` lies in the bounding box of `a b` (used after an exact collinearity test).
-fn within_box(x: Point, a: Point, b: Point) -> bool {
+pub fn within_box(x: Point, a: Point, b: Point) -> bool {
     x.x >= a.x.min(b.x) && x.x <= a.x.max(b.x) && x.y >= a.y.min(b.y) && x.y <= a.y.max(b.y)
 }
 

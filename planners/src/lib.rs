@@ -40,6 +40,9 @@ pub mod runs;
 pub mod sectors;
 pub mod supercover;
 pub mod visgraph;
+pub mod visgraph_build;
+#[doc(hidden)]
+pub mod visgraph_reference;
 pub mod visgraph_search;
 pub mod visibility;
 

@@ -9,9 +9,10 @@ use scenarios::Point;
 
 use crate::planner::{Counters, Outcome};
 use crate::visgraph::Node;
+use crate::visgraph_build::build_rows;
 use crate::visibility::{Sight, Visibility};
 
-/// How many recent blocking edges the build tries before a full segment check.
+/// How many recent blocking edges a query tries before a full start or goal segment check.
 const BLOCKERS: usize = 4;
 
 /// The visibility graph between vertex nodes (compressed adjacency rows, Euclidean costs).
@@ -26,43 +27,7 @@ impl Graph {
     /// Links every pair of `nodes` that is bitangent at both ends and mutually visible.
     pub fn build(nodes: Vec<Node>, vis: &mut Visibility) -> Self {
         let n = nodes.len();
-        let mut rows: Vec<Vec<(u32, f64)>> = vec![Vec::new(); n];
-        let mut cands: Vec<(f64, u32)> = Vec::new();
-        for i in 0..n {
-            let (a, pa) = (&nodes[i], nodes[i].pos);
-            cands.clear();
-            for (j, b) in nodes.iter().enumerate().skip(i + 1) {
-                let r = b.pos - pa;
-                if a.is_tangent(r) && b.is_tangent(r) {
-                    cands.push((pseudo_angle(r.x, r.y), j as u32));
-                }
-            }
-            // In angular order around `a`, consecutive candidates tend to share their blocker.
-            cands.sort_unstable_by_key(|c| c.0.to_bits());
-            let mut blockers = [u32::MAX; BLOCKERS];
-            let mut next = 0;
-            for &(_, j) in &cands {
-                let pb = nodes[j as usize].pos;
-                if blockers
-                    .iter()
-                    .any(|&e| e != u32::MAX && vis.crosses(e, pa, pb))
-                {
-                    continue;
-                }
-                match vis.check(pa, pb) {
-                    Sight::Free => {
-                        let c = (pb - pa).norm();
-                        rows[i].push((j, c));
-                        rows[j as usize].push((i as u32, c));
-                    }
-                    Sight::Crossed(e) => {
-                        blockers[next] = e;
-                        next = (next + 1) % BLOCKERS;
-                    }
-                    Sight::Touched => {}
-                }
-            }
-        }
+        let rows = build_rows(&nodes, vis);
         let mut offsets = Vec::with_capacity(n + 1);
         offsets.push(0u32);
         let mut targets = Vec::new();
@@ -89,19 +54,6 @@ impl Graph {
 
     fn row(&self, k: usize) -> &[(u32, f64)] {
         &self.targets[self.offsets[k] as usize..self.offsets[k + 1] as usize]
-    }
-}
-
-/// A monotone stand-in for the angle of `(x, y)` in `[0, 4)` (the "diamond angle"), cheaper
-/// than `atan2`; only used to order candidates.
-fn pseudo_angle(x: f64, y: f64) -> f64 {
-    let t = y / (x.abs() + y.abs());
-    if x < 0.0 {
-        2.0 - t
-    } else if t < 0.0 {
-        4.0 + t
-    } else {
-        t + 0.0 // turns -0.0 into 0.0, so the bit patterns sort like the values
     }
 }
 
@@ -142,6 +94,45 @@ pub struct Search {
     closed: Vec<u32>,
     stamp: u32,
     heap: BinaryHeap<Entry>,
+    blockers: [Blockers; 2],
+}
+
+/// The last few edges that blocked a start edge (or a goal edge) in this query: segments
+/// sharing an end point are often blocked by the same obstacle, and a proper crossing of any
+/// edge blocks, so testing these first never changes a verdict.
+#[derive(Debug, Clone, Copy)]
+struct Blockers {
+    edges: [u32; BLOCKERS],
+    next: usize,
+}
+
+impl Blockers {
+    const EMPTY: Blockers = Blockers {
+        edges: [u32::MAX; BLOCKERS],
+        next: 0,
+    };
+
+    /// The verdict of [`Visibility::segment_is_free`] on a start or goal edge `p q`, trying
+    /// the cached edges first; `ends` flags which ends are graph nodes (at which the segment
+    /// is bitangent: only such entries are pushed).
+    fn sees(&mut self, vis: &mut Visibility, p: Point, q: Point, ends: (bool, bool)) -> bool {
+        if self
+            .edges
+            .iter()
+            .any(|&e| e != u32::MAX && vis.crosses(e, p, q))
+        {
+            return false;
+        }
+        match vis.check_tangent(p, q, ends.0, ends.1) {
+            Sight::Free => true,
+            Sight::Crossed(e) => {
+                self.edges[self.next] = e;
+                self.next = (self.next + 1) % BLOCKERS;
+                false
+            }
+            Sight::Touched => false,
+        }
+    }
 }
 
 impl Search {
@@ -154,6 +145,7 @@ impl Search {
             closed: vec![0; n + 2],
             stamp: 0,
             heap: BinaryHeap::new(),
+            blockers: [Blockers::EMPTY; 2],
         }
     }
 
@@ -168,6 +160,7 @@ impl Search {
     ) -> Outcome {
         let n = graph.nodes.len();
         let (s, t) = (n as u32, n as u32 + 1);
+        self.blockers = [Blockers::EMPTY; 2];
         self.stamp = self.stamp.wrapping_add(1);
         if self.stamp == 0 {
             self.seen.fill(0);
@@ -206,7 +199,10 @@ impl Search {
             }
             if !e.checked {
                 counters.segment_checks += 1;
-                if !vis.segment_is_free(pos(e.parent), pos(e.node)) {
+                let side = usize::from(e.node == t);
+                let (p, q) = (pos(e.parent), pos(e.node));
+                let ends = (e.parent != s, e.node != t);
+                if !self.blockers[side].sees(vis, p, q, ends) {
                     continue;
                 }
             }
@@ -267,17 +263,6 @@ impl Search {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn pseudo_angle_is_monotone_in_the_true_angle() {
-        let mut last = -1.0;
-        for k in 0..360 {
-            let a = (k as f64).to_radians();
-            let v = pseudo_angle(a.cos(), a.sin());
-            assert!(v > last && (0.0..4.0).contains(&v), "{k}: {v}");
-            last = v;
-        }
-    }
 
     #[test]
     fn open_list_pops_smallest_f_then_largest_g() {

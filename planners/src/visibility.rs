@@ -12,10 +12,10 @@
 //! boundary, so each is wholly free or wholly inside, and deciding the rules of
 //! [`crate::sectors`] at every contact point decides the segment (`p` itself must be free).
 
-use scenarios::math::segments_cross_properly;
+use scenarios::math::{orient, segments_cross_properly};
 use scenarios::{Point, World};
 
-use crate::contacts::{classify, contacts_allow, push_rays};
+use crate::contacts::{classify, contacts_allow, push_rays, within_box};
 use crate::edge_grid::{Edge, EdgeGrid};
 use crate::sectors::Ray;
 
@@ -148,6 +148,49 @@ impl Visibility {
         }
     }
 
+    /// The verdict of [`Visibility::check`] on `p q`, faster when an end is a graph node and
+    /// the segment is bitangent there (`p_node`, `q_node`): the departure rule can never block
+    /// at such an end (all material there lies in a sector narrower than pi that the direction
+    /// does not enter), so when every contact lies at such an end the segment is free unless an
+    /// edge crosses it properly, and the contacts need no sorting or ray analysis. Any other
+    /// contact (an edge vertex inside the segment, or an end that is not a node on an edge)
+    /// falls back to the full check.
+    pub fn check_tangent(&mut self, p: Point, q: Point, p_node: bool, q_node: bool) -> Sight {
+        if p == q {
+            return Sight::Free;
+        }
+        let stamp = self.next_stamp();
+        let mut crossed = u32::MAX;
+        let mut unsure = false;
+        let Visibility { grid, marks, .. } = self;
+        let edges = grid.edges();
+        let clear = grid.along_segment(p, q, |ids| {
+            for &id in ids {
+                let slot = &mut marks[id as usize];
+                if *slot == stamp {
+                    continue;
+                }
+                *slot = stamp;
+                match touch(&edges[id as usize], p, q, p_node, q_node) {
+                    Touch::Apart => {}
+                    Touch::Crosses => {
+                        crossed = id;
+                        return false;
+                    }
+                    Touch::Unsure => unsure = true,
+                }
+            }
+            true
+        });
+        if !clear {
+            Sight::Crossed(crossed)
+        } else if unsure {
+            self.check(p, q)
+        } else {
+            Sight::Free
+        }
+    }
+
     /// Appends to `out` the boundary rays of every edge (and border) through `x`, sorted by
     /// obstacle.
     pub fn rays_at(&mut self, x: Point, out: &mut Vec<Ray>) {
@@ -165,6 +208,40 @@ impl Visibility {
             }
         });
         out.sort_by_key(|r| r.obstacle);
+    }
+}
+
+/// How an edge meets a segment, for [`Visibility::check_tangent`].
+enum Touch {
+    /// No contact, or contacts only at a node end.
+    Apart,
+    /// A proper crossing.
+    Crosses,
+    /// Some other contact: the full rules decide.
+    Unsure,
+}
+
+/// Classifies edge `e` against `p q` with the `orient` values [`classify`] uses.
+fn touch(e: &Edge, p: Point, q: Point, p_node: bool, q_node: bool) -> Touch {
+    let (oa, ob) = (orient(p, q, e.a), orient(p, q, e.b));
+    if (oa > 0.0 && ob > 0.0) || (oa < 0.0 && ob < 0.0) {
+        return Touch::Apart;
+    }
+    let (op, oq) = (orient(e.a, e.b, p), orient(e.a, e.b, q));
+    if (op > 0.0 && oq > 0.0) || (op < 0.0 && oq < 0.0) {
+        return Touch::Apart;
+    }
+    if oa * ob < 0.0 && op * oq < 0.0 {
+        return Touch::Crosses;
+    }
+    // Some contact exists (or a rounding-level near miss): allow it only at a node end.
+    let at_node = |x: Point| (p_node && x == p) || (q_node && x == q);
+    let vertex_ok = |x: Point, o: f64| o != 0.0 || !within_box(x, p, q) || at_node(x);
+    let end_ok = |x: Point, o: f64| o != 0.0 || !within_box(x, e.a, e.b) || at_node(x);
+    if vertex_ok(e.a, oa) && vertex_ok(e.b, ob) && end_ok(p, op) && end_ok(q, oq) {
+        Touch::Apart
+    } else {
+        Touch::Unsure
     }
 }
 

@@ -12,6 +12,8 @@ mod cases;
 mod families;
 #[path = "visgraph/movingai.rs"]
 mod movingai;
+#[path = "visgraph/reference.rs"]
+mod reference;
 
 use planners::{Outcome, Planner, VisGraph};
 use proptest::prelude::*;

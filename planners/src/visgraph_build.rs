@@ -1,0 +1,201 @@
+//! The graph build of [`crate::visgraph`]: every pair of convex vertices that is bitangent at
+//! both ends and mutually visible becomes an edge.
+//!
+//! How it is fast, with every verdict equal to a plain pairwise check:
+//! - The bitangent test runs over a structure-of-arrays copy of the nodes (position and material
+//!   hull), with the same floating-point operations as [`crate::visgraph::Node::is_tangent`]
+//!   but branch-free, so it vectorises; it rejects about three quarters of all pairs.
+//! - The surviving candidates of a node are visited in angular order (a counting sort into 64
+//!   sectors of the pseudo-angle), and before a full
+//!   segment check each is tested against the few edges that most recently blocked a candidate
+//!   of that node (a proper crossing of any edge blocks, so this shortcut never changes a
+//!   verdict). Neighbouring directions are usually blocked by the same obstacle.
+//! - The segment check is [`Visibility::check_tangent`]: both ends are nodes and the pair is
+//!   bitangent, so contacts at the ends need no analysis.
+//! - Segments are always checked from the lower to the higher node index, as the plain build
+//!   does, so even near-degenerate `orient` signs are evaluated identically.
+
+use crate::visgraph::Node;
+use crate::visibility::{Sight, Visibility};
+
+/// How many recent blocking edges the build tries before a full segment check.
+const BLOCKERS: usize = 8;
+
+/// Node positions and hull directions as separate arrays.
+struct Soa {
+    x: Vec<f64>,
+    y: Vec<f64>,
+    ax: Vec<f64>,
+    ay: Vec<f64>,
+    bx: Vec<f64>,
+    by: Vec<f64>,
+}
+
+impl Soa {
+    fn new(nodes: &[Node]) -> Self {
+        let col = |f: fn(&Node) -> f64| nodes.iter().map(f).collect::<Vec<f64>>();
+        Soa {
+            x: col(|n| n.pos.x),
+            y: col(|n| n.pos.y),
+            ax: col(|n| n.hull.0.x),
+            ay: col(|n| n.hull.0.y),
+            bx: col(|n| n.hull.1.x),
+            by: col(|n| n.hull.1.y),
+        }
+    }
+
+    /// Writes into `mask[j - i - 1]`, for every `j > i`, whether the pair `(i, j)` is
+    /// bitangent at both ends (`Node::is_tangent` of `pos_j - pos_i` at `i` and at `j`).
+    fn tangent_mask(&self, i: usize, mask: &mut Vec<bool>) {
+        let (xi, yi) = (self.x[i], self.y[i]);
+        let (ax, ay, bx, by) = (self.ax[i], self.ay[i], self.bx[i], self.by[i]);
+        let s = i + 1;
+        mask.clear();
+        mask.extend(
+            self.x[s..]
+                .iter()
+                .zip(&self.y[s..])
+                .zip(self.ax[s..].iter().zip(&self.ay[s..]))
+                .zip(self.bx[s..].iter().zip(&self.by[s..]))
+                .map(|(((&xj, &yj), (&cx, &cy)), (&dx, &dy))| {
+                    let (rx, ry) = (xj - xi, yj - yi);
+                    // cross(c1, r) and cross(r, c2) at both ends; r is strictly inside the hull
+                    // (or its mirror, for -r) iff both are non-zero with one sign.
+                    let (s1, s2) = (ax * ry - ay * rx, rx * by - ry * bx);
+                    let (t1, t2) = (cx * ry - cy * rx, rx * dy - ry * dx);
+                    let bad_i = (s1 > 0.0) & (s2 > 0.0) | (s1 < 0.0) & (s2 < 0.0);
+                    let bad_j = (t1 > 0.0) & (t2 > 0.0) | (t1 < 0.0) & (t2 < 0.0);
+                    !(bad_i | bad_j)
+                }),
+        );
+    }
+}
+
+/// The adjacency rows (neighbour, Euclidean length) of the bitangent visibility graph.
+pub fn build_rows(nodes: &[Node], vis: &mut Visibility) -> Vec<Vec<(u32, f64)>> {
+    let n = nodes.len();
+    let soa = Soa::new(nodes);
+    let mut rows: Vec<Vec<(u32, f64)>> = vec![Vec::new(); n];
+    let mut mask = Vec::with_capacity(n);
+    let mut cands: Vec<(u8, u32)> = Vec::new();
+    let mut order: Vec<u32> = Vec::new();
+    for i in 0..n {
+        let pa = nodes[i].pos;
+        soa.tangent_mask(i, &mut mask);
+        cands.clear();
+        for (k, _) in mask.iter().enumerate().filter(|(_, m)| **m) {
+            let j = i + 1 + k;
+            let angle = pseudo_angle(soa.x[j] - pa.x, soa.y[j] - pa.y);
+            cands.push((((angle * 16.0) as usize).min(SECTORS - 1) as u8, j as u32));
+        }
+        sector_sort(&cands, &mut order);
+        let mut blockers = [u32::MAX; BLOCKERS];
+        let mut next = 0;
+        for &j in &order {
+            let pb = nodes[j as usize].pos;
+            if blockers
+                .iter()
+                .any(|&e| e != u32::MAX && vis.crosses(e, pa, pb))
+            {
+                continue;
+            }
+            match vis.check_tangent(pa, pb, true, true) {
+                Sight::Free => {
+                    let c = (pb - pa).norm();
+                    rows[i].push((j, c));
+                    rows[j as usize].push((i as u32, c));
+                }
+                Sight::Crossed(e) => {
+                    blockers[next] = e;
+                    next = (next + 1) % BLOCKERS;
+                }
+                Sight::Touched => {}
+            }
+        }
+    }
+    rows
+}
+
+/// How many angular sectors candidates are bucketed into (a counting sort by pseudo-angle).
+const SECTORS: usize = 64;
+
+/// Writes the candidates' node ids into `out` grouped by sector, sectors counter-clockwise.
+fn sector_sort(cands: &[(u8, u32)], out: &mut Vec<u32>) {
+    let mut start = [0u32; SECTORS + 1];
+    for &(s, _) in cands {
+        start[s as usize + 1] += 1;
+    }
+    for k in 0..SECTORS {
+        start[k + 1] += start[k];
+    }
+    out.clear();
+    out.resize(cands.len(), 0);
+    for &(s, j) in cands {
+        let slot = &mut start[s as usize];
+        out[*slot as usize] = j;
+        *slot += 1;
+    }
+}
+
+/// A monotone stand-in for the angle of `(x, y)` in `[0, 4)` (the "diamond angle"), cheaper
+/// than `atan2`; only used to order candidates.
+pub fn pseudo_angle(x: f64, y: f64) -> f64 {
+    let t = y / (x.abs() + y.abs());
+    if x < 0.0 {
+        2.0 - t
+    } else if t < 0.0 {
+        4.0 + t
+    } else {
+        t + 0.0 // turns -0.0 into 0.0, so the bit patterns sort like the values
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use scenarios::{Point, Vector};
+
+    #[test]
+    fn pseudo_angle_is_monotone_in_the_true_angle() {
+        let mut last = -1.0;
+        for k in 0..360 {
+            let a = (k as f64).to_radians();
+            let v = pseudo_angle(a.cos(), a.sin());
+            assert!(v > last && (0.0..4.0).contains(&v), "{k}: {v}");
+            last = v;
+        }
+    }
+
+    #[test]
+    fn tangent_mask_equals_is_tangent() {
+        let node = |x: f64, y: f64, a: (f64, f64), b: (f64, f64)| Node {
+            pos: Point::new(x, y),
+            hull: (Vector::new(a.0, a.1), Vector::new(b.0, b.1)),
+        };
+        let mut nodes = Vec::new();
+        for k in 0..40 {
+            let (x, y) = ((k * 7 % 13) as f64, (k * 5 % 11) as f64);
+            let hulls = [
+                ((1., 0.), (0., 1.)),
+                ((0., -1.), (1., 0.)),
+                ((-1., 1.), (-1., -1.)),
+            ];
+            let (a, b) = hulls[k % 3];
+            nodes.push(node(x, y + k as f64 * 0.01, a, b));
+        }
+        let soa = Soa::new(&nodes);
+        let mut mask = Vec::new();
+        for i in 0..nodes.len() {
+            soa.tangent_mask(i, &mut mask);
+            for (k, &m) in mask.iter().enumerate() {
+                let j = i + 1 + k;
+                let r = nodes[j].pos - nodes[i].pos;
+                assert_eq!(
+                    m,
+                    nodes[i].is_tangent(r) && nodes[j].is_tangent(r),
+                    "{i} {j}"
+                );
+            }
+        }
+    }
+}
