@@ -15,14 +15,56 @@
 //! - Segments are always checked from the lower to the higher node index, as the plain build
 //!   does, so even near-degenerate `orient` signs are evaluated identically.
 
+use scenarios::Point;
+use scenarios::math::orient;
+
+use crate::edge_grid::Edge;
 use crate::visgraph::Node;
 use crate::visibility::{Sight, Visibility};
 
 /// How many recent blocking edges the build tries before a full segment check.
 const BLOCKERS: usize = 8;
 
+/// The edges that most recently blocked a segment from a fixed end point `o` (the current
+/// node in the build, the start or the goal in a query), most recent first, each with
+/// `orient(a, b, o)`: the proper-crossing test of [`scenarios::math::segments_cross_properly`]
+/// with the same values, in an order that rejects a miss after one `orient`.
+#[derive(Debug, Clone, Default)]
+pub struct Blockers {
+    edges: Vec<(Point, Point, f64)>,
+}
+
+impl Blockers {
+    /// Forgets every edge.
+    pub fn clear(&mut self) {
+        self.edges.clear();
+    }
+
+    /// Remembers edge `e` (which a segment from the fixed end `o` crossed), dropping the oldest.
+    pub fn insert(&mut self, e: &Edge, o: Point) {
+        if self.edges.len() == BLOCKERS {
+            self.edges.pop();
+        }
+        self.edges.insert(0, (e.a, e.b, orient(e.a, e.b, o)));
+    }
+
+    /// True when `p q` properly crosses a remembered edge (it is then blocked); `other` is the
+    /// end that is not the fixed one.
+    pub fn blocks(&mut self, p: Point, q: Point, other: Point) -> bool {
+        for k in 0..self.edges.len() {
+            let (a, b, d) = self.edges[k];
+            if d * orient(a, b, other) < 0.0 && orient(p, q, a) * orient(p, q, b) < 0.0 {
+                self.edges[..=k].rotate_right(1);
+                return true;
+            }
+        }
+        false
+    }
+}
+
 /// Node positions and hull directions as separate arrays.
-struct Soa {
+#[derive(Debug, Clone)]
+pub struct Soa {
     x: Vec<f64>,
     y: Vec<f64>,
     ax: Vec<f64>,
@@ -32,7 +74,8 @@ struct Soa {
 }
 
 impl Soa {
-    fn new(nodes: &[Node]) -> Self {
+    /// The arrays of `nodes`.
+    pub fn new(nodes: &[Node]) -> Self {
         let col = |f: fn(&Node) -> f64| nodes.iter().map(f).collect::<Vec<f64>>();
         Soa {
             x: col(|n| n.pos.x),
@@ -44,38 +87,65 @@ impl Soa {
         }
     }
 
+    /// Writes into `mask[v]`, for every node `v`, `Node::is_tangent(p - pos_v)` at `v` (the
+    /// same floating-point operations, branch-free).
+    pub fn tangent_from(&self, p: Point, mask: &mut Vec<bool>) {
+        let len = self.x.len();
+        mask.clear();
+        mask.resize(len, false);
+        let (x, y, ax, ay) = (
+            &self.x[..len],
+            &self.y[..len],
+            &self.ax[..len],
+            &self.ay[..len],
+        );
+        let (bx, by) = (&self.bx[..len], &self.by[..len]);
+        for k in 0..len {
+            let (rx, ry) = (p.x - x[k], p.y - y[k]);
+            let (s1, s2) = (ax[k] * ry - ay[k] * rx, rx * by[k] - ry * bx[k]);
+            mask[k] = !((s1 > 0.0) & (s2 > 0.0) | (s1 < 0.0) & (s2 < 0.0));
+        }
+    }
+
     /// Writes into `mask[j - i - 1]`, for every `j > i`, whether the pair `(i, j)` is
     /// bitangent at both ends (`Node::is_tangent` of `pos_j - pos_i` at `i` and at `j`).
     fn tangent_mask(&self, i: usize, mask: &mut Vec<bool>) {
         let (xi, yi) = (self.x[i], self.y[i]);
         let (ax, ay, bx, by) = (self.ax[i], self.ay[i], self.bx[i], self.by[i]);
         let s = i + 1;
+        let len = self.x.len() - s;
         mask.clear();
-        mask.extend(
-            self.x[s..]
-                .iter()
-                .zip(&self.y[s..])
-                .zip(self.ax[s..].iter().zip(&self.ay[s..]))
-                .zip(self.bx[s..].iter().zip(&self.by[s..]))
-                .map(|(((&xj, &yj), (&cx, &cy)), (&dx, &dy))| {
-                    let (rx, ry) = (xj - xi, yj - yi);
-                    // cross(c1, r) and cross(r, c2) at both ends; r is strictly inside the hull
-                    // (or its mirror, for -r) iff both are non-zero with one sign.
-                    let (s1, s2) = (ax * ry - ay * rx, rx * by - ry * bx);
-                    let (t1, t2) = (cx * ry - cy * rx, rx * dy - ry * dx);
-                    let bad_i = (s1 > 0.0) & (s2 > 0.0) | (s1 < 0.0) & (s2 < 0.0);
-                    let bad_j = (t1 > 0.0) & (t2 > 0.0) | (t1 < 0.0) & (t2 < 0.0);
-                    !(bad_i | bad_j)
-                }),
+        mask.resize(len, false);
+        let (x, y) = (&self.x[s..], &self.y[s..]);
+        let (cx, cy, dx, dy) = (&self.ax[s..], &self.ay[s..], &self.bx[s..], &self.by[s..]);
+        let (x, y, cx, cy, dx, dy) = (
+            &x[..len],
+            &y[..len],
+            &cx[..len],
+            &cy[..len],
+            &dx[..len],
+            &dy[..len],
         );
+        for k in 0..len {
+            let (rx, ry) = (x[k] - xi, y[k] - yi);
+            // cross(c1, r) and cross(r, c2) at both ends; r is strictly inside the hull (or
+            // its mirror, for -r) iff both are non-zero with one sign.
+            let (s1, s2) = (ax * ry - ay * rx, rx * by - ry * bx);
+            let (t1, t2) = (cx[k] * ry - cy[k] * rx, rx * dy[k] - ry * dx[k]);
+            let bad_i = (s1 > 0.0) & (s2 > 0.0) | (s1 < 0.0) & (s2 < 0.0);
+            let bad_j = (t1 > 0.0) & (t2 > 0.0) | (t1 < 0.0) & (t2 < 0.0);
+            mask[k] = !(bad_i | bad_j);
+        }
     }
 }
 
-/// The adjacency rows (neighbour, Euclidean length) of the bitangent visibility graph.
-pub fn build_rows(nodes: &[Node], vis: &mut Visibility) -> Vec<Vec<(u32, f64)>> {
+/// The bitangent visibility graph as compressed rows: `(offsets, targets)`, row `k` being
+/// `targets[offsets[k]..offsets[k + 1]]` of (neighbour, Euclidean length), in the order the
+/// plain build found them.
+pub fn build_rows(nodes: &[Node], vis: &mut Visibility) -> (Vec<u32>, Vec<(u32, f64)>) {
     let n = nodes.len();
     let soa = Soa::new(nodes);
-    let mut rows: Vec<Vec<(u32, f64)>> = vec![Vec::new(); n];
+    let mut pairs: Vec<(u32, u32, f64)> = Vec::new();
     let mut mask = Vec::with_capacity(n);
     let mut cands: Vec<(u8, u32)> = Vec::new();
     let mut order: Vec<u32> = Vec::new();
@@ -89,31 +159,47 @@ pub fn build_rows(nodes: &[Node], vis: &mut Visibility) -> Vec<Vec<(u32, f64)>> 
             cands.push((((angle * 16.0) as usize).min(SECTORS - 1) as u8, j as u32));
         }
         sector_sort(&cands, &mut order);
-        let mut blockers = [u32::MAX; BLOCKERS];
-        let mut next = 0;
+        let mut blockers = Blockers::default();
         for &j in &order {
             let pb = nodes[j as usize].pos;
-            if blockers
-                .iter()
-                .any(|&e| e != u32::MAX && vis.crosses(e, pa, pb))
-            {
+            if blockers.blocks(pa, pb, pb) {
                 continue;
             }
             match vis.check_tangent(pa, pb, true, true) {
                 Sight::Free => {
                     let c = (pb - pa).norm();
-                    rows[i].push((j, c));
-                    rows[j as usize].push((i as u32, c));
+                    pairs.push((i as u32, j, c));
                 }
-                Sight::Crossed(e) => {
-                    blockers[next] = e;
-                    next = (next + 1) % BLOCKERS;
-                }
+                Sight::Crossed(e) => blockers.insert(&vis.grid().edges()[e as usize], pa),
                 Sight::Touched => {}
             }
         }
     }
-    rows
+    compress(n, &pairs)
+}
+
+/// Compressed rows of the undirected edges `pairs` over `n` nodes (a counting sort).
+fn compress(n: usize, pairs: &[(u32, u32, f64)]) -> (Vec<u32>, Vec<(u32, f64)>) {
+    let mut offsets = vec![0u32; n + 1];
+    for &(i, j, _) in pairs {
+        offsets[i as usize + 1] += 1;
+        offsets[j as usize + 1] += 1;
+    }
+    for k in 0..n {
+        offsets[k + 1] += offsets[k];
+    }
+    let mut next = offsets[..n].to_vec();
+    let mut targets = vec![(0u32, 0.0); pairs.len() * 2];
+    let mut put = |from: u32, to: u32, c: f64| {
+        let slot = &mut next[from as usize];
+        targets[*slot as usize] = (to, c);
+        *slot += 1;
+    };
+    for &(i, j, c) in pairs {
+        put(i, j, c);
+        put(j, i, c);
+    }
+    (offsets, targets)
 }
 
 /// How many angular sectors candidates are bucketed into (a counting sort by pseudo-angle).
@@ -153,7 +239,7 @@ pub fn pseudo_angle(x: f64, y: f64) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use scenarios::{Point, Vector};
+    use scenarios::Vector;
 
     #[test]
     fn pseudo_angle_is_monotone_in_the_true_angle() {

@@ -9,16 +9,17 @@ use scenarios::Point;
 
 use crate::planner::{Counters, Outcome};
 use crate::visgraph::Node;
-use crate::visgraph_build::build_rows;
+use crate::visgraph_build::{Blockers, Soa, build_rows};
 use crate::visibility::{Sight, Visibility};
 
-/// How many recent blocking edges a query tries before a full start or goal segment check.
-const BLOCKERS: usize = 4;
+/// How many start edges enter the open list at a time.
+const BATCH: usize = 64;
 
 /// The visibility graph between vertex nodes (compressed adjacency rows, Euclidean costs).
 #[derive(Debug, Clone)]
 pub struct Graph {
     nodes: Vec<Node>,
+    soa: Soa,
     offsets: Vec<u32>,
     targets: Vec<(u32, f64)>,
 }
@@ -26,16 +27,9 @@ pub struct Graph {
 impl Graph {
     /// Links every pair of `nodes` that is bitangent at both ends and mutually visible.
     pub fn build(nodes: Vec<Node>, vis: &mut Visibility) -> Self {
-        let n = nodes.len();
-        let rows = build_rows(&nodes, vis);
-        let mut offsets = Vec::with_capacity(n + 1);
-        offsets.push(0u32);
-        let mut targets = Vec::new();
-        for row in rows {
-            targets.extend(row);
-            offsets.push(targets.len() as u32);
-        }
+        let (offsets, targets) = build_rows(&nodes, vis);
         Graph {
+            soa: Soa::new(&nodes),
             nodes,
             offsets,
             targets,
@@ -94,45 +88,9 @@ pub struct Search {
     closed: Vec<u32>,
     stamp: u32,
     heap: BinaryHeap<Entry>,
+    rest: Vec<Entry>,
+    mask: Vec<bool>,
     blockers: [Blockers; 2],
-}
-
-/// The last few edges that blocked a start edge (or a goal edge) in this query: segments
-/// sharing an end point are often blocked by the same obstacle, and a proper crossing of any
-/// edge blocks, so testing these first never changes a verdict.
-#[derive(Debug, Clone, Copy)]
-struct Blockers {
-    edges: [u32; BLOCKERS],
-    next: usize,
-}
-
-impl Blockers {
-    const EMPTY: Blockers = Blockers {
-        edges: [u32::MAX; BLOCKERS],
-        next: 0,
-    };
-
-    /// The verdict of [`Visibility::segment_is_free`] on a start or goal edge `p q`, trying
-    /// the cached edges first; `ends` flags which ends are graph nodes (at which the segment
-    /// is bitangent: only such entries are pushed).
-    fn sees(&mut self, vis: &mut Visibility, p: Point, q: Point, ends: (bool, bool)) -> bool {
-        if self
-            .edges
-            .iter()
-            .any(|&e| e != u32::MAX && vis.crosses(e, p, q))
-        {
-            return false;
-        }
-        match vis.check_tangent(p, q, ends.0, ends.1) {
-            Sight::Free => true,
-            Sight::Crossed(e) => {
-                self.edges[self.next] = e;
-                self.next = (self.next + 1) % BLOCKERS;
-                false
-            }
-            Sight::Touched => false,
-        }
-    }
 }
 
 impl Search {
@@ -145,7 +103,9 @@ impl Search {
             closed: vec![0; n + 2],
             stamp: 0,
             heap: BinaryHeap::new(),
-            blockers: [Blockers::EMPTY; 2],
+            rest: Vec::new(),
+            mask: Vec::new(),
+            blockers: [Blockers::default(), Blockers::default()],
         }
     }
 
@@ -160,7 +120,7 @@ impl Search {
     ) -> Outcome {
         let n = graph.nodes.len();
         let (s, t) = (n as u32, n as u32 + 1);
-        self.blockers = [Blockers::EMPTY; 2];
+        self.blockers.iter_mut().for_each(Blockers::clear);
         self.stamp = self.stamp.wrapping_add(1);
         if self.stamp == 0 {
             self.seen.fill(0);
@@ -173,9 +133,8 @@ impl Search {
             _ => goal,
         };
         let h = |p: Point| (goal - p).norm();
-        // All start edges at once: heapify is linear, pushing one by one is not.
-        let mut open = std::mem::take(&mut self.heap).into_vec();
-        open.clear();
+        // Start edges go to the open list in batches of the smallest `f` (a linear selection),
+        // since only a few of them are ever popped; the rest all have `f >= threshold`.
         let entry = |node, g: f64, h: f64| Entry {
             f: g + h,
             g,
@@ -183,26 +142,32 @@ impl Search {
             parent: s,
             checked: false,
         };
-        open.push(entry(t, h(start), 0.0));
+        self.rest.clear();
+        self.rest.push(entry(t, h(start), 0.0));
+        graph.soa.tangent_from(start, &mut self.mask);
         for (v, node) in graph.nodes.iter().enumerate() {
-            let r = start - node.pos;
-            if node.pos != start && node.is_tangent(r) {
-                open.push(entry(v as u32, r.norm(), h(node.pos)));
+            if self.mask[v] && node.pos != start {
+                self.rest
+                    .push(entry(v as u32, (start - node.pos).norm(), h(node.pos)));
             }
         }
-        self.heap = BinaryHeap::from(open);
+        self.heap.clear();
         self.closed[s as usize] = self.stamp;
-        while let Some(e) = self.heap.pop() {
+        let mut threshold = f64::NEG_INFINITY;
+        loop {
+            if !self.rest.is_empty() && self.heap.peek().is_none_or(|e| e.f >= threshold) {
+                threshold = self.refill();
+                continue;
+            }
+            let Some(e) = self.heap.pop() else { break };
             let k = e.node as usize;
             if self.closed[k] == self.stamp {
                 continue;
             }
             if !e.checked {
                 counters.segment_checks += 1;
-                let side = usize::from(e.node == t);
                 let (p, q) = (pos(e.parent), pos(e.node));
-                let ends = (e.parent != s, e.node != t);
-                if !self.blockers[side].sees(vis, p, q, ends) {
+                if !self.sees(vis, p, q, e.parent != s, e.node == t) {
                     continue;
                 }
             }
@@ -215,6 +180,52 @@ impl Search {
             self.expand(graph, e, goal);
         }
         Outcome::NoPath
+    }
+
+    /// The verdict of [`Visibility::segment_is_free`] on a start edge `p q` (`p` the start)
+    /// or, with `to_goal`, a goal edge (`q` the goal, `p` a node unless `p_node` is false),
+    /// trying the edges that blocked earlier segments from the same fixed end first. The node
+    /// end is bitangent (only such entries are pushed).
+    fn sees(
+        &mut self,
+        vis: &mut Visibility,
+        p: Point,
+        q: Point,
+        p_node: bool,
+        to_goal: bool,
+    ) -> bool {
+        let (cache, fixed, other) = if to_goal {
+            (&mut self.blockers[1], q, p)
+        } else {
+            (&mut self.blockers[0], p, q)
+        };
+        if cache.blocks(p, q, other) {
+            return false;
+        }
+        match vis.check_tangent(p, q, p_node, !to_goal) {
+            Sight::Free => true,
+            Sight::Crossed(e) => {
+                cache.insert(&vis.grid().edges()[e as usize], fixed);
+                false
+            }
+            Sight::Touched => false,
+        }
+    }
+
+    /// Moves the `BATCH` start entries of smallest `f` (or all) to the open list; returns the
+    /// smallest `f` left behind.
+    fn refill(&mut self) -> f64 {
+        if self.rest.len() <= BATCH {
+            self.heap.extend(self.rest.drain(..));
+            return f64::INFINITY;
+        }
+        // Descending, so the batch is the tail and leaving it moves nothing.
+        let m = self.rest.len() - BATCH - 1;
+        self.rest
+            .select_nth_unstable_by(m, |a, b| b.f.total_cmp(&a.f));
+        let threshold = self.rest[m].f;
+        self.heap.extend(self.rest.drain(m + 1..));
+        threshold
     }
 
     fn expand(&mut self, graph: &Graph, e: Entry, goal: Point) {
