@@ -41,6 +41,7 @@ pub mod sectors;
 pub mod supercover;
 pub mod visgraph;
 pub mod visgraph_build;
+pub mod visgraph_cells;
 #[doc(hidden)]
 pub mod visgraph_reference;
 pub mod visgraph_search;

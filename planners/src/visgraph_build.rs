@@ -63,8 +63,7 @@ impl Blockers {
 }
 
 /// Node positions and hull directions as separate arrays.
-#[derive(Debug, Clone)]
-pub struct Soa {
+struct Soa {
     x: Vec<f64>,
     y: Vec<f64>,
     ax: Vec<f64>,
@@ -74,8 +73,7 @@ pub struct Soa {
 }
 
 impl Soa {
-    /// The arrays of `nodes`.
-    pub fn new(nodes: &[Node]) -> Self {
+    fn new(nodes: &[Node]) -> Self {
         let col = |f: fn(&Node) -> f64| nodes.iter().map(f).collect::<Vec<f64>>();
         Soa {
             x: col(|n| n.pos.x),
@@ -84,26 +82,6 @@ impl Soa {
             ay: col(|n| n.hull.0.y),
             bx: col(|n| n.hull.1.x),
             by: col(|n| n.hull.1.y),
-        }
-    }
-
-    /// Writes into `mask[v]`, for every node `v`, `Node::is_tangent(p - pos_v)` at `v` (the
-    /// same floating-point operations, branch-free).
-    pub fn tangent_from(&self, p: Point, mask: &mut Vec<bool>) {
-        let len = self.x.len();
-        mask.clear();
-        mask.resize(len, false);
-        let (x, y, ax, ay) = (
-            &self.x[..len],
-            &self.y[..len],
-            &self.ax[..len],
-            &self.ay[..len],
-        );
-        let (bx, by) = (&self.bx[..len], &self.by[..len]);
-        for k in 0..len {
-            let (rx, ry) = (p.x - x[k], p.y - y[k]);
-            let (s1, s2) = (ax[k] * ry - ay[k] * rx, rx * by[k] - ry * bx[k]);
-            mask[k] = !((s1 > 0.0) & (s2 > 0.0) | (s1 < 0.0) & (s2 < 0.0));
         }
     }
 

@@ -9,17 +9,15 @@ use scenarios::Point;
 
 use crate::planner::{Counters, Outcome};
 use crate::visgraph::Node;
-use crate::visgraph_build::{Blockers, Soa, build_rows};
+use crate::visgraph_build::{Blockers, build_rows};
+use crate::visgraph_cells::{NodeCells, Pending};
 use crate::visibility::{Sight, Visibility};
-
-/// How many start edges enter the open list at a time.
-const BATCH: usize = 64;
 
 /// The visibility graph between vertex nodes (compressed adjacency rows, Euclidean costs).
 #[derive(Debug, Clone)]
 pub struct Graph {
     nodes: Vec<Node>,
-    soa: Soa,
+    cells: NodeCells,
     offsets: Vec<u32>,
     targets: Vec<(u32, f64)>,
 }
@@ -29,7 +27,7 @@ impl Graph {
     pub fn build(nodes: Vec<Node>, vis: &mut Visibility) -> Self {
         let (offsets, targets) = build_rows(&nodes, vis);
         Graph {
-            soa: Soa::new(&nodes),
+            cells: NodeCells::new(&nodes.iter().map(|n| n.pos).collect::<Vec<_>>()),
             nodes,
             offsets,
             targets,
@@ -88,8 +86,7 @@ pub struct Search {
     closed: Vec<u32>,
     stamp: u32,
     heap: BinaryHeap<Entry>,
-    rest: Vec<Entry>,
-    mask: Vec<bool>,
+    pending: BinaryHeap<Pending>,
     blockers: [Blockers; 2],
 }
 
@@ -103,8 +100,7 @@ impl Search {
             closed: vec![0; n + 2],
             stamp: 0,
             heap: BinaryHeap::new(),
-            rest: Vec::new(),
-            mask: Vec::new(),
+            pending: BinaryHeap::new(),
             blockers: [Blockers::default(), Blockers::default()],
         }
     }
@@ -133,30 +129,27 @@ impl Search {
             _ => goal,
         };
         let h = |p: Point| (goal - p).norm();
-        // Start edges go to the open list in batches of the smallest `f` (a linear selection),
-        // since only a few of them are ever popped; the rest all have `f >= threshold`.
-        let entry = |node, g: f64, h: f64| Entry {
-            f: g + h,
-            g,
-            node,
+        // Start edges enter the open list a cell of nodes at a time, when the best `f` reaches
+        // the cell's lower bound; every entry not yet built has `f` at or above that bound.
+        self.heap.clear();
+        self.heap.push(Entry {
+            f: h(start),
+            g: h(start),
+            node: t,
             parent: s,
             checked: false,
-        };
-        self.rest.clear();
-        self.rest.push(entry(t, h(start), 0.0));
-        graph.soa.tangent_from(start, &mut self.mask);
-        for (v, node) in graph.nodes.iter().enumerate() {
-            if self.mask[v] && node.pos != start {
-                self.rest
-                    .push(entry(v as u32, (start - node.pos).norm(), h(node.pos)));
-            }
-        }
-        self.heap.clear();
+        });
+        let mut pending = std::mem::take(&mut self.pending).into_vec();
+        pending.clear();
+        graph.cells.pending(start, goal, &mut pending);
+        self.pending = BinaryHeap::from(pending);
         self.closed[s as usize] = self.stamp;
-        let mut threshold = f64::NEG_INFINITY;
         loop {
-            if !self.rest.is_empty() && self.heap.peek().is_none_or(|e| e.f >= threshold) {
-                threshold = self.refill();
+            if let Some(c) = self.pending.peek().copied()
+                && self.heap.peek().is_none_or(|e| e.f >= c.bound)
+            {
+                self.pending.pop();
+                self.open_cell(graph, c.cell, start, goal);
                 continue;
             }
             let Some(e) = self.heap.pop() else { break };
@@ -212,20 +205,16 @@ impl Search {
         }
     }
 
-    /// Moves the `BATCH` start entries of smallest `f` (or all) to the open list; returns the
-    /// smallest `f` left behind.
-    fn refill(&mut self) -> f64 {
-        if self.rest.len() <= BATCH {
-            self.heap.extend(self.rest.drain(..));
-            return f64::INFINITY;
+    /// Pushes the start edge of every node of `cell` that is bitangent towards `start`.
+    fn open_cell(&mut self, graph: &Graph, cell: u32, start: Point, goal: Point) {
+        let s = graph.nodes.len() as u32;
+        for &v in graph.cells.nodes(cell) {
+            let node = &graph.nodes[v as usize];
+            let r = start - node.pos;
+            if node.pos != start && node.is_tangent(r) {
+                self.push(v, s, r.norm(), (goal - node.pos).norm(), false);
+            }
         }
-        // Descending, so the batch is the tail and leaving it moves nothing.
-        let m = self.rest.len() - BATCH - 1;
-        self.rest
-            .select_nth_unstable_by(m, |a, b| b.f.total_cmp(&a.f));
-        let threshold = self.rest[m].f;
-        self.heap.extend(self.rest.drain(m + 1..));
-        threshold
     }
 
     fn expand(&mut self, graph: &Graph, e: Entry, goal: Point) {
