@@ -18,7 +18,9 @@
 //! - [`visgraph`]: visibility graph + A*, the exact Euclidean optimum in the polygon world.
 //!   Its helpers: [`visibility`] (the segment-in-free-space predicate), [`contacts`] (a
 //!   segment's contacts with the edges), [`sectors`] (local material around a boundary point),
-//!   [`edge_grid`] (uniform-grid edge index) and [`visgraph_search`] (graph and lazy A*).
+//!   [`edge_grid`] (uniform-grid edge index), [`visgraph_build`] (the graph build),
+//!   [`visgraph_cells`] (node cells for lazy start linking) and [`visgraph_search`] (graph and
+//!   lazy A*); `visgraph_reference` is the frozen plain implementation the tests compare with.
 //!
 //! Algorithms are plain functions over plain data (grids, point lists); the trait objects only
 //! wrap them so the harness can hold a list of planners.

@@ -11,11 +11,16 @@
 //! - Edges are bitangent only: the line through two nodes must not pass through the material
 //!   hull of either (a taut path bending at a node keeps the material on one side). This also
 //!   keeps a path from bending at a node through a notch between touching obstacles.
-//! - The graph between vertex nodes is built once in `prepare` (all pairs, culled by the
-//!   bitangent test, then the segment predicate of [`crate::visibility`]). A query links start
-//!   and goal lazily: A* (Euclidean heuristic, consistent) pushes every start edge and, when a
+//! - The graph between vertex nodes is built once in `prepare` by [`crate::visgraph_build`]:
+//!   all pairs, culled by a vectorised bitangent test, visited in angular order per node with a
+//!   cache of recent blocking edges tried before the segment predicate of [`crate::visibility`]
+//!   (its fast path for bitangent node ends). A query links start and goal lazily: A*
+//!   (Euclidean heuristic, consistent) pushes the start edges of a cell of nodes
+//!   ([`crate::visgraph_cells`]) once the best `f` reaches the cell's lower bound and, when a
 //!   node is expanded, its goal edge unchecked, and checks the segment only when the entry is
-//!   popped. Start and goal edges need no bitangent test at the start or goal end.
+//!   popped (recent blockers of start and of goal edges first). Start and goal edges need no
+//!   bitangent test at the start or goal end. Every verdict equals the plain implementation's
+//!   (kept as [`crate::visgraph_reference`], the oracle of the tests).
 //! - Start and goal must be free points; otherwise the query fails with `endpoint_not_free`.
 //!   `start == goal` returns the two-point path of length 0.
 //! - Counters: `expansions` = nodes closed, `segment_checks` = segment predicates evaluated in

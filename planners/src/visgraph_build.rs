@@ -23,7 +23,7 @@ use crate::visgraph::Node;
 use crate::visibility::{Sight, Visibility};
 
 /// How many recent blocking edges the build tries before a full segment check.
-const BLOCKERS: usize = 8;
+const BLOCKERS: usize = 4;
 
 /// The edges that most recently blocked a segment from a fixed end point `o` (the current
 /// node in the build, the start or the goal in a query), most recent first, each with
