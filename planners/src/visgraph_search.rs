@@ -9,15 +9,15 @@ use scenarios::Point;
 
 use crate::planner::{Counters, Outcome};
 use crate::visgraph::Node;
+use crate::visgraph_build::{Blockers, build_rows};
+use crate::visgraph_cells::{NodeCells, Pending};
 use crate::visibility::{Sight, Visibility};
-
-/// How many recent blocking edges the build tries before a full segment check.
-const BLOCKERS: usize = 4;
 
 /// The visibility graph between vertex nodes (compressed adjacency rows, Euclidean costs).
 #[derive(Debug, Clone)]
 pub struct Graph {
     nodes: Vec<Node>,
+    cells: NodeCells,
     offsets: Vec<u32>,
     targets: Vec<(u32, f64)>,
 }
@@ -25,52 +25,9 @@ pub struct Graph {
 impl Graph {
     /// Links every pair of `nodes` that is bitangent at both ends and mutually visible.
     pub fn build(nodes: Vec<Node>, vis: &mut Visibility) -> Self {
-        let n = nodes.len();
-        let mut rows: Vec<Vec<(u32, f64)>> = vec![Vec::new(); n];
-        let mut cands: Vec<(f64, u32)> = Vec::new();
-        for i in 0..n {
-            let (a, pa) = (&nodes[i], nodes[i].pos);
-            cands.clear();
-            for (j, b) in nodes.iter().enumerate().skip(i + 1) {
-                let r = b.pos - pa;
-                if a.is_tangent(r) && b.is_tangent(r) {
-                    cands.push((pseudo_angle(r.x, r.y), j as u32));
-                }
-            }
-            // In angular order around `a`, consecutive candidates tend to share their blocker.
-            cands.sort_unstable_by_key(|c| c.0.to_bits());
-            let mut blockers = [u32::MAX; BLOCKERS];
-            let mut next = 0;
-            for &(_, j) in &cands {
-                let pb = nodes[j as usize].pos;
-                if blockers
-                    .iter()
-                    .any(|&e| e != u32::MAX && vis.crosses(e, pa, pb))
-                {
-                    continue;
-                }
-                match vis.check(pa, pb) {
-                    Sight::Free => {
-                        let c = (pb - pa).norm();
-                        rows[i].push((j, c));
-                        rows[j as usize].push((i as u32, c));
-                    }
-                    Sight::Crossed(e) => {
-                        blockers[next] = e;
-                        next = (next + 1) % BLOCKERS;
-                    }
-                    Sight::Touched => {}
-                }
-            }
-        }
-        let mut offsets = Vec::with_capacity(n + 1);
-        offsets.push(0u32);
-        let mut targets = Vec::new();
-        for row in rows {
-            targets.extend(row);
-            offsets.push(targets.len() as u32);
-        }
+        let (offsets, targets) = build_rows(&nodes, vis);
         Graph {
+            cells: NodeCells::new(&nodes.iter().map(|n| n.pos).collect::<Vec<_>>()),
             nodes,
             offsets,
             targets,
@@ -89,19 +46,6 @@ impl Graph {
 
     fn row(&self, k: usize) -> &[(u32, f64)] {
         &self.targets[self.offsets[k] as usize..self.offsets[k + 1] as usize]
-    }
-}
-
-/// A monotone stand-in for the angle of `(x, y)` in `[0, 4)` (the "diamond angle"), cheaper
-/// than `atan2`; only used to order candidates.
-fn pseudo_angle(x: f64, y: f64) -> f64 {
-    let t = y / (x.abs() + y.abs());
-    if x < 0.0 {
-        2.0 - t
-    } else if t < 0.0 {
-        4.0 + t
-    } else {
-        t + 0.0 // turns -0.0 into 0.0, so the bit patterns sort like the values
     }
 }
 
@@ -142,6 +86,8 @@ pub struct Search {
     closed: Vec<u32>,
     stamp: u32,
     heap: BinaryHeap<Entry>,
+    pending: BinaryHeap<Pending>,
+    blockers: [Blockers; 2],
 }
 
 impl Search {
@@ -154,6 +100,8 @@ impl Search {
             closed: vec![0; n + 2],
             stamp: 0,
             heap: BinaryHeap::new(),
+            pending: BinaryHeap::new(),
+            blockers: [Blockers::default(), Blockers::default()],
         }
     }
 
@@ -168,6 +116,7 @@ impl Search {
     ) -> Outcome {
         let n = graph.nodes.len();
         let (s, t) = (n as u32, n as u32 + 1);
+        self.blockers.iter_mut().for_each(Blockers::clear);
         self.stamp = self.stamp.wrapping_add(1);
         if self.stamp == 0 {
             self.seen.fill(0);
@@ -180,33 +129,38 @@ impl Search {
             _ => goal,
         };
         let h = |p: Point| (goal - p).norm();
-        // All start edges at once: heapify is linear, pushing one by one is not.
-        let mut open = std::mem::take(&mut self.heap).into_vec();
-        open.clear();
-        let entry = |node, g: f64, h: f64| Entry {
-            f: g + h,
-            g,
-            node,
+        // Start edges enter the open list a cell of nodes at a time, when the best `f` reaches
+        // the cell's lower bound; every entry not yet built has `f` at or above that bound.
+        self.heap.clear();
+        self.heap.push(Entry {
+            f: h(start),
+            g: h(start),
+            node: t,
             parent: s,
             checked: false,
-        };
-        open.push(entry(t, h(start), 0.0));
-        for (v, node) in graph.nodes.iter().enumerate() {
-            let r = start - node.pos;
-            if node.pos != start && node.is_tangent(r) {
-                open.push(entry(v as u32, r.norm(), h(node.pos)));
-            }
-        }
-        self.heap = BinaryHeap::from(open);
+        });
+        let mut pending = std::mem::take(&mut self.pending).into_vec();
+        pending.clear();
+        graph.cells.pending(start, goal, &mut pending);
+        self.pending = BinaryHeap::from(pending);
         self.closed[s as usize] = self.stamp;
-        while let Some(e) = self.heap.pop() {
+        loop {
+            if let Some(c) = self.pending.peek().copied()
+                && self.heap.peek().is_none_or(|e| e.f >= c.bound)
+            {
+                self.pending.pop();
+                self.open_cell(graph, c.cell, start, goal);
+                continue;
+            }
+            let Some(e) = self.heap.pop() else { break };
             let k = e.node as usize;
             if self.closed[k] == self.stamp {
                 continue;
             }
             if !e.checked {
                 counters.segment_checks += 1;
-                if !vis.segment_is_free(pos(e.parent), pos(e.node)) {
+                let (p, q) = (pos(e.parent), pos(e.node));
+                if !self.sees(vis, p, q, e.parent != s, e.node == t) {
                     continue;
                 }
             }
@@ -219,6 +173,48 @@ impl Search {
             self.expand(graph, e, goal);
         }
         Outcome::NoPath
+    }
+
+    /// The verdict of [`Visibility::segment_is_free`] on a start edge `p q` (`p` the start)
+    /// or, with `to_goal`, a goal edge (`q` the goal, `p` a node unless `p_node` is false),
+    /// trying the edges that blocked earlier segments from the same fixed end first. The node
+    /// end is bitangent (only such entries are pushed).
+    fn sees(
+        &mut self,
+        vis: &mut Visibility,
+        p: Point,
+        q: Point,
+        p_node: bool,
+        to_goal: bool,
+    ) -> bool {
+        let (cache, fixed, other) = if to_goal {
+            (&mut self.blockers[1], q, p)
+        } else {
+            (&mut self.blockers[0], p, q)
+        };
+        if cache.blocks(p, q, other) {
+            return false;
+        }
+        match vis.check_tangent(p, q, p_node, !to_goal) {
+            Sight::Free => true,
+            Sight::Crossed(e) => {
+                cache.insert(&vis.grid().edges()[e as usize], fixed);
+                false
+            }
+            Sight::Touched => false,
+        }
+    }
+
+    /// Pushes the start edge of every node of `cell` that is bitangent towards `start`.
+    fn open_cell(&mut self, graph: &Graph, cell: u32, start: Point, goal: Point) {
+        let s = graph.nodes.len() as u32;
+        for &v in graph.cells.nodes(cell) {
+            let node = &graph.nodes[v as usize];
+            let r = start - node.pos;
+            if node.pos != start && node.is_tangent(r) {
+                self.push(v, s, r.norm(), (goal - node.pos).norm(), false);
+            }
+        }
     }
 
     fn expand(&mut self, graph: &Graph, e: Entry, goal: Point) {
@@ -267,17 +263,6 @@ impl Search {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn pseudo_angle_is_monotone_in_the_true_angle() {
-        let mut last = -1.0;
-        for k in 0..360 {
-            let a = (k as f64).to_radians();
-            let v = pseudo_angle(a.cos(), a.sin());
-            assert!(v > last && (0.0..4.0).contains(&v), "{k}: {v}");
-            last = v;
-        }
-    }
 
     #[test]
     fn open_list_pops_smallest_f_then_largest_g() {
