@@ -14,6 +14,8 @@
 //! - [`one_on_the_way`]: Fig. 13d and 15, many obstacles, exactly one on each start-goal
 //!   segment.
 //! - [`mazes`]: perfect mazes of wall rectangles, solvable by construction.
+//! - [`separated_rectangles`]: whole-unit rectangles that neither overlap nor touch (the
+//!   issue 8 reference map the peers are compared on).
 //!
 //! Decisions the paper leaves open: sizes scale with the workspace's shorter side `s`; queries
 //! keep `min_clearance` (world units) from every obstacle edge and the border, lie in a grid
@@ -39,6 +41,7 @@ mod queries;
 mod random;
 pub mod rectangles;
 mod rng;
+pub mod separated_rectangles;
 mod shapes;
 pub mod traps;
 mod trig;
@@ -74,6 +77,7 @@ pub fn generate(params: &GenParams) -> Result<Scenario, GenError> {
         Family::Irregular => irregular::build(&mut ctx)?,
         Family::OneOnTheWay => one_on_the_way::build(&mut ctx)?,
         Family::Mazes => mazes::build(&mut ctx)?,
+        Family::SeparatedRectangles => separated_rectangles::build(&mut ctx)?,
     };
     let family = params.family;
     let world = World::new(params.width, params.height, params.cell_size, obstacles)

@@ -27,11 +27,13 @@ pub enum Family {
     OneOnTheWay,
     /// Perfect mazes of wall rectangles.
     Mazes,
+    /// Whole-unit axis-aligned rectangles that neither overlap nor touch (issue 8's map).
+    SeparatedRectangles,
 }
 
 impl Family {
     /// Every family, in a fixed order.
-    pub const ALL: [Family; 9] = [
+    pub const ALL: [Family; 10] = [
         Family::Rectangles,
         Family::Convex,
         Family::Circles,
@@ -41,6 +43,7 @@ impl Family {
         Family::Irregular,
         Family::OneOnTheWay,
         Family::Mazes,
+        Family::SeparatedRectangles,
     ];
 
     /// The family's name as used in ids, configs and CSV files (`one_on_the_way`, ...).
@@ -55,6 +58,7 @@ impl Family {
             Family::Irregular => "irregular",
             Family::OneOnTheWay => "one_on_the_way",
             Family::Mazes => "mazes",
+            Family::SeparatedRectangles => "separated_rectangles",
         }
     }
 
