@@ -75,10 +75,42 @@ fn default_timeout() -> f64 {
 pub const MAX_OBSTACLES: usize = 10_000;
 
 /// The preset names, in `--help` order.
+#[cfg(feature = "peers")]
+pub const PRESETS: [&str; 6] = ["fig14", "typical", "optimality", "smoke", "ci", "peers"];
+/// The preset names, in `--help` order.
+#[cfg(not(feature = "peers"))]
 pub const PRESETS: [&str; 5] = ["fig14", "typical", "optimality", "smoke", "ci"];
 
+/// Our planners, the default of every preset but `peers`.
+pub const OUR_PLANNERS: [&str; 5] = ["heightmap", "heightmap+", "visgraph", "astar", "potential"];
+
+/// The peers (other people's planners, the `peers` feature): `polyanya` and `pathfinding-astar`.
+pub const PEER_PLANNERS: [&str; 2] = ["polyanya", "pathfinding-astar"];
+
 /// Every planner the harness knows, in record order.
-pub const ALL_PLANNERS: [&str; 5] = ["heightmap", "heightmap+", "visgraph", "astar", "potential"];
+#[cfg(feature = "peers")]
+pub const ALL_PLANNERS: [&str; 7] = [
+    "heightmap",
+    "heightmap+",
+    "visgraph",
+    "astar",
+    "potential",
+    "polyanya",
+    "pathfinding-astar",
+];
+/// Every planner the harness knows, in record order.
+#[cfg(not(feature = "peers"))]
+pub const ALL_PLANNERS: [&str; 5] = OUR_PLANNERS;
+
+/// The `peers` preset's planners: ours beside the peers on the issue 8 reference map.
+pub const PEERS_PRESET_PLANNERS: [&str; 6] = [
+    "visgraph",
+    "polyanya",
+    "astar",
+    "pathfinding-astar",
+    "heightmap",
+    "heightmap+",
+];
 
 const ALL_FAMILIES: [&str; 9] = [
     "rectangles",
@@ -110,7 +142,7 @@ impl SweepConfig {
             width: 100.0,
             height: 100.0,
             cell_size: 1.0,
-            planners: strings(&ALL_PLANNERS),
+            planners: strings(&OUR_PLANNERS),
             timeout_s: 10.0,
             min_clearance: None,
             min_separation: None,
@@ -160,6 +192,21 @@ impl SweepConfig {
                     scen: "fixtures/movingai/arena.map.scen".into(),
                     limit: Some(20),
                 }],
+                ..base
+            }),
+            // Issue 8: ours beside the peers on the reference map, 200 separated rectangles
+            // (sides 10 to 50) on 1000 x 1000, cell 1.
+            #[cfg(feature = "peers")]
+            "peers" => Some(SweepConfig {
+                families: strings(&["separated_rectangles"]),
+                obstacles: vec![200],
+                maps: 5,
+                queries: 4,
+                repeats: 3,
+                width: 1000.0,
+                height: 1000.0,
+                planners: strings(&PEERS_PRESET_PLANNERS),
+                timeout_s: 60.0,
                 ..base
             }),
             _ => None,

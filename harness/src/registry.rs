@@ -12,6 +12,10 @@ pub fn planner(name: &str) -> Option<Arc<dyn Planner>> {
         "visgraph" => Arc::new(planners::VisGraph),
         "astar" => Arc::new(planners::AStar),
         "potential" => Arc::new(planners::PotentialField::default()),
+        #[cfg(feature = "peers")]
+        "polyanya" => Arc::new(planners::Polyanya),
+        #[cfg(feature = "peers")]
+        "pathfinding-astar" => Arc::new(planners::PathfindingAStar),
         _ => return None,
     };
     Some(p)

@@ -20,6 +20,10 @@
 //!   segment's contacts with the edges), [`sectors`] (local material around a boundary point),
 //!   [`edge_grid`] (uniform-grid edge index) and [`visgraph_search`] (graph and lazy A*).
 //!
+//! - With the `peers` feature, other people's planners on the same maps: [`polyanya_peer`]
+//!   (the `polyanya` crate's any-angle search on a navigation mesh) and [`pathfinding_astar`]
+//!   (the `pathfinding` crate's `astar` on our lattice).
+//!
 //! Algorithms are plain functions over plain data (grids, point lists); the trait objects only
 //! wrap them so the harness can hold a list of planners.
 
@@ -33,7 +37,11 @@ pub mod height_model;
 pub mod heightmap;
 pub mod heightmap_plus;
 pub mod lattice;
+#[cfg(feature = "peers")]
+pub mod pathfinding_astar;
 pub mod planner;
+#[cfg(feature = "peers")]
+pub mod polyanya_peer;
 pub mod potential;
 pub mod region_hull;
 pub mod runs;
@@ -46,6 +54,10 @@ pub mod visibility;
 pub use astar::{AStar, AStarGrid};
 pub use heightmap::HeightMapPlanner;
 pub use heightmap_plus::HeightMapPlusPlanner;
+#[cfg(feature = "peers")]
+pub use pathfinding_astar::PathfindingAStar;
 pub use planner::{Counters, Outcome, Planner, Prepared, QueryResult};
+#[cfg(feature = "peers")]
+pub use polyanya_peer::Polyanya;
 pub use potential::{PotentialField, PotentialParams};
 pub use visgraph::VisGraph;
