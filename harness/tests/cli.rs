@@ -31,7 +31,8 @@ fn stderr_of(args: &[&str]) -> (i32, String) {
     )
 }
 
-/// The deterministic part of a record: everything but the timing and heap columns.
+/// The deterministic part of a record: everything but the timing (calibration included) and
+/// heap columns.
 fn deterministic(r: &RunRecord) -> String {
     let mut r = r.clone();
     r.model_ns = 0;
@@ -39,6 +40,7 @@ fn deterministic(r: &RunRecord) -> String {
     r.model_mean_ns = 0;
     r.query_mean_ns = 0;
     r.peak_bytes = 0;
+    r.calibration_ns = 0;
     format!("{r:?}")
 }
 
