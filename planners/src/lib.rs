@@ -22,6 +22,10 @@
 //!   [`visgraph_cells`] (node cells for lazy start linking) and [`visgraph_search`] (graph and
 //!   lazy A*); `visgraph_reference` is the frozen plain implementation the tests compare with.
 //!
+//! - With the `peers` feature, other people's planners on the same maps: [`polyanya_peer`]
+//!   (the `polyanya` crate's any-angle search on a navigation mesh) and [`pathfinding_astar`]
+//!   (the `pathfinding` crate's `astar` on our lattice).
+//!
 //! Algorithms are plain functions over plain data (grids, point lists); the trait objects only
 //! wrap them so the harness can hold a list of planners.
 
@@ -35,7 +39,11 @@ pub mod height_model;
 pub mod heightmap;
 pub mod heightmap_plus;
 pub mod lattice;
+#[cfg(feature = "peers")]
+pub mod pathfinding_astar;
 pub mod planner;
+#[cfg(feature = "peers")]
+pub mod polyanya_peer;
 pub mod potential;
 pub mod region_hull;
 pub mod runs;
@@ -52,6 +60,10 @@ pub mod visibility;
 pub use astar::{AStar, AStarGrid};
 pub use heightmap::HeightMapPlanner;
 pub use heightmap_plus::HeightMapPlusPlanner;
+#[cfg(feature = "peers")]
+pub use pathfinding_astar::PathfindingAStar;
 pub use planner::{Counters, Outcome, Planner, Prepared, QueryResult};
+#[cfg(feature = "peers")]
+pub use polyanya_peer::Polyanya;
 pub use potential::{PotentialField, PotentialParams};
 pub use visgraph::VisGraph;
