@@ -59,6 +59,12 @@ impl Grid {
         self.blocked[k] = blocked;
     }
 
+    /// Blocks the cells `i0..i1` of row `j` (`i0 <= i1 <= cols`, `j < rows`).
+    pub(crate) fn block_row_span(&mut self, j: usize, i0: usize, i1: usize) {
+        let row = j * self.cols;
+        self.blocked[row + i0..row + i1].fill(true);
+    }
+
     /// The cells row by row; `true` is blocked.
     pub fn cells(&self) -> &[bool] {
         &self.blocked

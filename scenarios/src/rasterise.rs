@@ -7,10 +7,16 @@
 //! cells still never enters an obstacle.) Cells reaching past the workspace border, when W or H
 //! is not a whole number of cells, are blocked too.
 //!
-//! The work per obstacle is one pass over its edges per row of its bounding box plus the cells it
-//! covers, so 1000 x 1000 grids with hundreds of obstacles take milliseconds.
+//! The work per obstacle is one pass over its edges, each visiting only the rows its own y-range
+//! spans, plus one slice fill per span: every edge's part inside a row band blocks the columns
+//! it overlaps, and the band's middle line adds the interior spans between its crossings. For
+//! rings that are y-monotone (every convex ring) each middle line has no or two crossings, kept
+//! as a per-row minimum and maximum; other obstacles sort their crossings by row once. The
+//! floating-point expressions are the ones of the plain per-band version, so the result is the
+//! same cell for cell.
 
 use crate::grid::Grid;
+use crate::math::Point;
 use crate::obstacle::Obstacle;
 use crate::world::World;
 
@@ -20,86 +26,182 @@ pub fn rasterise(world: &World) -> Grid {
     let c = world.cell_size();
     let mut grid = Grid::new(cols, rows, c);
     block_past_border(&mut grid, world.width(), world.height());
-    let mut spans = Vec::new();
+    let mut scratch = Scratch::default();
     for ob in world.obstacles() {
-        rasterise_obstacle(&mut grid, ob, &mut spans);
+        rasterise_obstacle(&mut grid, ob, &mut scratch);
     }
     grid
 }
 
+/// Blocks the cells `(i, j)` with `(i + 1) c > W + tol` or `(j + 1) c > H + tol`: a suffix of
+/// the columns and of the rows, since both tests grow with the index.
 fn block_past_border(grid: &mut Grid, width: f64, height: f64) {
     let c = grid.cell_size();
     let tol = 1e-9 * width.max(height);
-    for j in 0..grid.rows() {
-        for i in 0..grid.cols() {
-            if (i + 1) as f64 * c > width + tol || (j + 1) as f64 * c > height + tol {
-                grid.set_blocked(i, j, true);
-            }
+    let first_past = |n: usize, limit: f64| {
+        let mut k = n;
+        while k > 0 && k as f64 * c > limit + tol {
+            k -= 1;
         }
+        k
+    };
+    let (cols, rows) = (grid.cols(), grid.rows());
+    let (ic, jr) = (first_past(cols, width), first_past(rows, height));
+    for j in 0..rows {
+        let from = if j >= jr { 0 } else { ic };
+        grid.block_row_span(j, from, cols);
     }
 }
 
-/// Blocks every cell whose open square meets the obstacle's interior. `spans` is scratch space.
-pub fn rasterise_obstacle(grid: &mut Grid, ob: &Obstacle, spans: &mut Vec<(f64, f64)>) {
+/// Reusable scratch space of [`rasterise_obstacle`] (the middle-line crossings of one obstacle).
+#[derive(Debug, Clone, Default)]
+pub struct Scratch {
+    /// `(row, x)` for obstacles with holes or rings that are not y-monotone.
+    crossings: Vec<(u32, f64)>,
+    /// Per row of the obstacle's box: the smallest and largest crossing (y-monotone rings).
+    pairs: Vec<(f64, f64)>,
+}
+
+/// Blocks every cell whose open square meets the obstacle's interior.
+pub fn rasterise_obstacle(grid: &mut Grid, ob: &Obstacle, scratch: &mut Scratch) {
     let c = grid.cell_size();
     let (lo, hi) = ob.bbox();
     let j0 = ((lo.y / c).floor().max(0.0)) as usize;
     let j1 = ((hi.y / c).ceil().min(grid.rows() as f64)).max(0.0) as usize;
-    for j in j0..j1 {
-        let (y0, y1) = (j as f64 * c, (j + 1) as f64 * c);
-        spans.clear();
-        band_spans(ob, y0, y1, spans);
-        for &(a, b) in spans.iter() {
-            block_columns(grid, j, a, b);
-        }
+    if j0 >= j1 {
+        return;
     }
-}
-
-/// The x extents covered by the obstacle's interior inside the open band `y0 < y < y1`, as
-/// closed intervals whose open overlap with a cell decides it: every edge's part strictly inside
-/// the band, and the interior spans of the band's middle line.
-fn band_spans(ob: &Obstacle, y0: f64, y1: f64, spans: &mut Vec<(f64, f64)>) {
-    let mid = 0.5 * (y0 + y1);
-    let mut crossings: Vec<f64> = Vec::new();
-    for (a, b) in ob.edges() {
-        let (ylo, yhi) = (a.y.min(b.y), a.y.max(b.y));
-        if yhi <= y0 || ylo >= y1 {
-            continue;
-        }
-        if a.y == b.y {
-            spans.push((a.x.min(b.x), a.x.max(b.x)));
+    let Scratch { crossings, pairs } = scratch;
+    let monotone = ob.holes().is_empty() && y_monotone(ob.outer());
+    pairs.clear();
+    crossings.clear();
+    if monotone {
+        pairs.resize(j1 - j0, (f64::INFINITY, f64::NEG_INFINITY));
+    }
+    let mut sink = |j: usize, x: f64| {
+        if monotone {
+            let p = &mut pairs[j - j0];
+            p.0 = if x < p.0 { x } else { p.0 };
+            p.1 = if x > p.1 { x } else { p.1 };
         } else {
-            let x_at = |y: f64| a.x + (y - a.y) * (b.x - a.x) / (b.y - a.y);
-            let (xa, xb) = (x_at(ylo.max(y0)), x_at(yhi.min(y1)));
-            spans.push((xa.min(xb), xa.max(xb)));
+            crossings.push((j as u32, x));
         }
-        if (a.y > mid) != (b.y > mid) {
-            crossings.push(a.x + (mid - a.y) * (b.x - a.x) / (b.y - a.y));
+    };
+    for ring in ob.rings() {
+        let mut a = ring[ring.len() - 1];
+        for &b in ring {
+            edge_rows(grid, a, b, (j0, j1), &mut sink);
+            a = b;
         }
     }
-    crossings.sort_by(f64::total_cmp);
+    for (k, &(a, b)) in pairs.iter().enumerate() {
+        if a <= b {
+            block_columns(grid, j0 + k, a, b);
+        }
+    }
+    crossings.sort_unstable_by(|p, q| p.0.cmp(&q.0).then(p.1.total_cmp(&q.1)));
     for pair in crossings.chunks_exact(2) {
-        spans.push((pair[0], pair[1]));
+        debug_assert_eq!(pair[0].0, pair[1].0);
+        block_columns(grid, pair[0].0 as usize, pair[0].1, pair[1].1);
     }
 }
 
-/// Blocks the cells of row `j` whose open x-interval overlaps the closed interval `[a, b]`
-/// (`a <= b`); a zero-width interval strictly inside a column blocks that column.
-fn block_columns(grid: &mut Grid, j: usize, a: f64, b: f64) {
-    let c = grid.cell_size();
-    let mut i = (a / c).floor().max(0.0) as usize;
-    while i < grid.cols() && (i as f64) * c < b {
-        if a < (i + 1) as f64 * c {
-            grid.set_blocked(i, j, true);
+/// True when the ring's y-coordinates rise and fall once around it (so every horizontal line
+/// crosses it at most twice under the half-open crossing rule).
+fn y_monotone(ring: &[Point]) -> bool {
+    let (mut first, mut last, mut turns) = (0i8, 0i8, 0);
+    let mut a = ring[ring.len() - 1];
+    for &b in ring {
+        let s = if b.y > a.y { 1 } else { -i8::from(b.y < a.y) };
+        if s != 0 {
+            turns += i32::from(last != 0 && s != last);
+            first = if first == 0 { s } else { first };
+            last = s;
         }
-        i += 1;
+        a = b;
+    }
+    turns + i32::from(first != last) <= 2
+}
+
+/// The edge `a -> b` in the row bands `j0..j1` it meets (`yhi > j c` and `ylo < (j + 1) c`):
+/// blocks the columns its part inside each band overlaps and hands `sink` the x of its crossing
+/// with each band's middle line (half-open: one endpoint above the line, the other not).
+fn edge_rows(
+    grid: &mut Grid,
+    a: Point,
+    b: Point,
+    (j0, j1): (usize, usize),
+    sink: &mut impl FnMut(usize, f64),
+) {
+    let c = grid.cell_size();
+    let (ylo, yhi) = (a.y.min(b.y), a.y.max(b.y));
+    let clamp = |f: f64, lo: usize| {
+        if f <= lo as f64 {
+            lo
+        } else if f >= j1 as f64 {
+            j1
+        } else {
+            f as usize
+        }
+    };
+    // First row with ylo < (j + 1) c, then first row from there with !(yhi > j c).
+    let mut ja = clamp((ylo / c).floor(), j0);
+    while ja > j0 && ylo < ja as f64 * c {
+        ja -= 1;
+    }
+    while ja < j1 && ylo >= (ja + 1) as f64 * c {
+        ja += 1;
+    }
+    let mut jb = clamp((yhi / c).ceil(), ja);
+    while jb > ja && !(yhi > (jb - 1) as f64 * c) {
+        jb -= 1;
+    }
+    while jb < j1 && yhi > jb as f64 * c {
+        jb += 1;
+    }
+    if a.y == b.y {
+        for j in ja..jb {
+            block_columns(grid, j, a.x.min(b.x), a.x.max(b.x));
+        }
+        return;
+    }
+    let x_at = |y: f64| a.x + (y - a.y) * (b.x - a.x) / (b.y - a.y);
+    for j in ja..jb {
+        let (y0, y1) = (j as f64 * c, (j + 1) as f64 * c);
+        let (xa, xb) = (x_at(ylo.max(y0)), x_at(yhi.min(y1)));
+        block_columns(grid, j, xa.min(xb), xa.max(xb));
+        let mid = 0.5 * (y0 + y1);
+        if (a.y > mid) != (b.y > mid) {
+            sink(j, x_at(mid));
+        }
+    }
+}
+
+/// Blocks the cells `i` of row `j` with `i c < b` and `a < (i + 1) c`, from `floor(a / c)` on
+/// (`a <= b`): the columns whose open x-interval overlaps the closed interval `[a, b]`; a
+/// zero-width interval strictly inside a column blocks that column. Both tests are monotone in
+/// `i`, so the cells form one range, filled at once.
+fn block_columns(grid: &mut Grid, j: usize, a: f64, b: f64) {
+    let (c, cols) = (grid.cell_size(), grid.cols());
+    let mut s = (a / c).floor().max(0.0) as usize;
+    while s < cols && a >= (s + 1) as f64 * c {
+        s += 1;
+    }
+    let mut e = ((b / c).ceil().max(0.0) as usize).clamp(s.min(cols), cols);
+    while e > s && (e - 1) as f64 * c >= b {
+        e -= 1;
+    }
+    while e < cols && (e as f64) * c < b {
+        e += 1;
+    }
+    if s < e {
+        grid.block_row_span(j, s, e);
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::math::Point;
 
     fn world(obstacles: Vec<Obstacle>) -> World {
         World::new(10., 10., 1., obstacles).unwrap()
