@@ -153,7 +153,7 @@ fn edge_rows(
         ja += 1;
     }
     let mut jb = clamp((yhi / c).ceil(), ja);
-    while jb > ja && !(yhi > (jb - 1) as f64 * c) {
+    while jb > ja && yhi <= (jb - 1) as f64 * c {
         jb -= 1;
     }
     while jb < j1 && yhi > jb as f64 * c {
