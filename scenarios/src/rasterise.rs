@@ -145,14 +145,14 @@ fn edge_rows(
         }
     };
     // First row with ylo < (j + 1) c, then first row from there with !(yhi > j c).
-    let mut ja = clamp((ylo / c).floor(), j0);
+    let mut ja = clamp(ylo / c, j0);
     while ja > j0 && ylo < ja as f64 * c {
         ja -= 1;
     }
     while ja < j1 && ylo >= (ja + 1) as f64 * c {
         ja += 1;
     }
-    let mut jb = clamp((yhi / c).ceil(), ja);
+    let mut jb = clamp(yhi / c, ja);
     while jb > ja && yhi <= (jb - 1) as f64 * c {
         jb -= 1;
     }
@@ -181,19 +181,28 @@ fn edge_rows(
 /// (`a <= b`): the columns whose open x-interval overlaps the closed interval `[a, b]`; a
 /// zero-width interval strictly inside a column blocks that column. Both tests are monotone in
 /// `i`, so the cells form one range, filled at once.
+///
+/// The range ends come from `a / c` and `b / c` truncated (`as usize` saturates, so the start is
+/// `floor(a / c).max(0)`), moved by the exact tests: a quotient and a product are each within
+/// half an ulp, so for indices below 2^50 the start moves at most one step and the end, first
+/// index with `!(e c < b)`, lies within two steps above `b / c` truncated. No loop, no libm call.
 fn block_columns(grid: &mut Grid, j: usize, a: f64, b: f64) {
     let (c, cols) = (grid.cell_size(), grid.cols());
-    let mut s = (a / c).floor().max(0.0) as usize;
-    while s < cols && a >= (s + 1) as f64 * c {
+    let mut s = (a / c) as usize;
+    if s < cols && a >= (s + 1) as f64 * c {
         s += 1;
     }
-    let mut e = ((b / c).ceil().max(0.0) as usize).clamp(s.min(cols), cols);
-    while e > s && (e - 1) as f64 * c >= b {
-        e -= 1;
-    }
-    while e < cols && (e as f64) * c < b {
+    let s = s.min(cols);
+    let mut e = ((b / c) as usize).clamp(s, cols);
+    if e < cols && (e as f64) * c < b {
         e += 1;
+        if e < cols && (e as f64) * c < b {
+            e += 1;
+        }
     }
+    debug_assert!(s == cols || a < (s + 1) as f64 * c);
+    debug_assert!(e == s || (e - 1) as f64 * c < b);
+    debug_assert!(e == cols || (e as f64) * c >= b);
     if s < e {
         grid.block_row_span(j, s, e);
     }
