@@ -88,7 +88,7 @@ impl HeightMap {
         };
         hm.label_regions(&runs, count);
         hm.find_highest_points(&runs);
-        let ranges = hull_corners(&runs, hm.regions.len(), &mut hm.corners);
+        let ranges = hull_corners(&runs, &hm.regions, &mut hm.corners);
         let c = hm.cell;
         for p in hm.corners.iter_mut() {
             *p = Point::new(p.x * c, p.y * c);

@@ -10,10 +10,10 @@
 //! The work per obstacle is one pass over its edges, each visiting only the rows its own y-range
 //! spans, plus one slice fill per span: every edge's part inside a row band blocks the columns
 //! it overlaps, and the band's middle line adds the interior spans between its crossings. For
-//! rings that are y-monotone (every convex ring) each middle line has no or two crossings, kept
-//! as a per-row minimum and maximum; other obstacles sort their crossings by row once. The
-//! floating-point expressions are the ones of the plain per-band version, so the result is the
-//! same cell for cell.
+//! rings that are y-monotone (every convex ring) a row's spans form one interval, kept as a
+//! per-row minimum and maximum and filled once; other obstacles fill each span and sort their
+//! crossings by row once. The floating-point expressions are the ones of the plain per-band
+//! version, so the result is the same cell for cell.
 
 use crate::grid::Grid;
 use crate::math::Point;
@@ -58,11 +58,16 @@ fn block_past_border(grid: &mut Grid, width: f64, height: f64) {
 pub struct Scratch {
     /// `(row, x)` for obstacles with holes or rings that are not y-monotone.
     crossings: Vec<(u32, f64)>,
-    /// Per row of the obstacle's box: the smallest and largest crossing (y-monotone rings).
-    pairs: Vec<(f64, f64)>,
+    /// Per row of the obstacle's box: the x-hull of all its spans (y-monotone rings).
+    hulls: Vec<(f64, f64)>,
 }
 
 /// Blocks every cell whose open square meets the obstacle's interior.
+///
+/// For a y-monotone ring without holes the obstacle's part in an open row band is connected,
+/// so the spans of a row (edge pieces and middle-line interval) cover one interval up to
+/// rounding gaps of a few ulps, far narrower than a cell: blocking the hull of the spans blocks
+/// the same cells as blocking each span, with one fill per row.
 pub fn rasterise_obstacle(grid: &mut Grid, ob: &Obstacle, scratch: &mut Scratch) {
     let c = grid.cell_size();
     let (lo, hi) = ob.bbox();
@@ -71,38 +76,80 @@ pub fn rasterise_obstacle(grid: &mut Grid, ob: &Obstacle, scratch: &mut Scratch)
     if j0 >= j1 {
         return;
     }
-    let Scratch { crossings, pairs } = scratch;
-    let monotone = ob.holes().is_empty() && y_monotone(ob.outer());
-    pairs.clear();
+    let Scratch { crossings, hulls } = scratch;
+    hulls.clear();
     crossings.clear();
-    if monotone {
-        pairs.resize(j1 - j0, (f64::INFINITY, f64::NEG_INFINITY));
-    }
-    let mut sink = |j: usize, x: f64| {
-        if monotone {
-            let p = &mut pairs[j - j0];
-            p.0 = if x < p.0 { x } else { p.0 };
-            p.1 = if x > p.1 { x } else { p.1 };
-        } else {
-            crossings.push((j as u32, x));
+    if ob.holes().is_empty() && y_monotone(ob.outer()) {
+        hulls.resize(j1 - j0, (f64::INFINITY, f64::NEG_INFINITY));
+        for_each_edge(ob, c, (j0, j1), &mut Hulls { hulls, j0 });
+        for (k, &(a, b)) in hulls.iter().enumerate() {
+            if a <= b {
+                block_columns(grid, j0 + k, a, b);
+            }
         }
+        return;
+    }
+    let mut spans = Spans {
+        grid: &mut *grid,
+        crossings: &mut *crossings,
     };
-    for ring in ob.rings() {
-        let mut a = ring[ring.len() - 1];
-        for &b in ring {
-            edge_rows(grid, a, b, (j0, j1), &mut sink);
-            a = b;
-        }
-    }
-    for (k, &(a, b)) in pairs.iter().enumerate() {
-        if a <= b {
-            block_columns(grid, j0 + k, a, b);
-        }
-    }
+    for_each_edge(ob, c, (j0, j1), &mut spans);
     crossings.sort_unstable_by(|p, q| p.0.cmp(&q.0).then(p.1.total_cmp(&q.1)));
     for pair in crossings.chunks_exact(2) {
         debug_assert_eq!(pair[0].0, pair[1].0);
         block_columns(grid, pair[0].0 as usize, pair[0].1, pair[1].1);
+    }
+}
+
+/// Where [`edge_rows`] puts what it finds in a row `j`: an edge piece's x-extent `[a, b]`, or a
+/// middle-line crossing `x`.
+trait Sink {
+    fn span(&mut self, j: usize, a: f64, b: f64);
+    fn cross(&mut self, j: usize, x: f64);
+}
+
+/// Widens each row's hull (rows from `j0`).
+struct Hulls<'a> {
+    hulls: &'a mut [(f64, f64)],
+    j0: usize,
+}
+
+impl Sink for Hulls<'_> {
+    fn span(&mut self, j: usize, a: f64, b: f64) {
+        let h = &mut self.hulls[j - self.j0];
+        h.0 = if a < h.0 { a } else { h.0 };
+        h.1 = if b > h.1 { b } else { h.1 };
+    }
+
+    fn cross(&mut self, j: usize, x: f64) {
+        self.span(j, x, x);
+    }
+}
+
+/// Fills each span at once and keeps the crossings for sorting.
+struct Spans<'a> {
+    grid: &'a mut Grid,
+    crossings: &'a mut Vec<(u32, f64)>,
+}
+
+impl Sink for Spans<'_> {
+    fn span(&mut self, j: usize, a: f64, b: f64) {
+        block_columns(self.grid, j, a, b);
+    }
+
+    fn cross(&mut self, j: usize, x: f64) {
+        self.crossings.push((j as u32, x));
+    }
+}
+
+/// [`edge_rows`] for every edge of every ring of `ob`.
+fn for_each_edge(ob: &Obstacle, c: f64, rows: (usize, usize), sink: &mut impl Sink) {
+    for ring in ob.rings() {
+        let mut a = ring[ring.len() - 1];
+        for &b in ring {
+            edge_rows(a, b, c, rows, sink);
+            a = b;
+        }
     }
 }
 
@@ -123,17 +170,10 @@ fn y_monotone(ring: &[Point]) -> bool {
     turns + i32::from(first != last) <= 2
 }
 
-/// The edge `a -> b` in the row bands `j0..j1` it meets (`yhi > j c` and `ylo < (j + 1) c`):
-/// blocks the columns its part inside each band overlaps and hands `sink` the x of its crossing
-/// with each band's middle line (half-open: one endpoint above the line, the other not).
-fn edge_rows(
-    grid: &mut Grid,
-    a: Point,
-    b: Point,
-    (j0, j1): (usize, usize),
-    sink: &mut impl FnMut(usize, f64),
-) {
-    let c = grid.cell_size();
+/// The edge `a -> b` in the row bands `j0..j1` (cell side `c`) it meets (`yhi > j c` and
+/// `ylo < (j + 1) c`): hands `sink` the x-extent of its part inside each band and the x
+/// of its crossing with each band's middle line (half-open: one endpoint above, one not).
+fn edge_rows(a: Point, b: Point, c: f64, (j0, j1): (usize, usize), sink: &mut impl Sink) {
     let (ylo, yhi) = (a.y.min(b.y), a.y.max(b.y));
     let clamp = |f: f64, lo: usize| {
         if f <= lo as f64 {
@@ -161,7 +201,7 @@ fn edge_rows(
     }
     if a.y == b.y {
         for j in ja..jb {
-            block_columns(grid, j, a.x.min(b.x), a.x.max(b.x));
+            sink.span(j, a.x.min(b.x), a.x.max(b.x));
         }
         return;
     }
@@ -169,10 +209,10 @@ fn edge_rows(
     for j in ja..jb {
         let (y0, y1) = (j as f64 * c, (j + 1) as f64 * c);
         let (xa, xb) = (x_at(ylo.max(y0)), x_at(yhi.min(y1)));
-        block_columns(grid, j, xa.min(xb), xa.max(xb));
+        sink.span(j, xa.min(xb), xa.max(xb));
         let mid = 0.5 * (y0 + y1);
         if (a.y > mid) != (b.y > mid) {
-            sink(j, x_at(mid));
+            sink.cross(j, x_at(mid));
         }
     }
 }
