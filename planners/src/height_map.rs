@@ -76,8 +76,14 @@ impl HeightMap {
     /// Builds the height map of `grid`: one scan of the cells, then work per run of blocked
     /// cells (labels, boxes, highest points, hull candidates) and a sort per region's hull.
     pub fn build(grid: &Grid) -> HeightMap {
+        let (runs, count) = label_runs(grid.cells(), grid.cols(), grid.rows(), true, true);
+        HeightMap::from_runs(grid, &runs, count)
+    }
+
+    /// [`HeightMap::build`] from the grid's blocked runs labelled 8-connected (`runs` in
+    /// row-major order with labels `0..count`, as [`label_runs`] gives them).
+    pub fn from_runs(grid: &Grid, runs: &[Run], count: u32) -> HeightMap {
         let (cols, rows) = (grid.cols(), grid.rows());
-        let (runs, count) = label_runs(grid.cells(), cols, rows, true, true);
         let mut hm = HeightMap {
             cols,
             rows,
@@ -86,9 +92,9 @@ impl HeightMap {
             regions: Vec::with_capacity(count as usize),
             corners: Vec::new(),
         };
-        hm.label_regions(&runs, count);
-        hm.find_highest_points(&runs);
-        let ranges = hull_corners(&runs, &hm.regions, &mut hm.corners);
+        hm.label_regions(runs, count);
+        hm.find_highest_points(runs);
+        let ranges = hull_corners(runs, &hm.regions, &mut hm.corners);
         let c = hm.cell;
         for p in hm.corners.iter_mut() {
             *p = Point::new(p.x * c, p.y * c);

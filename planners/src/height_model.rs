@@ -10,7 +10,7 @@
 
 use crate::height_map::HeightMap;
 use crate::planner::Counters;
-use crate::runs::label_runs;
+use crate::runs::label_both;
 use crate::supercover::{Occupancy, walk};
 use scenarios::{Point, World, rasterise};
 
@@ -27,15 +27,17 @@ pub struct Model {
 const NONE: u32 = u32::MAX;
 
 impl Model {
-    /// Rasterises `world` and builds its height map and free-space components.
+    /// Rasterises `world` and builds its height map and free-space components (one labelling
+    /// scan gives the blocked regions and the free components).
     pub fn new(world: &World) -> Model {
         let grid = rasterise(world);
-        let hm = HeightMap::build(&grid);
-        let (cols, rows) = (hm.cols(), hm.rows());
+        let (cols, rows) = (grid.cols(), grid.rows());
+        let [(free, _), (blocked, count)] =
+            label_both(grid.cells(), cols, rows, [false, true], [true, true]);
+        let hm = HeightMap::from_runs(&grid, &blocked, count);
         let tol = 1e-9 * (cols.max(rows) as f64) * hm.cell_size();
         let mut comp = vec![NONE; cols * rows];
-        let (runs, _) = label_runs(grid.cells(), cols, rows, false, false);
-        for run in &runs {
+        for run in &free {
             let row = run.j as usize * cols;
             comp[row + run.s as usize..row + run.e as usize].fill(run.label);
         }

@@ -26,59 +26,102 @@ pub fn label_runs(
     want: bool,
     diagonal: bool,
 ) -> (Vec<Run>, u32) {
-    let mut runs: Vec<Run> = Vec::new();
-    let mut parent: Vec<u32> = Vec::new();
-    let reach = u32::from(diagonal);
-    let mut prev = 0..0;
+    let mut diag = [false; 2];
+    diag[usize::from(want)] = diagonal;
+    let [free, blocked] = label_both(cells, cols, rows, diag, [!want, want]);
+    if want { blocked } else { free }
+}
+
+/// Labels the free (`false`) and the blocked (`true`) cells in one scan of `cells`: index 0 of
+/// `diagonal` and of the result is for free cells, index 1 for blocked ones; a kind whose
+/// `wanted` flag is false gets no runs and a count of 0.
+pub fn label_both(
+    cells: &[bool],
+    cols: usize,
+    rows: usize,
+    diagonal: [bool; 2],
+    wanted: [bool; 2],
+) -> [(Vec<Run>, u32); 2] {
+    let mut kinds = diagonal.map(|d| Labeller::new(d, rows));
     for j in 0..rows {
         let row = &cells[j * cols..(j + 1) * cols];
-        let here = runs.len();
-        let mut i = 0;
-        while i < cols {
-            if row[i] != want {
-                i += 1;
-                continue;
+        kinds.iter_mut().for_each(Labeller::start_row);
+        let mut s = 0;
+        for i in 1..=cols {
+            if i == cols || row[i] != row[i - 1] {
+                let k = usize::from(row[s]);
+                if wanted[k] {
+                    kinds[k].push(j as u32, s as u32, i as u32);
+                }
+                s = i;
             }
-            let s = i;
-            while i < cols && row[i] == want {
-                i += 1;
-            }
-            let id = runs.len() as u32;
-            runs.push(Run {
-                j: j as u32,
-                s: s as u32,
-                e: i as u32,
-                label: id,
-            });
-            parent.push(id);
         }
-        // Join with the previous row's runs that touch (two-pointer sweep).
-        let mut p = prev.start;
-        for r in here..runs.len() {
-            let (s, e) = (runs[r].s, runs[r].e);
-            while p < prev.end && runs[p].e + reach <= s {
+        kinds.iter_mut().for_each(Labeller::end_row);
+    }
+    kinds.map(Labeller::finish)
+}
+
+/// The union-find state of one kind of cell while the rows are scanned.
+struct Labeller {
+    runs: Vec<Run>,
+    parent: Vec<u32>,
+    reach: u32,
+    prev: std::ops::Range<usize>,
+    here: usize,
+}
+
+impl Labeller {
+    fn new(diagonal: bool, rows: usize) -> Self {
+        Labeller {
+            runs: Vec::with_capacity(4 * rows),
+            parent: Vec::with_capacity(4 * rows),
+            reach: u32::from(diagonal),
+            prev: 0..0,
+            here: 0,
+        }
+    }
+
+    fn start_row(&mut self) {
+        self.here = self.runs.len();
+    }
+
+    fn push(&mut self, j: u32, s: u32, e: u32) {
+        let id = self.runs.len() as u32;
+        self.runs.push(Run { j, s, e, label: id });
+        self.parent.push(id);
+    }
+
+    /// Joins this row's runs with the previous row's runs that touch (two-pointer sweep).
+    fn end_row(&mut self) {
+        let mut p = self.prev.start;
+        for r in self.here..self.runs.len() {
+            let (s, e) = (self.runs[r].s, self.runs[r].e);
+            while p < self.prev.end && self.runs[p].e + self.reach <= s {
                 p += 1;
             }
             let mut q = p;
-            while q < prev.end && runs[q].s < e + reach {
-                union(&mut parent, q as u32, r as u32);
+            while q < self.prev.end && self.runs[q].s < e + self.reach {
+                union(&mut self.parent, q as u32, r as u32);
                 q += 1;
             }
         }
-        prev = here..runs.len();
+        self.prev = self.here..self.runs.len();
     }
-    // Relabel roots densely in order of first appearance.
-    let mut dense = vec![u32::MAX; runs.len()];
-    let mut count = 0;
-    for (r, run) in runs.iter_mut().enumerate() {
-        let root = find(&mut parent, r as u32) as usize;
-        if dense[root] == u32::MAX {
-            dense[root] = count;
-            count += 1;
+
+    /// Relabels roots densely in order of first appearance.
+    fn finish(mut self) -> (Vec<Run>, u32) {
+        let mut dense = vec![u32::MAX; self.runs.len()];
+        let mut count = 0;
+        for (r, run) in self.runs.iter_mut().enumerate() {
+            let root = find(&mut self.parent, r as u32) as usize;
+            if dense[root] == u32::MAX {
+                dense[root] = count;
+                count += 1;
+            }
+            run.label = dense[root];
         }
-        run.label = dense[root];
+        (self.runs, count)
     }
-    (runs, count)
 }
 
 fn find(parent: &mut [u32], mut x: u32) -> u32 {
@@ -130,5 +173,8 @@ mod tests {
         assert!(runs.iter().all(|r| r.label == 0));
         let (free, nf) = label_runs(&cells, cols, rows, false, false);
         assert_eq!((free.len(), nf), (2, 1));
+        let [f, b] = label_both(&cells, cols, rows, [false, false], [true, true]);
+        assert_eq!(f, (free, nf));
+        assert_eq!(b, (runs, n));
     }
 }

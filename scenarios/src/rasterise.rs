@@ -184,21 +184,28 @@ fn edge_rows(a: Point, b: Point, c: f64, (j0, j1): (usize, usize), sink: &mut im
             f as usize
         }
     };
-    // First row with ylo < (j + 1) c, then first row from there with !(yhi > j c).
+    // First row with ylo < (j + 1) c, then first row from there with !(yhi > j c): the
+    // truncated quotients are within a step (two for the end) of them, as in `block_columns`.
     let mut ja = clamp(ylo / c, j0);
-    while ja > j0 && ylo < ja as f64 * c {
+    if ja > j0 && ylo < ja as f64 * c {
         ja -= 1;
-    }
-    while ja < j1 && ylo >= (ja + 1) as f64 * c {
+    } else if ja < j1 && ylo >= (ja + 1) as f64 * c {
         ja += 1;
     }
     let mut jb = clamp(yhi / c, ja);
-    while jb > ja && yhi <= (jb - 1) as f64 * c {
+    if jb > ja && yhi <= (jb - 1) as f64 * c {
         jb -= 1;
+    } else {
+        for _ in 0..2 {
+            if jb < j1 && yhi > jb as f64 * c {
+                jb += 1;
+            }
+        }
     }
-    while jb < j1 && yhi > jb as f64 * c {
-        jb += 1;
-    }
+    debug_assert!(ja == j0 || ylo >= ja as f64 * c);
+    debug_assert!(ja == j1 || ylo < (ja + 1) as f64 * c);
+    debug_assert!(jb == ja || yhi > (jb - 1) as f64 * c);
+    debug_assert!(jb == j1 || yhi <= jb as f64 * c);
     if a.y == b.y {
         for j in ja..jb {
             sink.span(j, a.x.min(b.x), a.x.max(b.x));
