@@ -47,14 +47,13 @@ pub fn label_both(
         let row = &cells[j * cols..(j + 1) * cols];
         kinds.iter_mut().for_each(Labeller::start_row);
         let mut s = 0;
-        for i in 1..=cols {
-            if i == cols || row[i] != row[i - 1] {
-                let k = usize::from(row[s]);
-                if wanted[k] {
-                    kinds[k].push(j as u32, s as u32, i as u32);
-                }
-                s = i;
+        while s < cols {
+            let v = row[s];
+            let e = (row[s..].iter().position(|&b| b != v)).map_or(cols, |n| s + n);
+            if wanted[usize::from(v)] {
+                kinds[usize::from(v)].push(j as u32, s as u32, e as u32);
             }
+            s = e;
         }
         kinds.iter_mut().for_each(Labeller::end_row);
     }

@@ -121,9 +121,9 @@ impl Sink for Hulls<'_> {
         h.1 = if b > h.1 { b } else { h.1 };
     }
 
-    fn cross(&mut self, j: usize, x: f64) {
-        self.span(j, x, x);
-    }
+    /// Nothing: a crossing lies on the edge piece inside the band, and the rounded `x_at` is
+    /// monotone in `y`, so its x is already inside that piece's span.
+    fn cross(&mut self, _: usize, _: f64) {}
 }
 
 /// Fills each span at once and keeps the crossings for sorting.
@@ -213,14 +213,23 @@ fn edge_rows(a: Point, b: Point, c: f64, (j0, j1): (usize, usize), sink: &mut im
         return;
     }
     let x_at = |y: f64| a.x + (y - a.y) * (b.x - a.x) / (b.y - a.y);
+    // A band's top is the next band's bottom (the same product), so each boundary's x is
+    // computed once; a vertical edge's x_at is a.x (+ 0, the same cells).
+    let vertical = a.x == b.x;
+    let mut xa = if vertical {
+        a.x + 0.0
+    } else {
+        x_at(ylo.max(ja as f64 * c))
+    };
     for j in ja..jb {
         let (y0, y1) = (j as f64 * c, (j + 1) as f64 * c);
-        let (xa, xb) = (x_at(ylo.max(y0)), x_at(yhi.min(y1)));
+        let xb = if vertical { xa } else { x_at(yhi.min(y1)) };
         sink.span(j, xa.min(xb), xa.max(xb));
         let mid = 0.5 * (y0 + y1);
         if (a.y > mid) != (b.y > mid) {
-            sink.cross(j, x_at(mid));
+            sink.cross(j, if vertical { xa } else { x_at(mid) });
         }
+        xa = xb;
     }
 }
 

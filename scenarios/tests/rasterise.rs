@@ -130,7 +130,7 @@ fn diff(a: &Grid, b: &Grid) -> Vec<(usize, usize, bool)> {
 }
 
 proptest! {
-    #![proptest_config(ProptestConfig::with_cases(160))]
+    #![proptest_config(ProptestConfig::with_cases(512))]
 
     #[test]
     fn optimised_rasteriser_equals_the_reference(
