@@ -14,6 +14,10 @@
 //! the outside at once. Coordinates within `1e-9 x max(cols, rows)` of a grid line are snapped
 //! onto it, so waypoints computed as `i * c` in world units land exactly on their corners.
 
+mod rounding;
+
+use rounding::{ceil_i, floor_i, is_integer, round};
+
 /// What a walk did.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct WalkStats {
@@ -45,11 +49,8 @@ pub fn walk<G: Occupancy, V: FnMut(i64, i64) -> bool>(
     let (cols, rows) = grid.dims();
     let eps = 1e-9 * cols.max(rows).max(1) as f64;
     let snap = |v: f64| {
-        if (v - v.round()).abs() < eps {
-            v.round()
-        } else {
-            v
-        }
+        let r = round(v);
+        if (v - r).abs() < eps { r } else { v }
     };
     let (x0, y0, x1, y1) = (snap(a.0), snap(a.1), snap(b.0), snap(b.1));
     let inside = |x: f64, y: f64| x >= 0.0 && y >= 0.0 && x <= cols as f64 && y <= rows as f64;
@@ -111,10 +112,10 @@ impl<G: Occupancy, V: FnMut(i64, i64) -> bool> Walker<'_, G, V> {
     /// horizontal ones).
     fn axis_run(&mut self, u: f64, v0: f64, v1: f64, to_ij: impl Fn(i64, i64) -> (i64, i64)) {
         let (lo, hi) = (v0.min(v1), v0.max(v1));
-        let (first, last) = (lo.floor() as i64, hi.ceil() as i64 - 1);
+        let (first, last) = (floor_i(lo), ceil_i(hi) - 1);
         let up = v1 > v0;
-        let on_line = u.fract() == 0.0;
-        let k = u.floor() as i64;
+        let on_line = is_integer(u);
+        let k = floor_i(u);
         for step in 0..=(last - first) {
             let m = if up { first + step } else { last - step };
             // The vertex between this unit piece and the previous one, strictly inside.
@@ -152,7 +153,7 @@ impl<G: Occupancy, V: FnMut(i64, i64) -> bool> Walker<'_, G, V> {
             }
         };
         let (xmin, xmax) = (x0.min(x1), x0.max(x1));
-        let (first, last) = (xmin.floor() as i64, xmax.ceil() as i64 - 1);
+        let (first, last) = (floor_i(xmin), ceil_i(xmax) - 1);
         let right = dx > 0.0;
         let same_sign = (dx > 0.0) == (dy > 0.0);
         for step in 0..=(last - first) {
@@ -160,7 +161,7 @@ impl<G: Occupancy, V: FnMut(i64, i64) -> bool> Walker<'_, G, V> {
             if step > 0 {
                 let k = if right { i } else { i + 1 };
                 let yk = y_at(k as f64);
-                if yk.fract() == 0.0 {
+                if is_integer(yk) {
                     let m = yk as i64;
                     let (p, q) = if same_sign {
                         ((k - 1, m), (k, m - 1))
@@ -175,7 +176,7 @@ impl<G: Occupancy, V: FnMut(i64, i64) -> bool> Walker<'_, G, V> {
             let (xa, xb) = ((i as f64).max(xmin), ((i + 1) as f64).min(xmax));
             let (ya, yb) = (y_at(xa), y_at(xb));
             let (lo, hi) = (ya.min(yb), ya.max(yb));
-            let (r0, r1) = (lo.floor() as i64, hi.ceil() as i64 - 1);
+            let (r0, r1) = (floor_i(lo), ceil_i(hi) - 1);
             for s in 0..=(r1 - r0).max(-1) {
                 let j = if dy > 0.0 { r0 + s } else { r1 - s };
                 if !self.probe(i, j) {
