@@ -29,7 +29,7 @@ pub(super) fn ceil_i(v: f64) -> i64 {
 
 /// `v.round()` (half away from zero, sign of zero kept).
 pub(super) fn round(v: f64) -> f64 {
-    if !(v.abs() < EXACT) {
+    if v.is_nan() || v.abs() >= EXACT {
         return v.round();
     }
     let t = (v as i64) as f64;
