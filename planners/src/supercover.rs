@@ -156,13 +156,17 @@ impl<G: Occupancy, V: FnMut(i64, i64) -> bool> Walker<'_, G, V> {
         let (first, last) = (floor_i(xmin), ceil_i(xmax) - 1);
         let right = dx > 0.0;
         let same_sign = (dx > 0.0) == (dy > 0.0);
+        // y where the segment enters the strip: the previous strip's exit (the same x).
+        let mut y_in = y_at(if right { xmin } else { xmax });
         for step in 0..=(last - first) {
             let i = if right { first + step } else { last - step };
+            let (xa, xb) = ((i as f64).max(xmin), ((i + 1) as f64).min(xmax));
+            let y_out = y_at(if right { xb } else { xa });
             if step > 0 {
+                // The strip border k = i (right) or i + 1 (left), where y is y_in.
                 let k = if right { i } else { i + 1 };
-                let yk = y_at(k as f64);
-                if is_integer(yk) {
-                    let m = yk as i64;
+                if is_integer(y_in) {
+                    let m = y_in as i64;
                     let (p, q) = if same_sign {
                         ((k - 1, m), (k, m - 1))
                     } else {
@@ -173,9 +177,8 @@ impl<G: Occupancy, V: FnMut(i64, i64) -> bool> Walker<'_, G, V> {
                     }
                 }
             }
-            let (xa, xb) = ((i as f64).max(xmin), ((i + 1) as f64).min(xmax));
-            let (ya, yb) = (y_at(xa), y_at(xb));
-            let (lo, hi) = (ya.min(yb), ya.max(yb));
+            let (lo, hi) = (y_in.min(y_out), y_in.max(y_out));
+            y_in = y_out;
             let (r0, r1) = (floor_i(lo), ceil_i(hi) - 1);
             for s in 0..=(r1 - r0).max(-1) {
                 let j = if dy > 0.0 { r0 + s } else { r1 - s };
