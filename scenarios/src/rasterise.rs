@@ -7,12 +7,20 @@
 //! cells still never enters an obstacle.) Cells reaching past the workspace border, when W or H
 //! is not a whole number of cells, are blocked too.
 //!
-//! The work per obstacle is one pass over its edges per row of its bounding box plus the cells it
-//! covers, so 1000 x 1000 grids with hundreds of obstacles take milliseconds.
+//! The work per obstacle is one pass over its edges, each visiting only the rows its own y-range
+//! spans, plus one slice fill per span: every edge's part inside a row band blocks the columns
+//! it overlaps, and the band's middle line adds the interior spans between its crossings. For
+//! rings that are y-monotone (every convex ring) a row's spans form one interval, kept as a
+//! per-row minimum and maximum and filled once; other obstacles fill each span and sort their
+//! crossings by row once. The floating-point expressions are the ones of the plain per-band
+//! version, so the result is the same cell for cell.
+
+mod bands;
 
 use crate::grid::Grid;
 use crate::obstacle::Obstacle;
 use crate::world::World;
+use bands::{Hulls, Spans, block_columns, for_each_edge, y_monotone};
 
 /// Rasterises every obstacle of `world` onto a fresh grid of `world.grid_dims()` cells.
 pub fn rasterise(world: &World) -> Grid {
@@ -20,79 +28,78 @@ pub fn rasterise(world: &World) -> Grid {
     let c = world.cell_size();
     let mut grid = Grid::new(cols, rows, c);
     block_past_border(&mut grid, world.width(), world.height());
-    let mut spans = Vec::new();
+    let mut scratch = Scratch::default();
     for ob in world.obstacles() {
-        rasterise_obstacle(&mut grid, ob, &mut spans);
+        rasterise_obstacle(&mut grid, ob, &mut scratch);
     }
     grid
 }
 
+/// Blocks the cells `(i, j)` with `(i + 1) c > W + tol` or `(j + 1) c > H + tol`: a suffix of
+/// the columns and of the rows, since both tests grow with the index.
 fn block_past_border(grid: &mut Grid, width: f64, height: f64) {
     let c = grid.cell_size();
     let tol = 1e-9 * width.max(height);
-    for j in 0..grid.rows() {
-        for i in 0..grid.cols() {
-            if (i + 1) as f64 * c > width + tol || (j + 1) as f64 * c > height + tol {
-                grid.set_blocked(i, j, true);
-            }
+    let first_past = |n: usize, limit: f64| {
+        let mut k = n;
+        while k > 0 && k as f64 * c > limit + tol {
+            k -= 1;
         }
+        k
+    };
+    let (cols, rows) = (grid.cols(), grid.rows());
+    let (ic, jr) = (first_past(cols, width), first_past(rows, height));
+    for j in 0..rows {
+        let from = if j >= jr { 0 } else { ic };
+        grid.block_row_span(j, from, cols);
     }
 }
 
-/// Blocks every cell whose open square meets the obstacle's interior. `spans` is scratch space.
-pub fn rasterise_obstacle(grid: &mut Grid, ob: &Obstacle, spans: &mut Vec<(f64, f64)>) {
+/// Reusable scratch space of [`rasterise_obstacle`] (the middle-line crossings of one obstacle).
+#[derive(Debug, Clone, Default)]
+pub struct Scratch {
+    /// `(row, x)` for obstacles with holes or rings that are not y-monotone.
+    crossings: Vec<(u32, f64)>,
+    /// Per row of the obstacle's box: the x-hull of all its spans (y-monotone rings).
+    hulls: Vec<(f64, f64)>,
+}
+
+/// Blocks every cell whose open square meets the obstacle's interior.
+///
+/// For a y-monotone ring without holes the obstacle's part in an open row band is connected,
+/// so the spans of a row (edge pieces and middle-line interval) cover one interval up to
+/// rounding gaps of a few ulps, far narrower than a cell: blocking the hull of the spans blocks
+/// the same cells as blocking each span, with one fill per row.
+pub fn rasterise_obstacle(grid: &mut Grid, ob: &Obstacle, scratch: &mut Scratch) {
     let c = grid.cell_size();
     let (lo, hi) = ob.bbox();
     let j0 = ((lo.y / c).floor().max(0.0)) as usize;
     let j1 = ((hi.y / c).ceil().min(grid.rows() as f64)).max(0.0) as usize;
-    for j in j0..j1 {
-        let (y0, y1) = (j as f64 * c, (j + 1) as f64 * c);
-        spans.clear();
-        band_spans(ob, y0, y1, spans);
-        for &(a, b) in spans.iter() {
-            block_columns(grid, j, a, b);
-        }
+    if j0 >= j1 {
+        return;
     }
-}
-
-/// The x extents covered by the obstacle's interior inside the open band `y0 < y < y1`, as
-/// closed intervals whose open overlap with a cell decides it: every edge's part strictly inside
-/// the band, and the interior spans of the band's middle line.
-fn band_spans(ob: &Obstacle, y0: f64, y1: f64, spans: &mut Vec<(f64, f64)>) {
-    let mid = 0.5 * (y0 + y1);
-    let mut crossings: Vec<f64> = Vec::new();
-    for (a, b) in ob.edges() {
-        let (ylo, yhi) = (a.y.min(b.y), a.y.max(b.y));
-        if yhi <= y0 || ylo >= y1 {
-            continue;
+    let Scratch { crossings, hulls } = scratch;
+    hulls.clear();
+    crossings.clear();
+    if ob.holes().is_empty() && y_monotone(ob.outer()) {
+        hulls.resize(j1 - j0, (f64::INFINITY, f64::NEG_INFINITY));
+        for_each_edge(ob, c, (j0, j1), &mut Hulls { hulls, j0 });
+        for (k, &(a, b)) in hulls.iter().enumerate() {
+            if a <= b {
+                block_columns(grid, j0 + k, a, b);
+            }
         }
-        if a.y == b.y {
-            spans.push((a.x.min(b.x), a.x.max(b.x)));
-        } else {
-            let x_at = |y: f64| a.x + (y - a.y) * (b.x - a.x) / (b.y - a.y);
-            let (xa, xb) = (x_at(ylo.max(y0)), x_at(yhi.min(y1)));
-            spans.push((xa.min(xb), xa.max(xb)));
-        }
-        if (a.y > mid) != (b.y > mid) {
-            crossings.push(a.x + (mid - a.y) * (b.x - a.x) / (b.y - a.y));
-        }
+        return;
     }
-    crossings.sort_by(f64::total_cmp);
+    let mut spans = Spans {
+        grid: &mut *grid,
+        crossings: &mut *crossings,
+    };
+    for_each_edge(ob, c, (j0, j1), &mut spans);
+    crossings.sort_unstable_by(|p, q| p.0.cmp(&q.0).then(p.1.total_cmp(&q.1)));
     for pair in crossings.chunks_exact(2) {
-        spans.push((pair[0], pair[1]));
-    }
-}
-
-/// Blocks the cells of row `j` whose open x-interval overlaps the closed interval `[a, b]`
-/// (`a <= b`); a zero-width interval strictly inside a column blocks that column.
-fn block_columns(grid: &mut Grid, j: usize, a: f64, b: f64) {
-    let c = grid.cell_size();
-    let mut i = (a / c).floor().max(0.0) as usize;
-    while i < grid.cols() && (i as f64) * c < b {
-        if a < (i + 1) as f64 * c {
-            grid.set_blocked(i, j, true);
-        }
-        i += 1;
+        debug_assert_eq!(pair[0].0, pair[1].0);
+        block_columns(grid, pair[0].0 as usize, pair[0].1, pair[1].1);
     }
 }
 
