@@ -259,6 +259,20 @@ const EXPECTED: &[(&str, u64, u64, u64, [u32; 3])] = &[
         0x9f855dec669e478f,
         [0, 0, 12],
     ),
+    (
+        "separated_rectangles-n12-s3",
+        0xe1f6295637ea63ed,
+        0x53b31cb09a8dbfbc,
+        0x4d0a013d75041c3a,
+        [12, 0, 0],
+    ),
+    (
+        "separated_rectangles-n40-s11",
+        0xf1b30aa5f26b3f8d,
+        0xcbd36d1da00f2b34,
+        0xdde08c6521f72127,
+        [12, 0, 0],
+    ),
 ];
 
 #[test]
