@@ -64,7 +64,7 @@ impl Planner for HeightMapPlanner {
 /// `heightmap` prepared for one world; its buffers are reused by every query.
 #[derive(Debug, Clone)]
 pub struct PreparedHeightMap {
-    model: Model,
+    pub(crate) model: Model,
     scan: Scan,
     handled: Marks,
     used: Marks,
@@ -90,6 +90,22 @@ impl PreparedHeightMap {
     /// The environment model.
     pub fn model(&self) -> &Model {
         &self.model
+    }
+
+    /// The faithful method from `s` to `g` without the connectivity check: the path on
+    /// success, the named failure otherwise; `handled()` then tells the regions dealt with.
+    pub fn plan_path(
+        &mut self,
+        s: Point,
+        g: Point,
+        k: &mut Counters,
+    ) -> Result<&[Point], &'static str> {
+        self.plan(s, g, k).map(|()| self.path.as_slice())
+    }
+
+    /// The regions dealt with by the last plan.
+    pub fn handled(&self) -> &Marks {
+        &self.handled
     }
 
     fn plan(&mut self, s: Point, g: Point, k: &mut Counters) -> Result<(), &'static str> {

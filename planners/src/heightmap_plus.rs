@@ -2,6 +2,10 @@
 //! [`crate::heightmap`] (same model, same segment check, same counters).
 //!
 //! Changes, each aimed at one of the faithful planner's named failures:
+//! 0. **The faithful method first.** The query runs the paper's method unchanged
+//!    ([`crate::heightmap`]); when it finds a path, that path is shortened (3. below) and
+//!    returned, so `heightmap+` is never longer than `heightmap` where `heightmap` succeeds. Only
+//!    when it fails does the search below run (its work counted on top).
 //! 1. **More corner points, in the paper's order of preference.** When the segment from the
 //!    current waypoint `A` to the goal `G` is blocked, the candidates are the corner points of
 //!    the regions it meets, region by region in the order met; within a region: its hull corners
@@ -28,7 +32,8 @@
 //! `heightmap`. Counters as in `heightmap`, with `expansions` = corner points visited and
 //! `segment_checks` including the visibility tests and the shortening pass.
 
-use crate::height_model::{Marks, Model, Scan, peak_side};
+use crate::height_model::{Marks, Scan, peak_side};
+use crate::heightmap::PreparedHeightMap;
 use crate::planner::{Counters, Outcome, Planner, Prepared, QueryResult};
 use crate::region_hull::boundary_corners;
 use scenarios::math::orient;
@@ -63,7 +68,8 @@ type Candidate = (u32, f64, f64, Point, usize);
 /// `heightmap+` prepared for one world.
 #[derive(Debug, Clone)]
 pub struct PreparedHeightMapPlus {
-    model: Model,
+    /// The faithful planner, tried first; its model is the one both use.
+    faithful: PreparedHeightMap,
     /// Convex boundary corners (world units) grouped by region, and each region's range.
     boundary: Vec<Point>,
     ranges: Vec<(u32, u32)>,
@@ -79,10 +85,10 @@ pub struct PreparedHeightMapPlus {
 impl PreparedHeightMapPlus {
     /// Models `world` and lists every region's convex boundary corners.
     pub fn new(world: &World) -> Self {
-        let model = Model::new(world);
-        let (boundary, ranges) = boundary_corners(&model.hm);
+        let faithful = PreparedHeightMap::new(world);
+        let (boundary, ranges) = boundary_corners(&faithful.model().hm);
         PreparedHeightMapPlus {
-            model,
+            faithful,
             boundary,
             ranges,
             scan: Scan::default(),
@@ -104,7 +110,7 @@ impl PreparedHeightMapPlus {
         depth: u32,
         k: &mut Counters,
     ) -> Result<(), &'static str> {
-        if self.scan.check(&self.model, a, g, true, k) {
+        if self.scan.check(&self.faithful.model, a, g, true, k) {
             self.path.push(g);
             return Ok(());
         }
@@ -127,7 +133,7 @@ impl PreparedHeightMapPlus {
         if result == Err("no_corner") {
             // Fallback: the corners of every other region, nearest to the goal first.
             self.cands.truncate(base);
-            for r in 0..self.model.hm.regions().len() {
+            for r in 0..self.faithful.model.hm.regions().len() {
                 if !self.met[mbase..].contains(&(r as u32)) {
                     self.push_candidates(FALLBACK, r, a, g, true, k);
                 }
@@ -154,10 +160,10 @@ impl PreparedHeightMapPlus {
             if k.segment_checks >= CHECK_BUDGET {
                 return Err("budget");
             }
-            if c == a || self.used.is_marked(id) || !self.model.corner_is_free(c) {
+            if c == a || self.used.is_marked(id) || !self.faithful.model.corner_is_free(c) {
                 continue;
             }
-            if !self.scan.check(&self.model, a, c, false, k) {
+            if !self.scan.check(&self.faithful.model, a, c, false, k) {
                 continue;
             }
             self.used.mark(id);
@@ -192,13 +198,13 @@ impl PreparedHeightMapPlus {
         let peak = if fallback {
             0.0
         } else {
-            peak_side(&self.model, r, a, g)
+            peak_side(&self.faithful.model, r, a, g)
         };
         let dir = g - a;
         let base = self.cands.len();
-        let (first, hull) = self.model.hm.corner_range(r);
+        let (first, hull) = self.faithful.model.hm.corner_range(r);
         let (lo, hi) = self.ranges[r];
-        let offset = self.model.hm.corner_count();
+        let offset = self.faithful.model.hm.corner_count();
         let boundary = &self.boundary[lo as usize..hi as usize];
         let hull_ids = hull.iter().enumerate().map(|(n, &v)| (0u32, v, first + n));
         let extra = boundary
@@ -230,9 +236,13 @@ impl PreparedHeightMapPlus {
         while i + 1 < n {
             let mut j = i + 1;
             while j + 1 < n
-                && self
-                    .scan
-                    .check(&self.model, self.path[i], self.path[j + 1], false, k)
+                && self.scan.check(
+                    &self.faithful.model,
+                    self.path[i],
+                    self.path[j + 1],
+                    false,
+                    k,
+                )
             {
                 j += 1;
             }
@@ -247,15 +257,29 @@ impl PreparedHeightMapPlus {
 impl Prepared for PreparedHeightMapPlus {
     fn query(&mut self, start: Point, goal: Point) -> QueryResult {
         let mut counters = Counters::default();
-        if !self.model.connected(start, goal) {
+        if !self.faithful.model.connected(start, goal) {
             return QueryResult {
                 outcome: Outcome::NoPath,
                 counters,
             };
         }
-        self.handled.reset(self.model.hm.regions().len());
+        if let Ok(path) = self.faithful.plan_path(start, goal, &mut counters) {
+            self.path.clear();
+            self.path.extend_from_slice(path);
+            counters.obstacles_handled = self.faithful.handled().count();
+            self.shorten(&mut counters);
+            return QueryResult {
+                outcome: Outcome::Path(self.path.clone()),
+                counters,
+            };
+        }
+        let regions = self.faithful.model.hm.regions().len();
+        self.handled.reset(regions);
+        for r in (0..regions).filter(|&r| self.faithful.handled().is_marked(r)) {
+            self.handled.mark(r);
+        }
         self.used
-            .reset(self.model.hm.corner_count() + self.boundary.len());
+            .reset(self.faithful.model.hm.corner_count() + self.boundary.len());
         self.path.clear();
         self.cands.clear();
         self.met.clear();
