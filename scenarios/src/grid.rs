@@ -85,9 +85,8 @@ impl Grid {
     /// outside the grid give none.
     pub fn cells_containing(&self, p: Point) -> Vec<(usize, usize)> {
         let c = self.cell_size();
-        let (fx, fy) = (p.x / c, p.y / c);
-        let xs = candidates(fx, self.cols);
-        let ys = candidates(fy, self.rows);
+        let xs = candidates(p.x, c, self.cols);
+        let ys = candidates(p.y, c, self.rows);
         let mut out: Vec<(usize, usize)> = ys
             .iter()
             .flat_map(|&j| xs.iter().map(move |&i| (i, j)))
@@ -104,20 +103,23 @@ impl Grid {
     }
 }
 
-/// The cell indices along one axis whose closed interval contains the coordinate `f` (in cells).
-fn candidates(f: f64, n: usize) -> Vec<usize> {
-    if !(f >= 0.0 && f <= n as f64) {
+/// The cell indices along one axis whose closed interval `[k c, (k+1) c]`, with the bounds
+/// computed in floating point exactly as the rasteriser computes them, contains `x`. The
+/// quotient `x / c` only picks the neighbourhood: with `c = 0.7`, `10.5 / 0.7` rounds to
+/// `15.000000000000002` although `10.5 == 15 * 0.7`, the corner shared by cells 14 and 15.
+fn candidates(x: f64, c: f64, n: usize) -> Vec<usize> {
+    let f = x / c;
+    if !(f > -1.0 && f < n as f64 + 1.0) {
         return Vec::new();
     }
-    let k = f.floor();
-    let mut out = Vec::with_capacity(2);
-    if (k as usize) < n {
-        out.push(k as usize);
-    }
-    if f == k && k >= 1.0 {
-        out.push(k as usize - 1);
-    }
-    out
+    let k = f.floor() as i64;
+    // Higher cell first, as before: a point on a grid line prefers the cell above / right.
+    (k - 1..=k + 1)
+        .rev()
+        .filter(|&j| j >= 0 && (j as u64) < n as u64)
+        .filter(|&j| j as f64 * c <= x && x <= (j + 1) as f64 * c)
+        .map(|j| j as usize)
+        .collect()
 }
 
 #[cfg(test)]
@@ -144,6 +146,17 @@ mod tests {
         assert_eq!(g.free_cell_of(Point::new(1.0, 1.0)), Some((0, 0)));
         assert!(g.cells_containing(Point::new(6.5, 1.0)).is_empty());
         assert_eq!(g.cells_containing(Point::new(6.0, 1.0)), vec![(2, 0)]);
+    }
+
+    #[test]
+    fn cell_bounds_decide_not_the_rounded_quotient() {
+        let g = Grid::new(20, 20, 0.7);
+        // 10.5 / 0.7 rounds above 15, yet 10.5 == 15 * 0.7 is on the line between 14 and 15.
+        assert_eq!(
+            g.cells_containing(Point::new(10.5, 0.35)),
+            vec![(15, 0), (14, 0)]
+        );
+        assert_eq!(g.cells_containing(Point::new(10.6, 0.35)), vec![(15, 0)]);
     }
 
     #[test]
