@@ -2,13 +2,15 @@
 //! share, built outside the timed loops.
 //!
 //! With the `peers` feature, [`peers`] holds the issue 8 comparison of ours against the peers
-//! (the `peers` bench and the `peer_ratios` example).
+//! (the `peers` bench and the `peer_ratios` example); [`visgraph_fixture`] the rectangles of the
+//! `visgraph` bench and its profiling driver.
 
 use scenarios::Scenario;
 use scenarios::generators::{Family, GenParams, generate};
 
 #[cfg(feature = "peers")]
 pub mod peers;
+pub mod visgraph_fixture;
 
 /// The issue 8 reference map: 200 non-overlapping, non-touching axis-aligned rectangles with
 /// sides 10 to 50 in a 1000 x 1000 workspace (cell 1), and `queries` random free start/goal
