@@ -220,6 +220,19 @@ const INTERRUPT_SWEEP: [&str; 12] = [
     "--out",
 ];
 
+/// Starts the interruption sweep into `dir` in the background; returns it and its arguments.
+fn spawn_interrupt_sweep(dir: &Path) -> (std::process::Child, Vec<String>) {
+    let mut args: Vec<String> = INTERRUPT_SWEEP.iter().map(|s| s.to_string()).collect();
+    args.push(dir.to_str().unwrap().to_string());
+    let child = bin()
+        .args(&args)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    (child, args)
+}
+
 #[test]
 fn killed_sweep_keeps_whole_rows_and_resume_completes_it() {
     let tmp = tempfile::tempdir().unwrap();
@@ -230,15 +243,7 @@ fn killed_sweep_keeps_whole_rows_and_resume_completes_it() {
     run_ok(&args);
 
     let cut = tmp.path().join("cut");
-    let cut_s = cut.to_str().unwrap().to_string();
-    let mut args = INTERRUPT_SWEEP.to_vec();
-    args.push(&cut_s);
-    let mut child = bin()
-        .args(&args)
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn()
-        .unwrap();
+    let (mut child, args) = spawn_interrupt_sweep(&cut);
     assert!(
         wait_for_rows(&cut.join("runs.csv"), 5, Duration::from_secs(60)),
         "no rows appeared"
@@ -251,7 +256,7 @@ fn killed_sweep_keeps_whole_rows_and_resume_completes_it() {
         partial.len() < total,
         "the sweep finished before it was killed"
     );
-    let mut args = args.clone();
+    let mut args: Vec<&str> = args.iter().map(String::as_str).collect();
     args.push("--resume");
     run_ok(&args);
     assert_eq!(keyed(&cut), keyed(&full));
@@ -261,15 +266,7 @@ fn killed_sweep_keeps_whole_rows_and_resume_completes_it() {
 fn ctrl_c_stops_cleanly_with_exit_130() {
     let tmp = tempfile::tempdir().unwrap();
     let dir = tmp.path().join("int");
-    let dir_s = dir.to_str().unwrap().to_string();
-    let mut args = INTERRUPT_SWEEP.to_vec();
-    args.push(&dir_s);
-    let mut child = bin()
-        .args(&args)
-        .stdout(Stdio::null())
-        .stderr(Stdio::null())
-        .spawn()
-        .unwrap();
+    let (mut child, _) = spawn_interrupt_sweep(&dir);
     assert!(wait_for_rows(
         &dir.join("runs.csv"),
         3,
