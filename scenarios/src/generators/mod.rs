@@ -5,7 +5,8 @@
 //! bit-identical scenario on any machine: randomness comes from one `rand_pcg` stream read
 //! through raw 64-bit words (`rng`), and angles use our own sine and cosine (`trig`).
 //!
-//! Families (each module's doc gives its shapes and size ranges):
+//! Families, registered once in [`FAMILIES`] (each module's doc gives its shapes and size
+//! ranges):
 //! - [`rectangles`], [`convex`], [`circles`], [`mixed`]: the Fig. 14 sweep, random shapes at
 //!   random positions, overlaps allowed.
 //! - [`types`]: Fig. 1, free-standing, one-side and corner obstacles.
@@ -30,6 +31,7 @@
 pub mod circles;
 pub mod convex;
 mod error;
+pub mod families;
 mod geom;
 pub mod irregular;
 pub mod mazes;
@@ -48,6 +50,7 @@ mod trig;
 pub mod types;
 
 pub use error::GenError;
+pub use families::{FAMILIES, FamilyInfo};
 pub use params::{Family, GenParams};
 
 use crate::obstacle::Obstacle;
@@ -67,18 +70,7 @@ pub fn generate(params: &GenParams) -> Result<Scenario, GenError> {
         p: params,
         rng: GenRng::new(params.seed),
     };
-    let (obstacles, queries) = match params.family {
-        Family::Rectangles => rectangles::build(&mut ctx)?,
-        Family::Convex => convex::build(&mut ctx)?,
-        Family::Circles => circles::build(&mut ctx)?,
-        Family::Mixed => mixed::build(&mut ctx)?,
-        Family::Types => types::build(&mut ctx)?,
-        Family::Traps => traps::build(&mut ctx)?,
-        Family::Irregular => irregular::build(&mut ctx)?,
-        Family::OneOnTheWay => one_on_the_way::build(&mut ctx)?,
-        Family::Mazes => mazes::build(&mut ctx)?,
-        Family::SeparatedRectangles => separated_rectangles::build(&mut ctx)?,
-    };
+    let (obstacles, queries) = (params.family.info().build)(&mut ctx)?;
     let family = params.family;
     let world = World::new(params.width, params.height, params.cell_size, obstacles)
         .map_err(|source| GenError::World { family, source })?;

@@ -32,34 +32,26 @@ pub enum Family {
 }
 
 impl Family {
-    /// Every family, in a fixed order.
-    pub const ALL: [Family; 10] = [
-        Family::Rectangles,
-        Family::Convex,
-        Family::Circles,
-        Family::Mixed,
-        Family::Types,
-        Family::Traps,
-        Family::Irregular,
-        Family::OneOnTheWay,
-        Family::Mazes,
-        Family::SeparatedRectangles,
-    ];
+    /// Every family, in the order of [`FAMILIES`](super::families::FAMILIES).
+    pub const ALL: [Family; super::families::FAMILIES.len()] = {
+        let table = &super::families::FAMILIES;
+        let mut all = [Family::Rectangles; super::families::FAMILIES.len()];
+        let mut k = 0;
+        while k < all.len() {
+            all[k] = table[k].family;
+            k += 1;
+        }
+        all
+    };
+
+    /// The family's row of [`FAMILIES`](super::families::FAMILIES).
+    pub fn info(self) -> &'static super::families::FamilyInfo {
+        &super::families::FAMILIES[self as usize]
+    }
 
     /// The family's name as used in ids, configs and CSV files (`one_on_the_way`, ...).
     pub fn name(self) -> &'static str {
-        match self {
-            Family::Rectangles => "rectangles",
-            Family::Convex => "convex",
-            Family::Circles => "circles",
-            Family::Mixed => "mixed",
-            Family::Types => "types",
-            Family::Traps => "traps",
-            Family::Irregular => "irregular",
-            Family::OneOnTheWay => "one_on_the_way",
-            Family::Mazes => "mazes",
-            Family::SeparatedRectangles => "separated_rectangles",
-        }
+        self.info().name
     }
 
     /// The family called `name` exactly (as [`Family::name`] spells it), if any.
