@@ -242,13 +242,25 @@ fn preset_help() -> String {
 }
 
 /// `what`, then every generator family of [`scenarios::generators::Family::ALL`].
-/// The `--planners` help: the default planners after `default`, and every built-in one, from
-/// [`planners::catalogue`].
+/// The `--planners` help: the default planners after `default`, and every built-in one with
+/// its keys, from [`planners::catalogue`], then the added ones.
 fn planner_help(default: &str) -> String {
+    let known: Vec<String> = crate::config::all_planners()
+        .into_iter()
+        .map(|name| match planners::catalogue::find(name) {
+            Some(e) if !e.keys.is_empty() => {
+                let keys: Vec<&str> = e.keys.iter().map(|k| k.key).collect();
+                format!("{name} (keys: {})", keys.join(", "))
+            }
+            _ => name.to_string(),
+        })
+        .collect();
     format!(
-        "Comma-separated planners, or all [default: {default}{}]; built-in: {}",
+        "Comma-separated planners, or all; NAME:key=value,... sets a planner's keys, e.g. \
+         potential:k_rep=2,step_limit=5000 (README \"Planner parameters\") [default: \
+         {default}{}]; known: {}",
         crate::config::our_planners().join(","),
-        crate::config::all_planners().join(", ")
+        known.join(", ")
     )
 }
 

@@ -157,9 +157,10 @@ pub const PRESETS: [&str; 6] = ["fig14", "typical", "optimality", "smoke", "ci",
 #[cfg(not(feature = "peers"))]
 pub const PRESETS: [&str; 5] = ["fig14", "typical", "optimality", "smoke", "ci"];
 
-/// Our planners, the default of every preset but `peers` (from [`planners::catalogue`]).
+/// Our planners, the default of every preset but `peers` (from [`planners::catalogue`]), and
+/// the planners a program linking the harness added ([`crate::registry::add`]).
 pub fn our_planners() -> Vec<&'static str> {
-    planners::catalogue::names(|e| e.default)
+    crate::registry::names(|e| e.default)
 }
 
 /// "unknown planner `name`", with a did-you-mean hint and the built-in names.
@@ -174,28 +175,55 @@ pub fn unknown_planner(name: &str) -> String {
 /// The `--planners` word for every built-in and external planner.
 pub const ALL: &str = "all";
 
-/// Every built-in planner, in record order (from [`planners::catalogue`]).
+/// Every built-in planner, in record order (from [`planners::catalogue`]), then every added one.
 pub fn all_planners() -> Vec<&'static str> {
-    planners::catalogue::names(|_| true)
+    crate::registry::names(|_| true)
 }
 
-/// The `peers` preset's planners: ours beside the peers on their reference map.
+/// The `peers` preset's planners: ours beside the peers on their reference map, and the added
+/// planners.
 pub fn peers_preset_planners() -> Vec<&'static str> {
-    planners::catalogue::names(|e| e.peer_comparison)
+    crate::registry::names(|e| e.peer_comparison)
 }
 
-/// The families of the `smoke` and `ci` presets: every family but `separated_rectangles`.
-const ALL_FAMILIES: [&str; 9] = [
-    "rectangles",
-    "convex",
-    "circles",
-    "mixed",
-    "types",
-    "traps",
-    "irregular",
-    "one_on_the_way",
-    "mazes",
-];
+/// Every generator family, from [`scenarios::generators::FAMILIES`].
+fn all_families() -> Vec<String> {
+    scenarios::generators::families::names()
+        .into_iter()
+        .map(String::from)
+        .collect()
+}
+
+/// Joins the pieces a comma-separated list cut out of a spec's keys: in
+/// `potential:k_rep=2,influence=4,astar`, `influence=4` (a `key=value` without a planner name)
+/// belongs to `potential:k_rep=2`. Spaces around `:`, `,` and `=` are dropped.
+fn join_key_lists(items: Vec<String>) -> Vec<String> {
+    let mut joined: Vec<String> = Vec::with_capacity(items.len());
+    for item in items {
+        let tidy: String = item
+            .split(':')
+            .map(|part| {
+                let pairs: Vec<String> = part
+                    .split(',')
+                    .map(|pair| {
+                        let sides: Vec<&str> = pair.split('=').map(str::trim).collect();
+                        sides.join("=")
+                    })
+                    .collect();
+                pairs.join(",")
+            })
+            .collect::<Vec<_>>()
+            .join(":");
+        match joined.last_mut() {
+            Some(last) if last.contains(':') && tidy.contains('=') && !tidy.contains(':') => {
+                last.push(',');
+                last.push_str(&tidy);
+            }
+            _ => joined.push(tidy),
+        }
+    }
+    joined
+}
 
 fn strings(v: &[&str]) -> Vec<String> {
     v.iter().map(|s| s.to_string()).collect()
@@ -246,7 +274,7 @@ impl SweepConfig {
             }),
             // A few seconds: every family, two counts, one map each.
             "smoke" => Some(SweepConfig {
-                families: strings(&ALL_FAMILIES),
+                families: all_families(),
                 obstacles: vec![5, 15],
                 maps: 1,
                 queries: 2,
@@ -257,7 +285,7 @@ impl SweepConfig {
             // Regression tracking: every family and planner plus a MovingAI map, under a minute.
             // The MovingAI paths are relative to the repository root ([`preset_base`]).
             "ci" => Some(SweepConfig {
-                families: strings(&ALL_FAMILIES),
+                families: all_families(),
                 obstacles: vec![10, 40],
                 maps: 2,
                 queries: 2,
@@ -329,6 +357,7 @@ impl SweepConfig {
                 *item = item.trim().to_string();
             }
         }
+        self.planners = join_key_lists(std::mem::take(&mut self.planners));
         if let Some(k) = self.planners.iter().position(|p| p == ALL) {
             let listed: Vec<String> = self
                 .planners
@@ -513,22 +542,40 @@ fn field_line(text: &str, field: &str) -> usize {
 }
 
 impl SweepConfig {
-    /// `Err` naming the first planner that is neither built in nor an `external` entry.
+    /// `Err` naming the first planner spec that is neither a built-in or added planner (with
+    /// keys it takes and values it accepts) nor an `external` entry, or two specs of one
+    /// planner that resolve to the same settings.
     pub fn check_planner_names(&self) -> Result<(), String> {
-        let known = |p: &String| {
-            self.external.iter().any(|e| &e.name == p) || planners::catalogue::find(p).is_some()
-        };
-        match self.planners.iter().find(|p| !known(p)) {
-            Some(p) => Err(unknown_planner(p)),
-            None => Ok(()),
+        let mut resolved: Vec<(&str, String, String)> = Vec::new();
+        for spec in &self.planners {
+            if self.external.iter().any(|e| &e.name == spec) {
+                continue;
+            }
+            let base = spec.split(':').next().unwrap_or_default().trim();
+            if self.external.iter().any(|e| e.name == base) {
+                return Err(format!("planner `{base}` is external and takes no keys"));
+            }
+            let planner = crate::registry::resolve(spec).ok_or_else(|| unknown_planner(base))??;
+            let config = planner.config();
+            if let Some((other, _, _)) = resolved.iter().find(|(_, b, c)| b == base && *c == config)
+            {
+                if other == spec {
+                    return Err(format!("`{spec}` is listed twice"));
+                }
+                return Err(format!(
+                    "`{other}` and `{spec}` are the same configuration ({config})"
+                ));
+            }
+            resolved.push((spec, base.to_string(), config));
         }
+        Ok(())
     }
 
     /// External entries: valid specs, names unique and distinct from the built-in planners.
     pub fn validate_external(&self) -> Result<(), String> {
         for (k, e) in self.external.iter().enumerate() {
             e.spec().map_err(|why| format!("external[{k}]: {why}"))?;
-            if planners::catalogue::find(&e.name).is_some() {
+            if crate::registry::is_known(&e.name) {
                 return Err(format!(
                     "external[{k}]: `{}` is a built-in planner's name; choose another",
                     e.name

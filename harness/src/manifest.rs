@@ -46,6 +46,10 @@ pub struct Manifest {
     pub scenarios: Vec<String>,
     /// The whole config.
     pub config: SweepConfig,
+    /// Each planner's record name and its resolved settings (`planner_config`); empty in
+    /// manifests written before planners took keys.
+    #[serde(default)]
+    pub planner_configs: std::collections::BTreeMap<String, String>,
 }
 
 impl Manifest {
@@ -74,6 +78,7 @@ impl Manifest {
             calibration_ns: 0,
             scenarios,
             config: cfg.clone(),
+            planner_configs: Default::default(),
         }
     }
 

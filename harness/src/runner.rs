@@ -134,6 +134,7 @@ impl Runner {
             let ctx = Context {
                 item,
                 planner: planner.name(),
+                config: planner.config(),
                 validator,
                 references: &references,
                 repeats: self.repeats,
@@ -389,6 +390,7 @@ impl Runner {
 struct Context<'a> {
     item: &'a SweepItem,
     planner: &'static str,
+    config: String,
     validator: &'a Validator<'a>,
     references: &'a [Reference],
     repeats: u32,
@@ -436,13 +438,14 @@ impl Context<'_> {
             obstacles_handled: 0,
             corner_points: 0,
             cells_walked: 0,
-            peak_bytes: 0,
+            peak_bytes: None,
             scen_optimal: self.item.scen_optimal.get(q).copied().flatten(),
             calibration_ns: self.calibration_ns,
             own_model_ns: model.own_median_ns,
             own_query_ns: None,
             optimal_status: Some(self.optimal_status(q)),
             max_penetration: None,
+            planner_config: self.config.clone(),
         };
         RunOutput { record, path: None }
     }
@@ -453,7 +456,7 @@ impl Context<'_> {
         r: QueryResult,
         model: Timing,
         timing: Timing,
-        peak: u64,
+        peak: Option<u64>,
     ) -> RunOutput {
         let query = self.item.scenario.queries[q];
         let unsolvable = self.references[q] == Reference::Unsolvable;
@@ -518,7 +521,7 @@ impl Context<'_> {
     ) -> (Status, String, Option<Vec<Point>>) {
         let length = path_length(p);
         let scen = self.item.scen_optimal.get(q).copied().flatten();
-        let checked = planners::catalogue::find(self.planner).is_some_and(|e| e.scen_checked);
+        let checked = planners::catalogue::entry_of(self.planner).is_some_and(|e| e.scen_checked);
         if let (Some(scen), true) = (scen, checked)
             && (length - scen).abs() > scen_tolerance(scen)
         {

@@ -253,6 +253,10 @@ pub fn run_sweep(
     };
     let calibration_start = crate::calibrate::calibrate(5);
     let mut manifest = Manifest::new(cfg, threads, opts.shard, &opts.command, ids);
+    manifest.planner_configs = planners
+        .iter()
+        .map(|p| (p.name().to_string(), p.config()))
+        .collect();
     manifest
         .write(&opts.out)
         .map_err(|e| Failure::Io(e.to_string()))?;

@@ -38,7 +38,7 @@ fn deterministic(r: &RunRecord) -> String {
     r.query_ns = 0;
     r.model_mean_ns = 0;
     r.query_mean_ns = 0;
-    r.peak_bytes = 0;
+    r.peak_bytes = None;
     r.calibration_ns = 0;
     format!("{r:?}")
 }
@@ -75,8 +75,9 @@ fn smoke_sweep_writes_every_output() {
             "no {planner} records"
         );
     }
-    // 9 families x 2 counts x 1 map x 2 queries x 5 planners.
-    assert_eq!(records.len(), 9 * 2 * 2 * 5);
+    // Every family x 2 counts x 1 map x 2 queries x 5 planners.
+    let families = scenarios::generators::FAMILIES.len();
+    assert_eq!(records.len(), families * 2 * 2 * 5);
     for r in records.iter().filter(|r| r.planner == "visgraph") {
         assert!(matches!(r.status, Status::Ok | Status::Unsolvable), "{r:?}");
         if r.status == Status::Ok {
@@ -92,7 +93,7 @@ fn smoke_sweep_writes_every_output() {
     let paths = std::fs::read_to_string(out.join("paths.jsonl")).unwrap();
     assert_eq!(paths.lines().count(), records.len());
     let scenarios = std::fs::read_dir(out.join("scenarios")).unwrap().count();
-    assert_eq!(scenarios, 18);
+    assert_eq!(scenarios, families * 2);
     let manifest: serde_json::Value =
         serde_json::from_str(&std::fs::read_to_string(out.join("manifest.json")).unwrap()).unwrap();
     assert_eq!(manifest["complete"], true);

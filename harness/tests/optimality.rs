@@ -65,6 +65,6 @@ proptest! {
 fn planners_under_test() -> Vec<std::sync::Arc<dyn planners::Planner>> {
     ["heightmap", "heightmap+", "astar", "potential"]
         .iter()
-        .filter_map(|n| registry::planner(n))
+        .filter_map(|n| registry::resolve(n).and_then(Result::ok))
         .collect()
 }

@@ -6,6 +6,7 @@
 
 use std::sync::Arc;
 
+use crate::params::{BadValue, Key, Settings};
 use crate::planner::{Planner, Precision};
 
 /// Whose planner it is.
@@ -59,14 +60,29 @@ pub struct Entry {
     pub default: bool,
     /// In the `peers` preset's comparison of ours against the peers.
     pub peer_comparison: bool,
-    /// Makes the planner.
-    pub build: fn() -> Arc<dyn Planner>,
+    /// The keys it takes (`NAME:key=value`), each with its default and meaning.
+    pub keys: &'static [Key],
+    /// Makes the planner from resolved settings of [`Entry::keys`]; `Err` names a key whose
+    /// value breaks its contract.
+    pub build: fn(&Settings) -> Result<Arc<dyn Planner>, BadValue>,
 }
 
 impl Entry {
-    /// A fresh planner of this entry.
+    /// A fresh planner of this entry with every key at its default.
     pub fn planner(&self) -> Arc<dyn Planner> {
-        (self.build)()
+        let defaults = Settings::resolve(self.keys, &[]).expect("defaults resolve");
+        (self.build)(&defaults).expect("an entry builds with its defaults")
+    }
+
+    /// A planner of this entry with the keys of `given` set and the others at their defaults,
+    /// and the resolved settings. `Err` names an unknown key (and the known ones) or a bad value.
+    pub fn configured(
+        &self,
+        given: &[(String, String)],
+    ) -> Result<(Arc<dyn Planner>, Settings), String> {
+        let settings = Settings::resolve(self.keys, given)?;
+        let planner = (self.build)(&settings).map_err(|e| e.to_string())?;
+        Ok((planner, settings))
     }
 
     /// The precision it computes in.
@@ -106,7 +122,8 @@ const OURS: [Entry; 5] = [
         paper_method: true,
         default: true,
         peer_comparison: true,
-        build: || Arc::new(crate::HeightMapPlanner),
+        keys: &[],
+        build: |_| Ok(Arc::new(crate::HeightMapPlanner)),
     },
     Entry {
         name: "heightmap+",
@@ -130,7 +147,8 @@ const OURS: [Entry; 5] = [
         paper_method: true,
         default: true,
         peer_comparison: true,
-        build: || Arc::new(crate::HeightMapPlusPlanner),
+        keys: &[],
+        build: |_| Ok(Arc::new(crate::HeightMapPlusPlanner)),
     },
     Entry {
         name: "visgraph",
@@ -152,7 +170,8 @@ const OURS: [Entry; 5] = [
         paper_method: false,
         default: true,
         peer_comparison: true,
-        build: || Arc::new(crate::VisGraph),
+        keys: &[],
+        build: |_| Ok(Arc::new(crate::VisGraph)),
     },
     Entry {
         name: "astar",
@@ -170,7 +189,8 @@ const OURS: [Entry; 5] = [
         paper_method: false,
         default: true,
         peer_comparison: true,
-        build: || Arc::new(crate::AStar),
+        keys: &[],
+        build: |_| Ok(Arc::new(crate::AStar)),
     },
     Entry {
         name: "potential",
@@ -185,7 +205,8 @@ const OURS: [Entry; 5] = [
         paper_method: false,
         default: true,
         peer_comparison: false,
-        build: || Arc::new(crate::PotentialField::default()),
+        keys: crate::potential::KEYS,
+        build: crate::potential::from_settings,
     },
 ];
 
@@ -204,7 +225,8 @@ const PEERS: [Entry; 2] = [
         paper_method: false,
         default: false,
         peer_comparison: true,
-        build: || Arc::new(crate::Polyanya),
+        keys: &[],
+        build: |_| Ok(Arc::new(crate::Polyanya)),
     },
     Entry {
         name: "pathfinding-astar",
@@ -222,7 +244,8 @@ const PEERS: [Entry; 2] = [
         paper_method: false,
         default: false,
         peer_comparison: true,
-        build: || Arc::new(crate::PathfindingAStar),
+        keys: &[],
+        build: |_| Ok(Arc::new(crate::PathfindingAStar)),
     },
 ];
 
@@ -240,6 +263,11 @@ pub fn find(name: &str) -> Option<&'static Entry> {
     entries().find(|e| e.name == name)
 }
 
+/// The entry a record's planner name comes from: `potential:k_rep=2` is a `potential`.
+pub fn entry_of(record_name: &str) -> Option<&'static Entry> {
+    find(record_name.split(':').next().unwrap_or_default())
+}
+
 /// The names of the entries that `keep` accepts, in catalogue order.
 pub fn names(keep: impl Fn(&Entry) -> bool) -> Vec<&'static str> {
     entries().filter(|e| keep(e)).map(|e| e.name).collect()
@@ -252,9 +280,13 @@ pub fn reference() -> &'static Entry {
         .expect("the catalogue has a reference planner")
 }
 
-/// Where `name` stands in the catalogue (planners not in it after every built-in).
+/// Where the record name `name` stands in the catalogue (planners not in it after every
+/// built-in).
 pub fn order(name: &str) -> usize {
-    entries().position(|e| e.name == name).unwrap_or(usize::MAX)
+    let base = entry_of(name).map(|e| e.name);
+    entries()
+        .position(|e| Some(e.name) == base)
+        .unwrap_or(usize::MAX)
 }
 
 #[cfg(test)]
@@ -269,6 +301,22 @@ mod tests {
         }
         assert_eq!(entries().filter(|e| e.reference).count(), 1);
         assert_eq!(reference().name, "visgraph");
+    }
+
+    #[test]
+    fn every_key_default_builds_and_unknown_keys_are_named() {
+        for e in entries() {
+            assert!(e.configured(&[]).is_ok(), "{}", e.name);
+            let err = e
+                .configured(&[("no_such_key".into(), "1".into())])
+                .err()
+                .unwrap_or_default();
+            assert!(
+                err.contains("unknown key `no_such_key`"),
+                "{}: {err}",
+                e.name
+            );
+        }
     }
 
     #[test]

@@ -2,6 +2,7 @@
 //!
 //! - [`catalogue`]: every built-in planner registered once (description, origin, plot style,
 //!   counters, role); the harness and the reports derive their planner lists from it.
+//! - [`params`]: the keys a planner takes (`NAME:key=value`) and their resolved [`Settings`].
 //! - [`planner`]: the [`Planner`] / [`Prepared`] traits, [`Outcome`], work [`Counters`] and
 //!   the [`Precision`] a planner computes in.
 //! - [`heightmap`]: the paper's planner on the three-dimensional-like map, kept faithful.
@@ -48,6 +49,7 @@ pub mod height_model;
 pub mod heightmap;
 pub mod heightmap_plus;
 pub mod lattice;
+pub mod params;
 #[cfg(feature = "peers")]
 pub mod pathfinding_astar;
 pub mod planner;
@@ -76,6 +78,7 @@ pub mod visibility;
 pub use astar::{AStar, AStarGrid};
 pub use heightmap::HeightMapPlanner;
 pub use heightmap_plus::HeightMapPlusPlanner;
+pub use params::Settings;
 #[cfg(feature = "peers")]
 pub use pathfinding_astar::PathfindingAStar;
 pub use planner::{Counters, Outcome, Planner, Precision, Prepared, QueryResult};

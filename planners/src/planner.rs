@@ -64,6 +64,12 @@ pub trait Planner: Send + Sync {
         Precision::F64
     }
 
+    /// The planner's resolved parameters as `key=value` joined by `,`, recorded beside its rows
+    /// (`planner_config`); empty for a planner without parameters.
+    fn config(&self) -> String {
+        String::new()
+    }
+
     /// Builds whatever the planner needs for `world` (grid, height map, graph, field).
     fn prepare(&self, world: &World) -> Box<dyn Prepared>;
 }

@@ -16,7 +16,7 @@
 //! be crossed). It stops with success on the goal's cell, and fails by name:
 //! - `local_minimum`: every allowed neighbour is strictly higher (or there is none);
 //! - `oscillation`: the chosen neighbour was visited before (a plateau walked back and forth);
-//! - `step_limit`: more than `step_limit_factor x (cols + rows)` moves;
+//! - `step_limit`: more than `step_limit` moves, by default `step_limit_factor x (cols + rows)`;
 //! - `start_cell_blocked` / `goal_cell_blocked`: as in [`crate::astar`].
 //!
 //! The classic field's known failures are kept: a goal whose cell lies next to a blocked cell is
@@ -32,6 +32,7 @@ use crate::astar::join_path;
 use crate::cancel::{self, Poll};
 use crate::distance_transform::edt;
 use crate::lattice::Lattice;
+use crate::params::{BadValue, Key, Settings};
 use crate::planner::{Counters, Outcome, Planner, Prepared, QueryResult};
 
 /// The field's parameters; distances in cells.
@@ -45,8 +46,10 @@ pub struct PotentialParams {
     pub k_rep: f64,
     /// Influence distance `rho0` (cells, > 0): no repulsion farther from blocked cells.
     pub influence: f64,
-    /// The walk stops as `step_limit` after `step_limit_factor x (cols + rows)` moves.
+    /// The walk stops as `step_limit` after `step_limit_factor x (cols + rows)` moves...
     pub step_limit_factor: usize,
+    /// ... or after this many moves when set, whatever the grid's size.
+    pub step_limit: Option<u64>,
 }
 
 impl Default for PotentialParams {
@@ -60,6 +63,7 @@ impl Default for PotentialParams {
     ///   repulsion-free centre line and a gap of 2 cells is still entered symmetrically.
     /// - `step_limit_factor = 4`: a descent that works crosses the grid roughly once
     ///   (`cols + rows` moves for a staircase); four times that bounds a wandering walk.
+    /// - `step_limit = None`: the limit scales with the grid, by `step_limit_factor`.
     fn default() -> Self {
         PotentialParams {
             k_att: 1.0,
@@ -67,6 +71,7 @@ impl Default for PotentialParams {
             k_rep: 25.0,
             influence: 3.0,
             step_limit_factor: 4,
+            step_limit: None,
         }
     }
 }
@@ -89,6 +94,84 @@ impl PotentialParams {
             0.5 * self.k_rep * (1.0 / rho - 1.0 / self.influence).powi(2)
         }
     }
+}
+
+/// The keys `potential` takes (`potential:k_rep=2,step_limit=5000`), the fields of
+/// [`PotentialParams`] with the defaults of [`PotentialParams::default`].
+pub const KEYS: &[Key] = &[
+    Key {
+        key: "k_att",
+        default: "1",
+        meaning: "attraction gain (> 0)",
+    },
+    Key {
+        key: "conic_radius",
+        default: "5",
+        meaning: "distance d* in cells beyond which the attraction is conic (> 0)",
+    },
+    Key {
+        key: "k_rep",
+        default: "25",
+        meaning: "repulsion gain (>= 0)",
+    },
+    Key {
+        key: "influence",
+        default: "3",
+        meaning: "distance rho0 in cells beyond which there is no repulsion (> 0)",
+    },
+    Key {
+        key: "step_limit_factor",
+        default: "4",
+        meaning: "moves allowed per cell of cols + rows",
+    },
+    Key {
+        key: "step_limit",
+        default: "auto",
+        meaning: "moves allowed (a count >= 1, or auto: step_limit_factor x (cols + rows))",
+    },
+];
+
+/// A `potential` planner from settings of [`KEYS`]; `Err` names a value out of its range.
+pub fn from_settings(s: &Settings) -> Result<std::sync::Arc<dyn Planner>, BadValue> {
+    let positive = |key: &'static str| -> Result<f64, BadValue> {
+        let v: f64 = s.get(key)?;
+        if v.is_finite() && v > 0.0 {
+            Ok(v)
+        } else {
+            Err(BadValue {
+                key,
+                problem: format!("{v} is not a positive number"),
+            })
+        }
+    };
+    let k_rep: f64 = s.get("k_rep")?;
+    if !(k_rep.is_finite() && k_rep >= 0.0) {
+        return Err(BadValue {
+            key: "k_rep",
+            problem: format!("{k_rep} is not a number >= 0"),
+        });
+    }
+    let step_limit = match s.get::<String>("step_limit")?.as_str() {
+        "auto" => None,
+        _ => match s.get::<u64>("step_limit")? {
+            0 => {
+                return Err(BadValue {
+                    key: "step_limit",
+                    problem: "0 moves cannot reach any goal".into(),
+                });
+            }
+            n => Some(n),
+        },
+    };
+    let params = PotentialParams {
+        k_att: positive("k_att")?,
+        conic_radius: positive("conic_radius")?,
+        k_rep,
+        influence: positive("influence")?,
+        step_limit_factor: s.get("step_limit_factor")?,
+        step_limit,
+    };
+    Ok(std::sync::Arc::new(PotentialField { params }))
 }
 
 /// The `potential` planner.
@@ -197,7 +280,9 @@ impl PotentialPrepared {
         self.generation += 1;
         let c = self.grid.cell_size();
         let goal_cells = (goal.x / c, goal.y / c);
-        let limit = self.params.step_limit_factor as u64 * (lattice.cols() + lattice.rows()) as u64;
+        let limit = self.params.step_limit.unwrap_or(
+            self.params.step_limit_factor as u64 * (lattice.cols() + lattice.rows()) as u64,
+        );
         let target = self.grid.index(t.0, t.1);
         let mut k = self.grid.index(s.0, s.1);
         let mut walk = vec![s];

@@ -57,7 +57,7 @@ fn basis(rows: &[SummaryRow]) -> Vec<&SummaryRow> {
 pub fn claims(rows: &[SummaryRow]) -> Vec<PlannerClaims> {
     let mut by_planner: BTreeMap<(bool, String), Vec<&SummaryRow>> = BTreeMap::new();
     for r in basis(rows) {
-        let paper = planners::catalogue::find(&r.planner).is_some_and(|e| e.paper_method);
+        let paper = planners::catalogue::entry_of(&r.planner).is_some_and(|e| e.paper_method);
         let key = (!paper, r.planner.clone());
         by_planner.entry(key).or_default().push(r);
     }

@@ -154,8 +154,9 @@ pub struct RunRecord {
     pub corner_points: u64,
     /// Grid cells walked by segment checks.
     pub cells_walked: u64,
-    /// Peak heap bytes allocated during one query, above what was live when it began.
-    pub peak_bytes: u64,
+    /// Peak heap bytes allocated during one query, above what was live when it began; empty
+    /// when the binary does not count allocations (`harness::count_allocations!`).
+    pub peak_bytes: Option<u64>,
     /// The optimal octile length a MovingAI `.scen` file gives for this query, if any.
     pub scen_optimal: Option<f64>,
     /// The calibration workload's time measured just before this scenario's runs, on the same
@@ -178,6 +179,11 @@ pub struct RunRecord {
     /// a path, and in files written before the column existed.
     #[serde(default)]
     pub max_penetration: Option<f64>,
+    /// The planner's resolved settings, `key=value` joined by `,` (empty for a planner without
+    /// keys, and in files written before the column existed). The `planner` column holds the
+    /// spec it was named by (`potential:k_rep=2`), so each configuration has its own rows.
+    #[serde(default)]
+    pub planner_config: String,
 }
 
 impl RunRecord {
@@ -188,7 +194,7 @@ impl RunRecord {
 }
 
 /// The `runs.csv` column names, in order.
-pub const COLUMNS: [&str; 32] = [
+pub const COLUMNS: [&str; 33] = [
     "scenario",
     "family",
     "obstacles",
@@ -221,6 +227,7 @@ pub const COLUMNS: [&str; 32] = [
     "own_query_ns",
     "optimal_status",
     "max_penetration",
+    "planner_config",
 ];
 
 /// Columns that a `runs.csv` written by an earlier version may lack: each is a trailing field
@@ -230,6 +237,7 @@ pub const ADDED_COLUMNS: &[&str] = &[
     "own_query_ns",
     "optimal_status",
     "max_penetration",
+    "planner_config",
 ];
 
 /// True when `header` is [`COLUMNS`] in order, with at most the [`ADDED_COLUMNS`] left out.
@@ -411,13 +419,14 @@ mod tests {
             obstacles_handled: 0,
             corner_points: 0,
             cells_walked: 0,
-            peak_bytes: 1024,
+            peak_bytes: Some(1024),
             scen_optimal: None,
             calibration_ns: 0,
             own_model_ns: None,
             own_query_ns: None,
             optimal_status: Some(OptimalStatus::Ok),
             max_penetration: Some(0.0),
+            planner_config: "k=1".into(),
         }
     }
 
@@ -467,7 +476,7 @@ mod tests {
         std::fs::create_dir_all(&dir).unwrap();
         let path = dir.join("runs.csv");
         let mut text = COLUMNS.join(",") + "\n";
-        text += "s,f,5,1,1,0,astar,flying,,1,1,1,2,0,0,1,1,1,1,1,0,0,0,0,0,0,,0,,,ok,\n";
+        text += "s,f,5,1,1,0,astar,flying,,1,1,1,2,0,0,1,1,1,1,1,0,0,0,0,0,0,,0,,,ok,,\n";
         std::fs::write(&path, text).unwrap();
         let err = read_runs(&path).unwrap_err().to_string();
         assert!(err.contains("runs.csv:2: status:"), "{err}");

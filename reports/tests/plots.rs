@@ -47,13 +47,14 @@ fn record(scenario: &str, family: &str, n: usize, seed: u64, planner: &str) -> R
         obstacles_handled: 0,
         corner_points: 0,
         cells_walked: 0,
-        peak_bytes: 0,
+        peak_bytes: None,
         scen_optimal: None,
         calibration_ns: 100,
         own_model_ns: None,
         own_query_ns: None,
         optimal_status: None,
         max_penetration: None,
+        planner_config: String::new(),
     }
 }
 

@@ -41,16 +41,7 @@ impl ExternalSpec {
             .split_once('=')
             .ok_or_else(|| format!("expected NAME=COMMAND, got `{text}`"))?;
         let name = name.trim();
-        let name_ok = !name.is_empty()
-            && name.len() <= 64
-            && name
-                .chars()
-                .all(|c| c.is_ascii_alphanumeric() || "_.+-".contains(c));
-        if !name_ok {
-            return Err(format!(
-                "`{name}`: a planner name is 1 to 64 characters of letters, digits and _.+-"
-            ));
-        }
+        crate::registry::check_name(name)?;
         let argv = shlex::split(command)
             .filter(|a| !a.is_empty())
             .ok_or_else(|| format!("{name}: the command `{command}` is empty or badly quoted"))?;

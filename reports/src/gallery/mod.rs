@@ -133,7 +133,7 @@ impl GalleryItem {
         for (k, (planner, _, _, path)) in self.paths.iter().enumerate() {
             let pts: Vec<(f64, f64)> = path.iter().map(|p| (p.x, p.y)).collect();
             let style = self.colour(k).stroke_width(if k == 0 { 3 } else { 2 });
-            if planners::catalogue::find(planner).is_some_and(|e| e.dashed) {
+            if planners::catalogue::entry_of(planner).is_some_and(|e| e.dashed) {
                 chart.draw_series(DashedLineSeries::new(pts, 9, 6, style))?;
             } else {
                 chart.draw_series(LineSeries::new(pts, style))?;
@@ -170,7 +170,7 @@ impl GalleryItem {
         for (k, (planner, status, length, _)) in self.paths.iter().enumerate() {
             let len = length.map_or("no length".to_string(), |l| format!("{l:.2}"));
             let c = self.colour(k);
-            let dashed = planners::catalogue::find(planner).is_some_and(|e| e.dashed);
+            let dashed = planners::catalogue::entry_of(planner).is_some_and(|e| e.dashed);
             let [a, b] = legend_sample(c, dashed);
             area.draw(&(EmptyElement::at((14, y + 8)) + a + b))?;
             area.draw(&Text::new(

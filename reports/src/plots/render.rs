@@ -66,8 +66,9 @@ where
 }
 
 /// The colour of `planner`: a built-in planner's from [`planners::catalogue`], so charts and
-/// gallery agree; a palette for the rest (external planners) by their position `index` in the
-/// sorted list of planners.
+/// gallery agree; a palette for the rest (external and added planners, and configurations of a
+/// built-in such as `potential:k_rep=2`, which must not share their planner's colour) by their
+/// position `index` in the sorted list of planners.
 pub fn planner_colour(planner: &str, index: usize) -> RGBColor {
     match planners::catalogue::find(planner) {
         Some(e) => RGBColor(e.colour.0, e.colour.1, e.colour.2),
