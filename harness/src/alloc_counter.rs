@@ -57,6 +57,19 @@ unsafe impl GlobalAlloc for CountingAllocator {
     }
 }
 
+/// Whether this allocator is the program's global allocator ([`crate::count_allocations!`]):
+/// only then do [`peak_since`] measurements mean anything.
+pub fn counting() -> bool {
+    static COUNTING: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    *COUNTING.get_or_init(|| {
+        let before = LIVE.with(Cell::get);
+        let probe = std::hint::black_box(Box::new([0u8; 64]));
+        let after = LIVE.with(Cell::get);
+        drop(probe);
+        after > before
+    })
+}
+
 /// Starts a peak measurement on this thread: the peak is reset to what is live now.
 pub fn start_peak() -> usize {
     let live = LIVE.with(Cell::get);
@@ -64,9 +77,10 @@ pub fn start_peak() -> usize {
     live
 }
 
-/// Bytes of peak heap above `baseline` (from [`start_peak`]) since the measurement started.
-pub fn peak_since(baseline: usize) -> u64 {
-    PEAK.with(Cell::get).saturating_sub(baseline) as u64
+/// Bytes of peak heap above `baseline` (from [`start_peak`]) since the measurement started;
+/// `None` when allocations are not counted ([`counting`]).
+pub fn peak_since(baseline: usize) -> Option<u64> {
+    counting().then(|| PEAK.with(Cell::get).saturating_sub(baseline) as u64)
 }
 
 #[cfg(test)]
@@ -78,9 +92,8 @@ mod tests {
         let base = start_peak();
         let v: Vec<u8> = Vec::with_capacity(1 << 20);
         drop(v);
-        let peak = peak_since(base);
-        // The counter is only live when the allocator is installed (the pathbench binary and
-        // this crate's tests install it in lib.rs).
+        let peak = peak_since(base).expect("this crate's tests install the allocator");
         assert!(peak >= 1 << 20, "{peak}");
+        assert!(counting());
     }
 }

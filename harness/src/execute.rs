@@ -50,7 +50,7 @@ pub enum Event {
         /// Its timing.
         timing: Timing,
         /// Peak heap above the start of the call, bytes.
-        peak_bytes: u64,
+        peak_bytes: Option<u64>,
     },
 }
 
@@ -138,7 +138,7 @@ impl Job {
                             index,
                             result: Err(panic_message(&payload)),
                             timing: Timing::default(),
-                            peak_bytes: 0,
+                            peak_bytes: None,
                         },
                     };
                     if cancel::requested() || tx.send(event).is_err() {
@@ -245,7 +245,7 @@ fn timed_with_peak<T>(
     base: usize,
     mut f: impl FnMut() -> T,
     own: impl Fn(&T) -> Option<u64>,
-) -> (T, Timing, u64) {
+) -> (T, Timing, Option<u64>) {
     let t0 = Instant::now();
     let first = f();
     let warmup_ns = t0.elapsed().as_nanos() as u64;

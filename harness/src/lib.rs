@@ -1,4 +1,8 @@
-//! The pathbench harness behind the `pathbench` binary.
+//! The pathbench harness behind the `pathbench` binary, and a library: a crate that implements
+//! [`planners::Planner`] gets the whole command line with its planner added through
+//! [`Pathbench`] (`harness::Pathbench::default().planner(MyPlanner).main()`).
+//!
+//! - [`pathbench`]: [`Pathbench`], the command line as a library call.
 //!
 //! - [`cli`]: the command line (clap), every flag with its default.
 //! - [`commands`]: the subcommands `sweep`, `run`, `gen`, `movingai`.
@@ -18,7 +22,8 @@
 //! - [`suggest`]: "did you mean" hints for unknown names.
 //! - [`stdout`]: printing that ends quietly when standard output is a closed pipe.
 //! - [`calibrate`]: the fixed workload `compare` divides times by.
-//! - [`alloc_counter`]: the counting global allocator behind `peak_bytes`.
+//! - [`alloc_counter`]: the counting global allocator behind `peak_bytes`; a binary installs it
+//!   with [`count_allocations!`] (a library must not choose the global allocator).
 
 pub mod alloc_counter;
 pub mod calibrate;
@@ -32,6 +37,7 @@ pub mod manifest;
 pub mod merge;
 pub mod metrics;
 pub mod output;
+pub mod pathbench;
 pub mod registry;
 pub mod report;
 pub mod runner;
@@ -40,8 +46,22 @@ pub mod suggest;
 pub mod sweep;
 pub mod validate;
 
-#[global_allocator]
-static ALLOCATOR: alloc_counter::CountingAllocator = alloc_counter::CountingAllocator;
+pub use pathbench::Pathbench;
+
+/// Installs [`alloc_counter::CountingAllocator`] as the program's global allocator, so records
+/// carry `peak_bytes`; without it that column is empty. One line at the top level of a binary:
+/// `harness::count_allocations!();`.
+#[macro_export]
+macro_rules! count_allocations {
+    () => {
+        #[global_allocator]
+        static PATHBENCH_COUNTING_ALLOCATOR: $crate::alloc_counter::CountingAllocator =
+            $crate::alloc_counter::CountingAllocator;
+    };
+}
+
+#[cfg(test)]
+count_allocations!();
 
 /// Why a command did not succeed, and its exit code.
 #[derive(Debug, thiserror::Error)]
