@@ -6,6 +6,8 @@ use plotters::coord::Shift;
 use plotters::coord::ranged1d::{AsRangedCoord, ValueFormatter};
 use plotters::prelude::*;
 
+use planners::catalogue::Marker;
+
 use super::render::{DrawResult, text};
 
 /// One line of a panel.
@@ -21,6 +23,8 @@ pub struct Series {
     pub band: Vec<(f64, f64, f64)>,
     /// Drawn dashed (a second statistic of the same planner).
     pub dashed: bool,
+    /// The marker of its points (the planner's, from the catalogue); `None` for a plain line.
+    pub marker: Option<Marker>,
 }
 
 /// A titled panel of [`Series`].
@@ -183,7 +187,30 @@ impl Panel {
                     .label(&s.name)
                     .legend(legend);
             }
-            chart.draw_series(pts.iter().map(|p| Circle::new(*p, 3, colour.filled())))?;
+            let fill = colour.filled();
+            let at = |p: &(f64, f64)| EmptyElement::at(*p);
+            match s.marker {
+                Some(Marker::Circle) => {
+                    chart.draw_series(pts.iter().map(|p| Circle::new(*p, 3, fill)))?;
+                }
+                Some(Marker::Square) => {
+                    let square = |p| at(p) + Rectangle::new([(-3, -3), (3, 3)], fill);
+                    chart.draw_series(pts.iter().map(square))?;
+                }
+                Some(Marker::Triangle) => {
+                    chart.draw_series(pts.iter().map(|p| TriangleMarker::new(*p, 4, fill)))?;
+                }
+                Some(Marker::Diamond) => {
+                    let corners = vec![(0, -4), (4, 0), (0, 4), (-4, 0)];
+                    let diamond = |p| at(p) + Polygon::new(corners.clone(), fill);
+                    chart.draw_series(pts.iter().map(diamond))?;
+                }
+                Some(Marker::Cross) => {
+                    let cross = |p: &(f64, f64)| Cross::new(*p, 4, colour.stroke_width(2));
+                    chart.draw_series(pts.iter().map(cross))?;
+                }
+                None => {}
+            }
         }
         chart
             .configure_series_labels()

@@ -24,7 +24,7 @@ use crate::error::ReportError;
 use crate::record::RunRecord;
 use crate::summary::{SummaryRow, TimeStats, pooled};
 pub use lines::{Panel, Series};
-pub use render::{Chart, DrawResult, planner_colour, render};
+pub use render::{Chart, DrawResult, planner_colour, planner_marker, render};
 
 /// A chart of one panel.
 pub struct Single(pub Panel);
@@ -125,6 +125,7 @@ fn series_of(
             points,
             band,
             dashed,
+            marker: Some(planner_marker(p)),
         });
     }
     out
@@ -240,6 +241,7 @@ fn handled_panel(rows: &[SummaryRow], planners: &[String]) -> Panel {
         points: counts.iter().map(|c| (*c, *c)).collect(),
         band: Vec::new(),
         dashed: true,
+        marker: None,
     });
     Panel {
         title: "Obstacle regions dealt with (mean over runs; paper Fig. 15)".into(),

@@ -86,6 +86,12 @@ pub fn planner_colour(planner: &str, index: usize) -> RGBColor {
     }
 }
 
+/// The marker of `planner`'s points: its catalogue entry's (a configuration such as
+/// `potential:k_rep=2` keeps its planner's shape), a circle for planners not in the catalogue.
+pub fn planner_marker(planner: &str) -> planners::catalogue::Marker {
+    planners::catalogue::entry_of(planner).map_or(planners::catalogue::Marker::Circle, |e| e.marker)
+}
+
 /// The text style of titles, labels and legends at `size` pixels.
 pub fn text(size: u32) -> TextStyle<'static> {
     (font::FAMILY, size).into_font().color(&BLACK)
