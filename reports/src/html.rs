@@ -10,6 +10,7 @@ use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
 use crate::claims::{PlannerClaims, claims};
+use crate::paired::{Headline, PairedRow};
 use crate::summary::SummaryRow;
 use crate::summary_csv::{num, reasons};
 
@@ -65,6 +66,7 @@ pub fn write_index(
     out_dir: &Path,
     manifest_json: &str,
     summary: &[SummaryRow],
+    compared: &Compared,
     plots: &[PathBuf],
 ) -> std::io::Result<()> {
     let mut page = String::new();
@@ -74,8 +76,14 @@ pub fn write_index(
         "<title>pathbench report</title><style>{STYLE}</style></head><body>"
     );
     page += "<h1>pathbench report</h1>\n<h2>Files</h2><ul>";
-    for f in ["runs.csv", "summary.csv", "paths.jsonl", "manifest.json"] {
-        if f == "runs.csv" || f == "summary.csv" || out_dir.join(f).exists() {
+    for f in [
+        "runs.csv",
+        "summary.csv",
+        "paired.csv",
+        "paths.jsonl",
+        "manifest.json",
+    ] {
+        if out_dir.join(f).exists() {
             let _ = write!(page, "<li><a href=\"{f}\">{f}</a></li>");
         }
     }
@@ -89,6 +97,7 @@ pub fn write_index(
         let _ = write!(page, "<pre>{}</pre>", escape(manifest));
     }
     page += &claims_table(&claims(summary));
+    page += &compared_tables(compared);
     page += &summary_table(summary);
     page += &figures(out_dir, plots)?;
     page += "</body></html>\n";
@@ -170,6 +179,71 @@ fn claims_table(c: &[PlannerClaims]) -> String {
             )
         },
     );
+    s += "</table>\n";
+    s
+}
+
+/// What the report compares on equal terms: each planner's headline and every planner pair.
+#[derive(Debug, Clone, Default)]
+pub struct Compared {
+    /// One per planner, in report order.
+    pub headlines: Vec<Headline>,
+    /// One per planner pair.
+    pub paired: Vec<PairedRow>,
+}
+
+/// The common-success table and the paired table.
+fn compared_tables(c: &Compared) -> String {
+    let Some(first) = c.headlines.first() else {
+        return String::new();
+    };
+    let mut s = format!(
+        "<h2>Compared on the same queries</h2><p>Length ratios and times over the \
+         <b>{}</b> queries every planner solved (the common-success set), so no planner gains \
+         by giving up on hard ones; beside them the time of each planner's successes and of its \
+         failures, kept apart. n is the number of runs each figure rests on.</p><table><tr>\
+         <th>planner</th><th>ratio mean / median (common, n = {})</th><th>total ms median \
+         (common)</th><th>total ms median of ok runs (n)</th><th>total ms median of failed \
+         runs (n)</th></tr>",
+        first.common_n, first.common_n
+    );
+    for h in &c.headlines {
+        let _ = write!(
+            s,
+            "<tr><td class=\"l\">{}</td><td>{} / {}</td><td>{}</td><td>{} ({})</td>\
+             <td>{} ({})</td></tr>",
+            escape(&h.planner),
+            num3(h.common_ratio_mean),
+            num3(h.common_ratio_median),
+            num3(h.common_time_median),
+            num3(h.time_ok_median),
+            h.ok_n,
+            num3(h.time_fail_median),
+            h.fail_n,
+        );
+    }
+    s += "</table>\n<h3>Paired lengths</h3><p>Per planner pair, over the queries both solved: \
+          how often each path is shorter (ties within a relative 1e-9), and the median of \
+          a_length / b_length with a seeded bootstrap 95% interval \
+          (<a href=\"paired.csv\">paired.csv</a>).</p><table><tr><th>a</th><th>b</th><th>n</th>\
+          <th>a shorter</th><th>ties</th><th>b shorter</th><th>median a/b [95% CI]</th></tr>";
+    for p in &c.paired {
+        let ci = p.ratio_ci.map_or("-".to_string(), |(lo, hi)| {
+            format!("[{}, {}]", num3(Some(lo)), num3(Some(hi)))
+        });
+        let _ = write!(
+            s,
+            "<tr><td class=\"l\">{}</td><td class=\"l\">{}</td><td>{}</td><td>{}</td>\
+             <td>{}</td><td>{}</td><td>{} {ci}</td></tr>",
+            escape(&p.planner_a),
+            escape(&p.planner_b),
+            p.n,
+            p.a_shorter,
+            p.ties,
+            p.b_shorter,
+            num3(p.median_ratio),
+        );
+    }
     s += "</table>\n";
     s
 }

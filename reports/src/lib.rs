@@ -9,6 +9,8 @@
 //! - [`plots`]: every chart of a sweep, as SVG and PNG, text in an embedded font ([`font`]).
 //! - [`gallery`]: each map with its height map, obstacles and every planner's path.
 //! - [`html`]: `index.html`, one self-contained page; [`claims`] tests the paper's claims.
+//! - [`paired`]: the common-success set, paired planner comparisons (`paired.csv`) and the
+//!   performance profile.
 //! - [`paths`]: `paths.jsonl`, the returned paths, read for the gallery.
 //! - [`compare`]: baseline comparison, exact for deterministic results, time as ratios to a
 //!   calibration measured in the same run.
@@ -20,6 +22,7 @@ pub mod error;
 pub mod font;
 pub mod gallery;
 pub mod html;
+pub mod paired;
 pub mod paths;
 pub mod plots;
 pub mod record;

@@ -15,7 +15,7 @@ use crate::error::ReportError;
 use crate::gallery::{GalleryItem, draw_gallery};
 use crate::paths::{PathLine, read_paths};
 use crate::record::{RunRecord, read_runs};
-use crate::{html, plots, summary};
+use crate::{html, paired, plots, summary};
 use scenarios::Scenario;
 
 /// Up to this many map-query pairs, the gallery shows all of them.
@@ -53,8 +53,18 @@ pub fn report_dir_with(dir: &Path, shade: Shading<'_>) -> Result<(), ReportError
         let items = gallery_items(dir, &records, lines, shade)?;
         files.extend(draw_gallery(&items, dir)?);
     }
+    let mut order = plots::planner_names(&records);
+    order.sort_by_key(|p| (planners::catalogue::order(p), p.clone()));
+    let compared = html::Compared {
+        headlines: paired::headlines(&records, &order),
+        paired: paired::paired(&records, &order),
+    };
+    let paired_path = dir.join("paired.csv");
+    paired::write_paired(&compared.paired, &paired_path)
+        .map_err(|e| ReportError::io(&paired_path, e))?;
     let index = dir.join("index.html");
-    html::write_index(dir, &manifest, &rows, &files).map_err(|e| ReportError::io(&index, e))
+    html::write_index(dir, &manifest, &rows, &compared, &files)
+        .map_err(|e| ReportError::io(&index, e))
 }
 
 /// The gallery's map-query pairs (selected as the module says), each scenario read from

@@ -68,6 +68,28 @@ pub fn max(values: &[f64]) -> Option<f64> {
     sorted(values).last().copied()
 }
 
+/// A seeded percentile bootstrap 95% interval of the median of `values`: `resamples` resamples
+/// with replacement (a PCG stream from `seed`, so a report is the same every time it is drawn),
+/// the 2.5% and 97.5% quantiles of their medians. `None` for an empty sample.
+pub fn bootstrap_median_ci(values: &[f64], resamples: usize, seed: u64) -> Option<(f64, f64)> {
+    use rand_core::{Rng, SeedableRng};
+    if values.is_empty() || resamples == 0 {
+        return None;
+    }
+    let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(seed);
+    let n = values.len() as u64;
+    let mut sample = vec![0.0; values.len()];
+    let mut medians = Vec::with_capacity(resamples);
+    for _ in 0..resamples {
+        for slot in sample.iter_mut() {
+            // Modulo bias is below n / 2^64: nothing at report sizes.
+            *slot = values[(rng.next_u64() % n) as usize];
+        }
+        medians.push(median(&sample)?);
+    }
+    Some((quantile(&medians, 0.025)?, quantile(&medians, 0.975)?))
+}
+
 /// The Wilson score 95% interval `(lo, hi)` for `successes` out of `n` trials. `successes` is
 /// capped at `n`; `n = 0` gives `(0, 1)`. Unlike the normal (Wald) interval it stays inside
 /// [0, 1] and is not empty at 0 or n successes.
@@ -106,6 +128,17 @@ pub fn linear_fit_slope(points: &[(f64, f64)]) -> Option<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_bootstrap_interval_is_seeded_and_holds_the_median() {
+        let values: Vec<f64> = (1..=101).map(f64::from).collect();
+        let (lo, hi) = bootstrap_median_ci(&values, 1000, 7).unwrap();
+        assert!(lo < 51.0 && 51.0 < hi, "{lo} {hi}");
+        assert!(lo > 35.0 && hi < 67.0, "{lo} {hi}");
+        assert_eq!(bootstrap_median_ci(&values, 1000, 7), Some((lo, hi)));
+        assert_eq!(bootstrap_median_ci(&[2.0], 10, 1), Some((2.0, 2.0)));
+        assert_eq!(bootstrap_median_ci(&[], 10, 1), None);
+    }
 
     fn close(a: f64, b: f64) -> bool {
         (a - b).abs() < 1e-4

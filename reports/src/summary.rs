@@ -4,7 +4,11 @@
 //! - A run is *solvable* unless its status is `unsolvable`; the success rate is `ok` runs over
 //!   solvable runs, with its Wilson 95% interval ([`stats::wilson`]).
 //! - Times (milliseconds) are computed over **all** runs of the group, failures included: the
-//!   time to give up is a time the user waits. Total = prepare + query of the same run.
+//!   time to give up is a time the user waits. Total = prepare + query of the same run. The
+//!   total is also split by outcome: `time_ok_*` over `ok` runs, `time_fail_*` over runs that
+//!   neither succeeded nor were unsolvable, so a planner that gives up fast does not look fast.
+//! - The `common_*` columns are over the common-success set ([`crate::paired::common_success`]):
+//!   the queries every planner of the records solved, `common_n` of them in the group.
 //! - Length ratios exist only for successful runs, so their columns end in
 //!   `_over_successes` and `ratio_count` says how many there were (Planner Arena's warning: one
 //!   success in a hundred gives a beautiful mean).
@@ -17,8 +21,10 @@
 //!   plots and the paper's claims are over all families. [`summarise`] appends them when there
 //!   is more than one family, so `summary.csv` holds both (never sum across its rows).
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
+
+use crate::paired::{QueryKey, common_success};
 
 #[cfg(test)]
 use crate::record::OptimalStatus;
@@ -103,6 +109,18 @@ pub struct SummaryRow {
     pub no_optimum: u64,
     /// Those runs by `optimal_status` name.
     pub no_optimum_by: BTreeMap<String, u64>,
+    /// Prepare + query time of the `ok` runs, ms.
+    pub time_ok: TimeStats,
+    /// Prepare + query time of the runs that failed (neither `ok` nor `unsolvable`), ms.
+    pub time_fail: TimeStats,
+    /// Runs of the group on the common-success set.
+    pub common_n: u64,
+    /// Mean length ratio over the common-success set.
+    pub common_ratio_mean: Option<f64>,
+    /// Median length ratio over the common-success set.
+    pub common_ratio_median: Option<f64>,
+    /// Prepare + query time over the common-success set, ms.
+    pub common_time: TimeStats,
 }
 
 impl SummaryRow {
@@ -116,20 +134,25 @@ impl SummaryRow {
 /// One row per family x obstacle count x planner, sorted by family, count, planner; when the
 /// records hold more than one family, followed by the [`pooled`] rows (family `all`).
 pub fn summarise(records: &[RunRecord]) -> Vec<SummaryRow> {
-    let mut rows = group_rows(records, |r| r.family.clone());
+    let common = common_success(records);
+    let mut rows = group_rows(records, &common, |r| r.family.clone());
     let first = records.first().map(|r| &r.family);
     if records.iter().any(|r| Some(&r.family) != first) {
-        rows.extend(pooled(records));
+        rows.extend(group_rows(records, &common, |_| "all".to_string()));
     }
     rows
 }
 
 /// One row per obstacle count x planner over every family (family `all`).
 pub fn pooled(records: &[RunRecord]) -> Vec<SummaryRow> {
-    group_rows(records, |_| "all".to_string())
+    group_rows(records, &common_success(records), |_| "all".to_string())
 }
 
-fn group_rows(records: &[RunRecord], family: impl Fn(&RunRecord) -> String) -> Vec<SummaryRow> {
+fn group_rows(
+    records: &[RunRecord],
+    common: &BTreeSet<QueryKey>,
+    family: impl Fn(&RunRecord) -> String,
+) -> Vec<SummaryRow> {
     let mut groups: BTreeMap<(String, usize, String), Vec<&RunRecord>> = BTreeMap::new();
     for r in records {
         let key = (family(r), r.obstacles, r.planner.clone());
@@ -137,8 +160,46 @@ fn group_rows(records: &[RunRecord], family: impl Fn(&RunRecord) -> String) -> V
     }
     groups
         .into_iter()
-        .map(|((family, obstacles, planner), runs)| row(family, obstacles, planner, &runs))
+        .map(|((family, obstacles, planner), runs)| {
+            let mut row = row(family, obstacles, planner, &runs);
+            add_split_and_common(&mut row, &runs, common);
+            row
+        })
         .collect()
+}
+
+/// The outcome-split times and the common-success statistics of one group's `runs`.
+fn add_split_and_common(row: &mut SummaryRow, runs: &[&RunRecord], common: &BTreeSet<QueryKey>) {
+    let total = |r: &&&RunRecord| ms(r.model_ns + r.query_ns);
+    let ok: Vec<f64> = runs
+        .iter()
+        .filter(|r| r.status == Status::Ok)
+        .map(|r| total(&r))
+        .collect();
+    let fail: Vec<f64> = runs
+        .iter()
+        .filter(|r| !matches!(r.status, Status::Ok | Status::Unsolvable))
+        .map(|r| total(&r))
+        .collect();
+    row.time_ok = TimeStats::of(&ok);
+    row.time_fail = TimeStats::of(&fail);
+    let on_common: Vec<&&RunRecord> = runs
+        .iter()
+        .filter(|r| common.contains(&(r.scenario.clone(), r.query)))
+        .collect();
+    let ratios: Vec<f64> = on_common
+        .iter()
+        .filter_map(|r| r.ratio)
+        .filter(|x| x.is_finite())
+        .collect();
+    let times: Vec<f64> = on_common
+        .iter()
+        .map(|r| ms(r.model_ns + r.query_ns))
+        .collect();
+    row.common_n = on_common.len() as u64;
+    row.common_ratio_mean = stats::mean(&ratios);
+    row.common_ratio_median = stats::median(&ratios);
+    row.common_time = TimeStats::of(&times);
 }
 
 fn ms(ns: u64) -> f64 {
@@ -206,6 +267,12 @@ fn row(family: String, obstacles: usize, planner: String, runs: &[&RunRecord]) -
         handled_mean: stats::mean(&handled),
         no_optimum: no_optimum_by.values().sum(),
         no_optimum_by,
+        time_ok: TimeStats::default(),
+        time_fail: TimeStats::default(),
+        common_n: 0,
+        common_ratio_mean: None,
+        common_ratio_median: None,
+        common_time: TimeStats::default(),
     }
 }
 
@@ -314,6 +381,7 @@ mod tests {
         );
         let f = crate::summary_csv::fields(r);
         assert_eq!(f.len(), HEADER.len());
-        assert_eq!(&f[f.len() - 2..], ["2", "failed=1;timeout=1"]);
+        let at = HEADER.iter().position(|h| *h == "no_optimum").unwrap();
+        assert_eq!(&f[at..at + 2], ["2", "failed=1;timeout=1"]);
     }
 }

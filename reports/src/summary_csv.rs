@@ -4,8 +4,10 @@ use crate::record::Status;
 use crate::summary::{SummaryRow, TimeStats};
 
 /// The `summary.csv` header. Times are milliseconds over all runs; the `_over_successes`
-/// columns are computed over successful runs only (`ratio_count` of them).
-pub const HEADER: [&str; 42] = [
+/// columns are computed over successful runs only (`ratio_count` of them); `time_ok_*` over
+/// `ok` runs and `time_fail_*` over failed runs (prepare + query); `common_*` over the queries
+/// every planner solved (`common_n` runs of the group).
+pub const HEADER: [&str; 56] = [
     "family",
     "obstacles",
     "planner",
@@ -48,6 +50,20 @@ pub const HEADER: [&str; 42] = [
     "excluded_unsolvable",
     "no_optimum",
     "no_optimum_by",
+    "time_ok_median_ms",
+    "time_ok_q1_ms",
+    "time_ok_q3_ms",
+    "time_ok_iqr_ms",
+    "time_ok_mean_ms",
+    "time_fail_median_ms",
+    "time_fail_q1_ms",
+    "time_fail_q3_ms",
+    "time_fail_iqr_ms",
+    "time_fail_mean_ms",
+    "common_n",
+    "common_ratio_mean",
+    "common_ratio_median",
+    "common_time_median_ms",
 ];
 
 /// A number with enough digits to compare, or an empty cell.
@@ -96,6 +112,18 @@ pub fn fields(r: &SummaryRow) -> Vec<String> {
     out.push((r.runs - r.solvable).to_string());
     out.push(r.no_optimum.to_string());
     out.push(reasons(&r.no_optimum_by));
+    for t in [&r.time_ok, &r.time_fail] {
+        out.extend(times(t));
+    }
+    out.push(r.common_n.to_string());
+    out.extend(
+        [
+            r.common_ratio_mean,
+            r.common_ratio_median,
+            r.common_time.median,
+        ]
+        .map(num),
+    );
     out
 }
 

@@ -244,6 +244,7 @@ fn every_plot_and_the_page_from_a_synthetic_sweep() {
         "optimality",
         "success",
         "handled",
+        "profile",
         "query_box",
     ] {
         for ext in ["svg", "png"] {
@@ -254,13 +255,13 @@ fn every_plot_and_the_page_from_a_synthetic_sweep() {
     files.extend(draw_gallery(&[gallery_item()], &dir).unwrap());
     let gallery_png = dir.join("plots/gallery/typical-two%2Erects-q0.png");
     assert!(files.contains(&gallery_png));
-    assert_eq!(files.len(), 12);
+    assert_eq!(files.len(), 14);
     check_all(&files);
     assert_eq!(check_png(&dir.join("plots/fig14_runtime.png")), (1500, 620));
 
     let rows = reports::summary::summarise(&records);
     reports::summary::write_summary(&rows, &dir.join("summary.csv")).unwrap();
-    reports::html::write_index(&dir, "{\"seed\": 1}", &rows, &files).unwrap();
+    reports::html::write_index(&dir, "{\"seed\": 1}", &rows, &Default::default(), &files).unwrap();
     let page = std::fs::read_to_string(dir.join("index.html")).unwrap();
     for f in &files {
         let rel = f
@@ -274,7 +275,7 @@ fn every_plot_and_the_page_from_a_synthetic_sweep() {
             "{rel} not on the page"
         );
     }
-    assert_eq!(page.matches("<svg").count(), 6, "each chart embedded once");
+    assert_eq!(page.matches("<svg").count(), 7, "each chart embedded once");
     assert!(!page.contains("http"), "the page names a URL");
     assert!(!page.contains("<script src"));
     assert!(page.contains("The paper's claims"));

@@ -80,6 +80,9 @@ pub fn draw_all(records: &[RunRecord], out_dir: &Path) -> Result<Vec<PathBuf>, R
         &Single(handled_panel(&rows, &planners)),
         &dir.join("handled"),
     )?);
+    if let Some(panel) = profile_panel(records, &planners) {
+        files.extend(render(&Single(panel), &dir.join("profile"))?);
+    }
     let boxes = boxplot::QueryBoxes::new(records, &planners);
     files.extend(render(&boxes, &dir.join("query_box"))?);
     Ok(files)
@@ -203,6 +206,45 @@ fn optimality_panel(rows: &[SummaryRow], planners: &[String]) -> Panel {
         series,
         legend: SeriesLabelPosition::UpperLeft,
     }
+}
+
+/// The performance profile ([`crate::paired::profile`]): per planner, the share of decided
+/// queries solved within ratio tau of the optimum, tau from 1 to the largest ratio seen (at most
+/// 3); failures are never within, so a curve ends below 1 by its failure share.
+fn profile_panel(records: &[RunRecord], planners: &[String]) -> Option<Panel> {
+    let worst = records
+        .iter()
+        .filter(|r| r.status == crate::record::Status::Ok)
+        .filter_map(|r| r.ratio)
+        .filter(|x| x.is_finite())
+        .fold(1.0f64, f64::max);
+    let top = worst.clamp(1.05, 3.0);
+    let taus: Vec<f64> = (0..=200)
+        .map(|k| 1.0 + (top - 1.0) * k as f64 / 200.0)
+        .collect();
+    let mut series = Vec::new();
+    for (k, p) in planners.iter().enumerate() {
+        let Some(points) = crate::paired::profile(records, p, &taus) else {
+            continue;
+        };
+        series.push(Series {
+            name: p.clone(),
+            colour: planner_colour(p, k),
+            points,
+            band: Vec::new(),
+            dashed: false,
+            marker: None,
+        });
+    }
+    (!series.is_empty()).then(|| Panel {
+        title: "Performance profile: share of decided queries within tau of the optimum".into(),
+        x_label: "tau (path length / exact optimum)".into(),
+        y_label: "share of queries (failures never within)".into(),
+        log_y: false,
+        y_range: Some((0.0, 1.05)),
+        series,
+        legend: SeriesLabelPosition::LowerRight,
+    })
 }
 
 fn success_panel(rows: &[SummaryRow], planners: &[String]) -> Panel {
