@@ -8,7 +8,7 @@ use clap::{Args, Parser, Subcommand};
 #[derive(Debug, Parser)]
 #[command(name = "pathbench", version, about, long_about = None)]
 pub struct Cli {
-    /// What to do (default: `sweep` with the fig14 preset).
+    /// What to do (without one, pathbench prints this help and exits 2).
     #[command(subcommand)]
     pub command: Option<Command>,
 }

@@ -235,7 +235,6 @@ pub fn movingai(
         command,
     };
     run_sweep(&cfg, vec![item], &opts, stop)?;
-    print_table(&out)?;
     let failed = read_runs(&out.join("runs.csv"))
         .map_err(|e| Failure::Io(e.to_string()))?
         .iter()

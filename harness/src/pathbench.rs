@@ -28,7 +28,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use clap::Parser;
 use planners::Planner;
 
-use crate::cli::{Cli, Command, SweepArgs};
+use crate::cli::{Cli, Command};
 use crate::{Failure, commands};
 
 /// The pathbench command line with the caller's planners added.
@@ -84,7 +84,16 @@ impl Pathbench {
 
 /// Runs one subcommand (`sweep` with its defaults when none is given).
 fn dispatch(command: Option<Command>, stop: Arc<AtomicBool>, line: String) -> Result<(), Failure> {
-    match command.unwrap_or(Command::Sweep(SweepArgs::default())) {
+    let Some(command) = command else {
+        // A bare `pathbench` explains itself rather than starting the default sweep.
+        use clap::CommandFactory;
+        let help = Cli::command().render_help().to_string();
+        crate::stdout::print(&help)?;
+        return Err(Failure::Usage(
+            "no command given: try `pathbench sweep` (the fig14 preset)".into(),
+        ));
+    };
+    match command {
         Command::Sweep(a) => commands::sweep(&a, stop, line).and_then(report_where),
         Command::Run(a) => commands::run(&a, stop, line).and_then(report_where),
         Command::Movingai(a) => commands::movingai(&a, stop, line).and_then(report_where),
@@ -114,7 +123,13 @@ fn stop_on_ctrl_c() -> Arc<AtomicBool> {
     stop
 }
 
+/// Prints the per-planner table of the run folder `dir`, then where its records and report are.
 fn report_where(dir: std::path::PathBuf) -> Result<(), Failure> {
+    let records =
+        reports::read_runs(&dir.join("runs.csv")).map_err(|e| Failure::Io(e.to_string()))?;
+    let mut order = reports::plots::planner_names(&records);
+    order.sort_by_key(|p| (planners::catalogue::order(p), p.clone()));
+    crate::stdout::print(&reports::console::planner_table(&records, &order))?;
     crate::stdout::println(&format!(
         "pathbench: records in {0}/runs.csv, report at {0}/index.html",
         dir.display()

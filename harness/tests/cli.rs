@@ -519,7 +519,7 @@ fn reference_timeout_zero_skips_the_reference_and_says_so() {
     );
     let summary = std::fs::read_to_string(out.join("summary.csv")).unwrap();
     assert!(
-        summary.lines().nth(1).unwrap().ends_with(",1,skipped=1"),
+        summary.lines().nth(1).unwrap().contains(",1,skipped=1,"),
         "{summary}"
     );
     let html = std::fs::read_to_string(out.join("index.html")).unwrap();
@@ -582,4 +582,48 @@ fn planners_all_runs_every_built_in_and_external_planner() {
         .collect();
     want.sort();
     assert_eq!(seen, want);
+}
+
+#[test]
+fn a_bare_pathbench_prints_help_and_runs_nothing() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = bin().current_dir(dir.path()).output().unwrap();
+    assert_eq!(out.status.code(), Some(2));
+    let help = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        help.contains("Usage: pathbench") && help.contains("sweep"),
+        "{help}"
+    );
+    assert!(String::from_utf8_lossy(&out.stderr).contains("try `pathbench sweep`"));
+    assert!(!dir.path().join("results").exists());
+}
+
+#[test]
+fn a_sweep_ends_with_a_table_per_planner() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("o");
+    let args = [
+        "sweep",
+        "--preset",
+        "smoke",
+        "--families",
+        "mixed",
+        "--obstacles",
+        "5",
+        "--planners",
+        "heightmap,visgraph",
+        "--out",
+    ];
+    let done = run_ok(&[&args[..], &[out.to_str().unwrap()]].concat());
+    let text = String::from_utf8_lossy(&done.stdout);
+    let lines: Vec<&str> = text.lines().collect();
+    assert!(
+        lines[0].starts_with("planner") && lines[0].contains("ratio (n="),
+        "{text}"
+    );
+    assert!(
+        lines[1].starts_with("heightmap") && lines[2].starts_with("visgraph"),
+        "{text}"
+    );
+    assert!(lines[3].starts_with("pathbench: records in"), "{text}");
 }

@@ -12,12 +12,14 @@
 //! - [`paired`]: the common-success set, paired planner comparisons (`paired.csv`) and the
 //!   performance profile.
 //! - [`paths`]: `paths.jsonl`, the returned paths, read for the gallery.
+//! - [`console`]: the per-planner table the commands print at the end.
 //! - [`compare`]: baseline comparison, exact for deterministic results, time as ratios to a
 //!   calibration measured in the same run.
 //! - [`report_dir`]: re-creates summary, plots and page of a sweep folder from its files.
 
 pub mod claims;
 pub mod compare;
+pub mod console;
 pub mod error;
 pub mod font;
 pub mod gallery;
