@@ -8,8 +8,8 @@ use std::hint::black_box;
 use std::path::Path;
 
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
-use planners::astar::{SearchBuffers, grid_search};
-use planners::lattice::Lattice;
+use planners::grid::Lattice;
+use planners::grid::astar::{SearchBuffers, grid_search};
 use scenarios::Grid;
 use scenarios::movingai::{MovingAiMap, read_scen};
 

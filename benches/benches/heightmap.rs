@@ -7,7 +7,7 @@
 //! the unsolvable ones (then every query is a prompt `NoPath`).
 
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
-use planners::height_map::HeightMap;
+use planners::heightmap::HeightMap;
 use planners::{HeightMapPlanner, HeightMapPlusPlanner, Outcome, Planner};
 use scenarios::Scenario;
 use scenarios::generators::{Family, GenParams, generate};

@@ -9,8 +9,8 @@ use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use std::time::Duration;
 
 use benches::visgraph_fixture::fixture;
-use planners::visgraph_reference::ReferenceVisGraph;
 use planners::{Planner, VisGraph};
+use visgraph_reference::ReferenceVisGraph;
 
 fn bench_planner(c: &mut Criterion, planner: &dyn Planner) {
     let mut build = c.benchmark_group(format!("{}/build", planner.name()));

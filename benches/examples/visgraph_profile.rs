@@ -6,8 +6,8 @@
 use std::hint::black_box;
 
 use benches::visgraph_fixture::fixture;
-use planners::visgraph_reference::ReferenceVisGraph;
 use planners::{Planner, VisGraph};
+use visgraph_reference::ReferenceVisGraph;
 
 fn main() {
     let args: Vec<String> = std::env::args().collect();

@@ -9,7 +9,7 @@
 
 use std::time::Instant;
 
-use planners::pathfinding_astar::crate_search;
+use planners::peers::pathfinding_astar::crate_search;
 use planners::{AStar, AStarGrid, Outcome, PathfindingAStar, Planner, Polyanya, VisGraph};
 use scenarios::{Point, World, rasterise};
 

@@ -4,7 +4,7 @@
 
 use std::path::Path;
 
-use planners::height_map::HeightMap;
+use planners::heightmap::HeightMap;
 use scenarios::Scenario;
 
 /// Re-creates summary, plots, gallery and page in `dir` from `runs.csv`, `manifest.json`,

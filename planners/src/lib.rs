@@ -36,50 +36,37 @@
 //! Algorithms are plain functions over plain data (grids, point lists); the trait objects only
 //! wrap them so the harness can hold a list of planners.
 
-pub mod astar;
-pub mod astar_search;
 pub mod cancel;
 pub mod catalogue;
-pub mod contacts;
-pub mod distance_transform;
-pub mod edge_grid;
-pub mod height_map;
-pub mod height_model;
+pub mod grid;
 pub mod heightmap;
-pub mod heightmap_plus;
-pub mod lattice;
 #[cfg(feature = "peers")]
-pub mod pathfinding_astar;
+pub mod peers;
 pub mod planner;
-#[cfg(feature = "peers")]
-pub mod polyanya_mesh;
-#[cfg(feature = "peers")]
-pub mod polyanya_peer;
-pub mod potential;
-pub mod region_hull;
-pub mod runs;
-pub mod sectors;
-pub mod supercover;
 pub mod visgraph;
-pub mod visgraph_blockers;
-pub mod visgraph_build;
-pub mod visgraph_cdt;
-pub mod visgraph_cells;
-pub mod visgraph_mesh;
-pub mod visgraph_mesh_input;
-#[doc(hidden)]
-pub mod visgraph_reference;
-pub mod visgraph_search;
-pub mod visgraph_tea;
-pub mod visibility;
 
-pub use astar::{AStar, AStarGrid};
-pub use heightmap::HeightMapPlanner;
-pub use heightmap_plus::HeightMapPlusPlanner;
+/// What the frozen reference planner (the dev-only `visgraph-reference` crate, the oracle of
+/// `visgraph`'s tests) and those tests need of `visgraph`'s crate-private helpers: the
+/// segment predicate and the node sectors the reference shares, and the two graph builds and
+/// the mesh the tests compare. Not an API: nothing outside the workspace's tests and benches
+/// may use it.
+#[doc(hidden)]
+pub mod reference_support {
+    pub use crate::visgraph::build::{build_rows, compress};
+    pub use crate::visgraph::mesh::Mesh;
+    pub use crate::visgraph::node::convex_nodes;
+    pub use crate::visgraph::sectors::{Ray, convex_hull_sector};
+    pub use crate::visgraph::tea::{mesh_nodes, tea_pairs};
+    pub use crate::visgraph::visibility::{Sight, Visibility};
+}
+
+pub use grid::astar::{AStar, AStarGrid};
+pub use grid::potential::{PotentialField, PotentialParams};
+pub use heightmap::faithful::HeightMapPlanner;
+pub use heightmap::plus::HeightMapPlusPlanner;
 #[cfg(feature = "peers")]
-pub use pathfinding_astar::PathfindingAStar;
+pub use peers::pathfinding_astar::PathfindingAStar;
+#[cfg(feature = "peers")]
+pub use peers::polyanya::Polyanya;
 pub use planner::{Counters, Outcome, Planner, Precision, Prepared, QueryResult};
-#[cfg(feature = "peers")]
-pub use polyanya_peer::Polyanya;
-pub use potential::{PotentialField, PotentialParams};
 pub use visgraph::VisGraph;

@@ -4,8 +4,7 @@
 use std::collections::BinaryHeap;
 use std::path::{Path, PathBuf};
 
-use planners::astar::{AStar, AStarGrid};
-use planners::{Outcome, Planner};
+use planners::{AStar, AStarGrid, Outcome, Planner};
 use proptest::prelude::*;
 use scenarios::movingai::{MovingAiMap, read_scen};
 use scenarios::{Grid, Obstacle, Point, World};

@@ -1,9 +1,7 @@
 //! The height-map planners on hand-built maps (docs/design.md "The height-map planner") and on
 //! seeded random scenarios, every returned path checked by an independent cell walk.
 
-use planners::heightmap::HeightMapPlanner;
-use planners::heightmap_plus::HeightMapPlusPlanner;
-use planners::{Outcome, Planner, QueryResult};
+use planners::{HeightMapPlanner, HeightMapPlusPlanner, Outcome, Planner, QueryResult};
 use scenarios::{Grid, Obstacle, Point, World, rasterise};
 
 const FAITHFUL_REASONS: [&str; 5] = [

@@ -4,10 +4,8 @@
 //! rasteriser and height map were optimised, so a speed-up that changes a path, a
 //! status or a counter fails here.
 
-use planners::height_map::HeightMap;
-use planners::heightmap::HeightMapPlanner;
-use planners::heightmap_plus::HeightMapPlusPlanner;
-use planners::{Outcome, Planner, QueryResult};
+use planners::heightmap::HeightMap;
+use planners::{HeightMapPlanner, HeightMapPlusPlanner, Outcome, Planner, QueryResult};
 use scenarios::generators::{Family, GenParams, generate};
 use scenarios::{Scenario, rasterise};
 

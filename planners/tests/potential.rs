@@ -1,31 +1,10 @@
-//! The potential field and its distance transform: the EDT against brute force, paths that
-//! stay in free cells without cutting corners, and failures by name (U trap, plateau
-//! oscillation, step limit).
+//! The potential field: paths that stay in free cells without cutting corners, and failures by
+//! name (U trap, plateau oscillation, step limit). Its distance transform is checked against
+//! brute force in the crate's unit tests.
 
-use planners::distance_transform::{edt, squared_edt_cells};
-use planners::potential::{PotentialField, PotentialParams};
-use planners::{Outcome, Planner};
+use planners::{Outcome, Planner, PotentialField, PotentialParams};
 use proptest::prelude::*;
 use scenarios::{Grid, Obstacle, Point, World, rasterise};
-
-fn brute_force_edt(grid: &Grid) -> Vec<u64> {
-    let (cols, rows) = (grid.cols() as i64, grid.rows() as i64);
-    let mut out = Vec::new();
-    for j in 0..rows {
-        for i in 0..cols {
-            let mut best = u64::MAX;
-            for bj in -1..=rows {
-                for bi in -1..=cols {
-                    if grid.is_blocked(bi, bj) {
-                        best = best.min(((bi - i).pow(2) + (bj - j).pow(2)) as u64);
-                    }
-                }
-            }
-            out.push(best);
-        }
-    }
-    out
-}
 
 fn random_cells(max: usize) -> impl Strategy<Value = (usize, usize, Vec<bool>)> {
     (1..max, 1..max, 0.0f64..0.6).prop_flat_map(|(cols, rows, density)| {
@@ -89,19 +68,6 @@ fn check_path(grid: &Grid, path: &[Point], start: Point, goal: Point) -> Result<
 
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(200))]
-
-    #[test]
-    fn edt_equals_brute_force((cols, rows, cells) in random_cells(16), c in 0.5f64..3.0) {
-        let mut grid = Grid::new(cols, rows, c);
-        for (k, b) in cells.into_iter().enumerate() {
-            grid.set_blocked(k % cols, k / cols, b);
-        }
-        let want = brute_force_edt(&grid);
-        prop_assert_eq!(squared_edt_cells(&grid), want.clone());
-        for (d, w) in edt(&grid).into_iter().zip(want) {
-            prop_assert!((d - (w as f64).sqrt() * c).abs() < 1e-12);
-        }
-    }
 
     #[test]
     fn paths_stay_free_and_failures_are_named(

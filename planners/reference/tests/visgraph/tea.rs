@@ -1,0 +1,148 @@
+//! The triangular-expansion build (`visgraph_tea`) against the pairwise build
+//! (`visgraph_build`): the same nodes and the same graph rows, neighbour for neighbour and bit for bit, on seeded
+//! rectangle worlds (float and integer-snapped, touching), the peers' separated rectangles,
+//! every generator family and small degenerate integer worlds.
+
+use planners::reference_support::Mesh;
+use planners::reference_support::Visibility;
+use planners::reference_support::convex_nodes;
+use planners::reference_support::{build_rows, compress};
+use planners::reference_support::{mesh_nodes, tea_pairs};
+use proptest::prelude::*;
+use scenarios::World;
+use scenarios::generators::{Family, GenParams, generate};
+
+use super::reference::{obstacle, rectangles};
+
+/// `Ok(true)` when the triangular expansion ran and gave the pairwise build's rows,
+/// `Ok(false)` when the world needs the pairwise build, `Err` on any difference.
+pub fn same_rows(world: &World) -> Result<bool, String> {
+    let mut vis = Visibility::new(world);
+    let nodes = convex_nodes(world, &mut vis);
+    let Some(mesh) = Mesh::new(world) else {
+        return Ok(false);
+    };
+    if !mesh.split {
+        let fast = mesh_nodes(world, &mesh, &mut vis);
+        if fast != nodes {
+            let only = |a: &[planners::visgraph::Node], b: &[planners::visgraph::Node]| {
+                a.iter()
+                    .filter(|n| !b.contains(n))
+                    .map(|n| n.pos)
+                    .collect::<Vec<_>>()
+            };
+            return Err(format!(
+                "the mesh's nodes differ from convex_nodes: only the mesh's {:?}, only \
+                 convex_nodes' {:?}",
+                only(&fast, &nodes),
+                only(&nodes, &fast)
+            ));
+        }
+    }
+    let Some(pairs) = tea_pairs(&nodes, &mesh, &mut vis) else {
+        return Ok(false);
+    };
+    let fast = compress(nodes.len(), &pairs);
+    let plain = build_rows(&nodes, &mut vis);
+    if fast.0 != plain.0 {
+        let k = (0..nodes.len())
+            .find(|&k| fast.0[k + 1] != plain.0[k + 1])
+            .unwrap_or(0);
+        return Err(format!(
+            "row {k} at {:?}: expansion {:?}, pairwise {:?}",
+            nodes[k].pos,
+            &fast.1[fast.0[k] as usize..fast.0[k + 1] as usize],
+            &plain.1[plain.0[k] as usize..plain.0[k + 1] as usize]
+        ));
+    }
+    if fast.1 != plain.1 {
+        return Err("same row sizes, different neighbours".into());
+    }
+    Ok(true)
+}
+
+#[test]
+fn seeded_rectangle_worlds_give_the_pairwise_rows() {
+    let mut expanded = 0;
+    for k in 0..24u64 {
+        let count = [10, 50, 100, 200][k as usize % 4];
+        let (world, _) = rectangles(count, 0, 7000 + k, k % 2 == 1);
+        expanded += same_rows(&world).unwrap_or_else(|e| panic!("seed {k}: {e}")) as usize;
+    }
+    assert!(expanded >= 12, "only {expanded} worlds used the expansion");
+}
+
+#[test]
+fn separated_rectangles_and_families_give_the_pairwise_rows() {
+    let mut expanded = 0;
+    for fam in Family::ALL {
+        for seed in 0..3 {
+            let mut p = GenParams::new(fam, 60, seed);
+            p.queries = 0;
+            let Ok(sc) = generate(&p) else { continue };
+            let used = same_rows(&sc.world).unwrap_or_else(|e| panic!("{}: {e}", sc.id));
+            expanded += used as usize;
+        }
+    }
+    assert!(expanded >= 3, "only {expanded} worlds used the expansion");
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(400))]
+
+    #[test]
+    fn small_degenerate_worlds_give_the_pairwise_rows(
+        obs in proptest::collection::vec(obstacle(), 1..=10)
+    ) {
+        let world = World::new(12.0, 12.0, 1.0, obs.into_iter().flatten().collect()).unwrap();
+        if let Err(e) = same_rows(&world) {
+            prop_assert!(false, "{e}\nworld: {:?}", world.obstacles());
+        }
+    }
+
+    #[test]
+    fn random_rectangle_worlds_give_the_pairwise_rows(
+        count in 1usize..=200, seed in any::<u64>(), snap in any::<bool>()
+    ) {
+        let (world, _) = rectangles(count, 0, seed, snap);
+        if let Err(e) = same_rows(&world) {
+            prop_assert!(false, "{count} rectangles, seed {seed}, snap {snap}: {e}");
+        }
+    }
+}
+
+/// Every side of the middle square carries another square's vertex (collinear contacts), so
+/// the triangulation splits all four: its inside must still come out as material, and the
+/// graph as the pairwise one.
+#[test]
+fn a_square_whose_sides_are_all_split_stays_material() {
+    use scenarios::{Obstacle, Point};
+    let sq = |x0: f64, y0: f64, x1: f64, y1: f64| Obstacle::rectangle(x0, y0, x1, y1).unwrap();
+    let world = World::new(
+        12.0,
+        12.0,
+        1.0,
+        vec![
+            sq(4.0, 4.0, 8.0, 8.0),
+            sq(5.0, 2.0, 6.0, 4.0),
+            sq(8.0, 5.0, 10.0, 6.0),
+            sq(6.0, 8.0, 7.0, 10.0),
+            sq(2.0, 6.0, 4.0, 7.0),
+        ],
+    )
+    .unwrap();
+    let mesh = Mesh::new(&world).expect("touching obstacles are meshed");
+    assert!(mesh.split);
+    let inside = Point::new(6.0, 6.0);
+    for t in 1..mesh.tris.len() {
+        let [a, b, c] = mesh.tris[t].map(|v| mesh.points[v as usize]);
+        let g = Point::new((a.x + b.x + c.x) / 3.0, (a.y + b.y + c.y) / 3.0);
+        if (g - inside).abs().max() < 2.0 {
+            assert!(
+                !mesh.free[t],
+                "triangle {t} inside the middle square is free"
+            );
+        }
+    }
+    assert_eq!(same_rows(&world), Ok(true));
+}

@@ -1,0 +1,226 @@
+//! The A* search core of [`crate::grid::astar`]: exact integer octile costs, a binary heap of packed
+//! `u128` keys, and generation-stamped flat node arrays so a query never clears the grid.
+//!
+//! Costs: a straight move costs [`STRAIGHT`] = 470832, a diagonal one [`DIAGONAL`] = 665857.
+//! `665857 / 470832` is a continued-fraction convergent of sqrt(2) (`665857^2 - 2 * 470832^2
+//! = 1`), so by the best-approximation property two move mixes `(a, b)` and `(a', b')` (straight,
+//! diagonal) compare in integers exactly as `a + b sqrt2` and `a' + b' sqrt2` do whenever their
+//! diagonal counts differ by less than 470832, and never tie falsely. The reported cost is
+//! computed from the move counts, `(straight + diagonal * sqrt2) * c`, never by scaling `g`.
+//!
+//! Heap key (min first): `f << 80 | h << 32 | node`: lowest `f` first and, among equal `f`, the
+//! lowest `h` (the largest `g`) first, then the lowest index, so the search is deterministic.
+//! `f` and `h` stay below 2^47 on grids of at most `MAX_GRID_CELLS` cells.
+
+use std::collections::BinaryHeap;
+
+use crate::cancel::Poll;
+use crate::grid::lattice::{DIRECTIONS, Lattice, is_diagonal};
+
+/// Integer cost of a straight move.
+pub const STRAIGHT: u64 = 470_832;
+/// Integer cost of a diagonal move (`DIAGONAL / STRAIGHT` approximates sqrt(2) to 1.6e-12).
+pub const DIAGONAL: u64 = 665_857;
+
+const COST: [u64; 8] = [
+    STRAIGHT, DIAGONAL, STRAIGHT, DIAGONAL, STRAIGHT, DIAGONAL, STRAIGHT, DIAGONAL,
+];
+
+/// One node's search state packed in a `u64`: `g << 17 | stamp << 3 | dir` (`g` < 2^47,
+/// a 14-bit generation stamp, the 3-bit direction of the move that reached it). Eight bytes a
+/// cell halve the memory traffic of a struct; the state is valid only when `stamp` is the
+/// current generation's.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+struct Node(u64);
+
+const STAMP_BITS: u32 = 14;
+const STAMP_MASK: u64 = (1 << STAMP_BITS) - 1;
+
+impl Node {
+    fn new(g: u64, stamp: u32, dir: usize) -> Self {
+        Node((g << 17) | ((stamp as u64) << 3) | dir as u64)
+    }
+    fn g(self) -> u64 {
+        self.0 >> 17
+    }
+    fn stamp(self) -> u32 {
+        ((self.0 >> 3) & STAMP_MASK) as u32
+    }
+    fn dir(self) -> usize {
+        (self.0 & 7) as usize
+    }
+}
+
+/// Reusable search state: per-cell nodes stamped with a generation (a query bumps the
+/// generation instead of clearing), the open list, and the last query's expansion count.
+#[derive(Debug, Clone, Default)]
+pub struct SearchBuffers {
+    nodes: Vec<Node>,
+    generation: u32,
+    heap: BinaryHeap<u128>,
+    expansions: u64,
+}
+
+impl SearchBuffers {
+    /// Empty buffers; they size themselves to the lattice on first use.
+    pub fn new() -> Self {
+        Self::default()
+    }
+
+    /// Nodes popped from the open list and expanded by the last search (the goal's pop counts).
+    pub fn expansions(&self) -> u64 {
+        self.expansions
+    }
+
+    /// Starts a new generation over `len` cells: returns the `(open, closed)` stamps.
+    fn begin(&mut self, len: usize) -> (u32, u32) {
+        if self.nodes.len() != len || self.generation >= STAMP_MASK as u32 - 2 {
+            self.nodes.clear();
+            self.nodes.resize(len, Node::default());
+            self.generation = 0;
+        }
+        self.generation += 2;
+        self.heap.clear();
+        self.expansions = 0;
+        (self.generation - 1, self.generation)
+    }
+}
+
+/// Integer octile distance between cells, the A* heuristic (consistent with [`COST`]).
+fn octile(i: i64, j: i64, gi: i64, gj: i64) -> u64 {
+    let (dx, dy) = ((i - gi).unsigned_abs(), (j - gj).unsigned_abs());
+    let (lo, hi) = if dx < dy { (dx, dy) } else { (dy, dx) };
+    STRAIGHT * (hi - lo) + DIAGONAL * lo
+}
+
+fn key(f: u64, h: u64, node: usize) -> u128 {
+    // Bitwise not turns std's max-heap into a min-heap on the key.
+    !(((f as u128) << 80) | ((h as u128) << 32) | node as u128)
+}
+
+/// A* from cell `start` to cell `goal` on `lattice` (8-connected, no corner cutting, octile
+/// heuristic). Returns the octile cost of the cell path (straight moves cost `c`, diagonal
+/// `sqrt2 c`, `c` the cell size) and the cells from `start` to `goal`, both included; `start ==
+/// goal` gives `(0.0, [start])`. `None` when no path exists, or when `start` or `goal` is
+/// outside the grid or blocked, or when the thread's cancellation flag is set during the
+/// search ([`crate::cancel`], polled every [`Poll::EVERY`] pops). `buffers` may be reused
+/// across lattices; after the call, [`SearchBuffers::expansions`] tells the work done.
+pub fn grid_search(
+    lattice: &Lattice,
+    start: (usize, usize),
+    goal: (usize, usize),
+    buffers: &mut SearchBuffers,
+) -> Option<(f64, Vec<(usize, usize)>)> {
+    let s = lattice.free_index(start)?;
+    let t = lattice.free_index(goal)?;
+    let (open, closed) = buffers.begin(lattice.len());
+    let offsets = lattice.offsets();
+    let (gi, gj) = (goal.0 as i64, goal.1 as i64);
+    let cols = lattice.cols() as u32;
+    let h0 = octile(start.0 as i64, start.1 as i64, gi, gj);
+    buffers.nodes[s] = Node::new(0, open, 0);
+    buffers.heap.push(key(h0, h0, s));
+    let mut poll = Poll::new();
+    while let Some(top) = buffers.heap.pop() {
+        if poll.stop() {
+            return None;
+        }
+        let k = (!top as u32) as usize;
+        let node = buffers.nodes[k];
+        if node.stamp() == closed {
+            continue;
+        }
+        buffers.nodes[k] = Node::new(node.g(), closed, node.dir());
+        buffers.expansions += 1;
+        if k == t {
+            return Some(reconstruct(lattice, buffers, s, t));
+        }
+        let g = node.g();
+        // u32 division: indices and columns stay below 2^27.
+        let (ci, cj) = ((k as u32 % cols) as i64, (k as u32 / cols) as i64);
+        let mut mask = lattice.moves(k);
+        while mask != 0 {
+            let d = mask.trailing_zeros() as usize;
+            mask &= mask - 1;
+            let n = k.wrapping_add_signed(offsets[d]);
+            let ng = g + COST[d];
+            let next = &mut buffers.nodes[n];
+            let stamp = next.stamp();
+            if stamp == closed || (stamp == open && next.g() <= ng) {
+                continue;
+            }
+            *next = Node::new(ng, open, d);
+            let (di, dj) = DIRECTIONS[d];
+            let h = octile(ci + di, cj + dj, gi, gj);
+            buffers.heap.push(key(ng + h, h, n));
+        }
+    }
+    None
+}
+
+/// Walks the parent directions back from `t` to `s`, counting straight and diagonal moves.
+fn reconstruct(
+    lattice: &Lattice,
+    buffers: &SearchBuffers,
+    s: usize,
+    t: usize,
+) -> (f64, Vec<(usize, usize)>) {
+    let offsets = lattice.offsets();
+    let (mut straight, mut diagonal) = (0u64, 0u64);
+    let mut cells = vec![lattice.cell_of(t)];
+    let mut k = t;
+    while k != s {
+        let d = buffers.nodes[k].dir();
+        if is_diagonal(d) {
+            diagonal += 1;
+        } else {
+            straight += 1;
+        }
+        k = k.wrapping_add_signed(-offsets[d]);
+        cells.push(lattice.cell_of(k));
+    }
+    cells.reverse();
+    debug_assert_eq!(
+        buffers.nodes[t].g(),
+        straight * STRAIGHT + diagonal * DIAGONAL
+    );
+    let cost = (straight as f64 + diagonal as f64 * std::f64::consts::SQRT_2) * lattice.cell_size();
+    (cost, cells)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use scenarios::Grid;
+
+    #[test]
+    fn costs_are_a_pell_convergent() {
+        assert_eq!((DIAGONAL as u128).pow(2), 2 * (STRAIGHT as u128).pow(2) + 1);
+    }
+
+    #[test]
+    fn open_grid_cost_and_reuse() {
+        let lattice = Lattice::new(&Grid::new(10, 7, 2.0)).expect("small grid");
+        let mut buf = SearchBuffers::new();
+        for _ in 0..3 {
+            let (cost, cells) = grid_search(&lattice, (0, 0), (9, 3), &mut buf).expect("open");
+            let want = (6.0 + 3.0 * std::f64::consts::SQRT_2) * 2.0;
+            assert!((cost - want).abs() < 1e-12, "{cost} vs {want}");
+            assert_eq!(cells.len(), 10);
+            // Octile heuristic with large-g tie-breaking walks straight to the goal.
+            assert_eq!(buf.expansions(), 10);
+        }
+    }
+
+    #[test]
+    fn generation_wraps_without_stale_state() {
+        let lattice = Lattice::new(&Grid::new(4, 4, 1.0)).expect("small grid");
+        let mut buf = SearchBuffers::new();
+        grid_search(&lattice, (0, 0), (3, 3), &mut buf).expect("open");
+        buf.generation = STAMP_MASK as u32 - 3;
+        for _ in 0..3 {
+            let (cost, _) = grid_search(&lattice, (3, 0), (0, 3), &mut buf).expect("open");
+            assert!((cost - 3.0 * std::f64::consts::SQRT_2).abs() < 1e-12);
+        }
+    }
+}

@@ -1,0 +1,20 @@
+//! The paper's height-map method and what its two planners share:
+//!
+//! - [`faithful`]: `heightmap`, the paper's planner on the three-dimensional-like map, kept
+//!   faithful ([`HeightMapPlanner`](crate::HeightMapPlanner)).
+//! - [`plus`]: `heightmap+`, the same method with backtracking over more corner points and
+//!   path shortening ([`HeightMapPlusPlanner`](crate::HeightMapPlusPlanner)).
+//! - [`map`]: the three-dimensional-like map (regions, types, heights, highest points, corner
+//!   points, [`HeightMap`]); `region_hull`: the regions' convex hull corners; `runs`: run-based
+//!   union-find labelling of grid components; `model`: what both planners share (model,
+//!   segment check, marks); `supercover`: the supercover walk of a segment over a grid.
+
+pub mod faithful;
+pub mod map;
+pub(crate) mod model;
+pub mod plus;
+pub(crate) mod region_hull;
+pub(crate) mod runs;
+pub(crate) mod supercover;
+
+pub use map::HeightMap;

@@ -1,0 +1,303 @@
+//! The free-space triangulation that the triangular-expansion build of `visgraph`
+//! ([`crate::visgraph::tea`]) walks: a constrained triangulation ([`crate::visgraph::cdt`],
+//! exact orientation signs) of every obstacle vertex plus the four workspace corners, with every
+//! obstacle edge a constraint, in flat arrays.
+//!
+//! Each triangle is free (outside every obstacle) or material; a triangle edge is *passable*
+//! when it is no constraint and both its triangles are free, so a segment of free space crosses
+//! only passable edges. Triangles joined by non-constraint edges form components that are
+//! wholly free or wholly material (no constraint runs through them). A component is material
+//! when one of its triangles lies left of an obstacle edge (inside that obstacle); any other
+//! is decided by one point-in-obstacle test.
+//!
+//! The mesh is only built when it describes the world exactly: every obstacle vertex lies in
+//! the closed workspace (so the triangulation's hull is the workspace rectangle) and no two
+//! obstacle edges cross properly (decided exactly, before triangulating). Edges that touch, run
+//! along each other or pass through another vertex are split at the shared points (the mesh
+//! then says [`Mesh::split`]); nested obstacles are fine. Otherwise [`Mesh::new`] returns `None`
+//! and `visgraph` builds its graph pairwise.
+
+use scenarios::{Point, World};
+
+use crate::visgraph::cdt::{Cdt, OUT};
+use crate::visgraph::mesh_input::{MeshInput, RingCorner, index_of};
+
+/// "No triangle": the outside of the workspace, or an edge that is not passable.
+pub const NONE: u32 = u32::MAX;
+
+/// One triangle as the expansion reads it.
+#[derive(Debug, Clone, Copy)]
+#[repr(align(64))]
+pub struct Cell {
+    /// `corners[k]`: the position of vertex `k`.
+    pub corners: [Point; 3],
+    /// `links[k]`: `4 * across[k] + back[k]` for a passable edge `k`, else [`NONE`].
+    pub links: [u32; 3],
+}
+
+/// The triangulated free space of one world.
+#[derive(Debug, Clone)]
+pub struct Mesh {
+    /// Vertex positions: the distinct vertices sorted by `(x, y)`.
+    pub points: Vec<Point>,
+    /// The obstacle rings through each vertex.
+    pub corners_of: Vec<RingCorner>,
+    /// True when some obstacle edge passes through another vertex (the triangulation split
+    /// it there).
+    pub split: bool,
+    /// Triangle `t`'s vertices, counter-clockwise.
+    pub tris: Vec<[u32; 3]>,
+    /// `across[t][k]`: the triangle across edge `k` (from vertex `k` to `k + 1`) when that
+    /// edge is passable, else [`NONE`].
+    pub across: Vec<[u32; 3]>,
+    /// `nbr[t][k]`: the triangle across edge `k` whatever the edge (`0`, the outer face, on
+    /// the workspace border).
+    pub nbr: Vec<[u32; 3]>,
+    /// `back[t][k]`: the index of the same edge in the triangle `nbr[t][k]`.
+    pub back: Vec<[u8; 3]>,
+    /// Whether triangle `t` is free space.
+    pub free: Vec<bool>,
+    /// What the expansion reads of each triangle, in one cache line.
+    pub cells: Vec<Cell>,
+    /// The free triangles at vertex `v` with `v`'s local index in each: compressed rows.
+    star_offsets: Vec<u32>,
+    star_items: Vec<(u32, u8)>,
+}
+
+impl Mesh {
+    /// Triangulates `world`'s free space, or `None` when the triangulation would not describe
+    /// it exactly (an obstacle vertex outside the workspace, crossing or overlapping obstacle
+    /// edges, coordinates the triangulation rejects).
+    pub fn new(world: &World) -> Option<Mesh> {
+        let input = MeshInput::new(world)?;
+        let (w, h) = (world.width(), world.height());
+        let corner = |x: f64, y: f64| index_of(&input.points, Point::new(x, y));
+        let corners = [
+            corner(0.0, 0.0)?,
+            corner(w, 0.0)?,
+            corner(w, h)?,
+            corner(0.0, h)?,
+        ];
+        let cdt = Cdt::new(&input.points, corners, &input.constraints)?;
+        let (mut mesh, evidence) = Self::copy(&cdt, input);
+        mesh.classify(world, &evidence);
+        mesh.index_stars();
+        mesh.flatten();
+        Some(mesh)
+    }
+
+    /// Flat copies of the triangles (shifted by one: triangle `0` stands for the outside) and
+    /// their neighbours (any non-constraint edge, for now), and for each triangle whether one
+    /// of its constraint edges is an obstacle edge running counter-clockwise round it (the
+    /// triangle is then inside that obstacle).
+    fn copy(cdt: &Cdt, input: MeshInput) -> (Mesh, Vec<bool>) {
+        let faces = cdt.tris.len() + 1;
+        let mut tris = vec![[0u32; 3]; faces];
+        let mut across = vec![[NONE; 3]; faces];
+        let mut nbr = vec![[0u32; 3]; faces];
+        let mut evidence = vec![false; faces];
+        for (c, tri) in cdt.tris.iter().enumerate() {
+            let t = c + 1;
+            tris[t] = *tri;
+            for k in 0..3 {
+                let (from, to) = (tri[k], tri[(k + 1) % 3]);
+                let other = cdt.nbr[c][k];
+                nbr[t][k] = if other == OUT { 0 } else { other + 1 };
+                if cdt.fixed[c][k] {
+                    evidence[t] |= input.is_obstacle_edge(from, to);
+                } else if other != OUT {
+                    across[t][k] = other + 1;
+                }
+            }
+        }
+        let mut back = vec![[0u8; 3]; faces];
+        for t in 1..faces {
+            for k in 0..3 {
+                let u = nbr[t][k];
+                if u != 0 {
+                    let (a, b) = (tris[t][k], tris[t][(k + 1) % 3]);
+                    let n = tris[u as usize];
+                    back[t][k] = (0..3)
+                        .find(|&m| n[m] == b && n[(m + 1) % 3] == a)
+                        .expect("neighbours share the edge") as u8;
+                }
+            }
+        }
+        let mesh = Mesh {
+            points: input.points,
+            corners_of: input.corners,
+            split: cdt.split,
+            tris,
+            across,
+            nbr,
+            back,
+            free: vec![false; faces],
+            cells: Vec::new(),
+            star_offsets: Vec::new(),
+            star_items: Vec::new(),
+        };
+        (mesh, evidence)
+    }
+
+    /// Marks each component of triangles (joined across non-constraint edges) free or material:
+    /// material when one of its triangles lies left of an obstacle edge (inside that obstacle),
+    /// else as the centroid of its largest triangle is; then cuts the edges out of material
+    /// triangles.
+    fn classify(&mut self, world: &World, evidence: &[bool]) {
+        let faces = self.tris.len();
+        let mut seen = vec![false; faces];
+        seen[0] = true; // the outer face
+        let mut stack = Vec::new();
+        let mut component = Vec::new();
+        for root in 1..faces {
+            if seen[root] {
+                continue;
+            }
+            seen[root] = true;
+            stack.push(root);
+            component.clear();
+            let mut inside = false;
+            let (mut largest, mut area) = (root, f64::MIN);
+            while let Some(t) = stack.pop() {
+                component.push(t);
+                inside |= evidence[t];
+                let [a, b, c] = self.tris[t].map(|v| self.points[v as usize]);
+                let twice = (b - a).perp(&(c - a));
+                if twice > area {
+                    (largest, area) = (t, twice);
+                }
+                for &u in &self.across[t] {
+                    if u != NONE && !seen[u as usize] {
+                        seen[u as usize] = true;
+                        stack.push(u as usize);
+                    }
+                }
+            }
+            if !inside {
+                let [a, b, c] = self.tris[largest].map(|v| self.points[v as usize]);
+                let g = Point::new((a.x + b.x + c.x) / 3.0, (a.y + b.y + c.y) / 3.0);
+                inside = world.obstacle_containing(g).is_some();
+            }
+            for &t in &component {
+                self.free[t] = !inside;
+            }
+        }
+        for t in 0..faces {
+            for k in 0..3 {
+                let u = self.across[t][k];
+                if !self.free[t] || (u != NONE && !self.free[u as usize]) {
+                    self.across[t][k] = NONE;
+                }
+            }
+        }
+    }
+
+    /// Fills [`Mesh::cells`].
+    fn flatten(&mut self) {
+        let pt = |v: u32| self.points[v as usize];
+        self.cells = (0..self.tris.len())
+            .map(|t| Cell {
+                corners: self.tris[t].map(pt),
+                links: [0, 1, 2].map(|k| match self.across[t][k] {
+                    NONE => NONE,
+                    u => 4 * u + self.back[t][k] as u32,
+                }),
+            })
+            .collect();
+    }
+
+    /// Lists the free triangles around every vertex.
+    fn index_stars(&mut self) {
+        let mut offsets = vec![0u32; self.points.len() + 1];
+        let free_tris = || (0..self.tris.len()).filter(|&t| self.free[t]);
+        for t in free_tris() {
+            for v in self.tris[t] {
+                offsets[v as usize + 1] += 1;
+            }
+        }
+        for k in 0..self.points.len() {
+            offsets[k + 1] += offsets[k];
+        }
+        let mut next = offsets[..self.points.len()].to_vec();
+        let mut items = vec![(0u32, 0u8); offsets[self.points.len()] as usize];
+        for t in free_tris() {
+            for (k, v) in self.tris[t].iter().enumerate() {
+                let slot = &mut next[*v as usize];
+                items[*slot as usize] = (t as u32, k as u8);
+                *slot += 1;
+            }
+        }
+        self.star_offsets = offsets;
+        self.star_items = items;
+    }
+
+    /// The free triangles at vertex `v`, each with `v`'s local index in it.
+    pub fn star(&self, v: u32) -> &[(u32, u8)] {
+        let v = v as usize;
+        &self.star_items[self.star_offsets[v] as usize..self.star_offsets[v + 1] as usize]
+    }
+
+    /// The vertex at exactly `p`, if there is one.
+    pub fn vertex_at(&self, p: Point) -> Option<u32> {
+        index_of(&self.points, p)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use scenarios::Obstacle;
+
+    fn world(obstacles: Vec<Obstacle>) -> World {
+        World::new(10.0, 10.0, 1.0, obstacles).unwrap()
+    }
+
+    #[test]
+    fn one_square_has_two_material_triangles_and_free_stars() {
+        let m = Mesh::new(&world(vec![Obstacle::rectangle(4., 4., 6., 6.).unwrap()])).unwrap();
+        assert_eq!(m.points.len(), 8);
+        let material = (1..m.tris.len()).filter(|&t| !m.free[t]).count();
+        assert_eq!(material, 2);
+        let corner = m.vertex_at(Point::new(4., 4.)).unwrap();
+        assert!(!m.star(corner).is_empty());
+        for &(t, k) in m.star(corner) {
+            assert!(m.free[t as usize]);
+            assert_eq!(m.tris[t as usize][k as usize], corner);
+        }
+        // No passable edge leads into the square.
+        for t in 1..m.tris.len() {
+            for &u in &m.across[t] {
+                assert!(u == NONE || (m.free[t] && m.free[u as usize]));
+            }
+        }
+    }
+
+    #[test]
+    fn crossing_or_outside_obstacles_are_refused_nested_ones_meshed() {
+        let overlap = world(vec![
+            Obstacle::rectangle(2., 2., 6., 6.).unwrap(),
+            Obstacle::rectangle(4., 4., 8., 8.).unwrap(),
+        ]);
+        assert!(Mesh::new(&overlap).is_none(), "crossing edges");
+        let nested = world(vec![
+            Obstacle::rectangle(1., 1., 9., 9.).unwrap(),
+            Obstacle::rectangle(3., 3., 5., 5.).unwrap(),
+        ]);
+        let m = Mesh::new(&nested).unwrap();
+        let material: f64 = (1..m.tris.len())
+            .filter(|&t| !m.free[t])
+            .map(|t| {
+                let [a, b, c] = m.tris[t].map(|v| m.points[v as usize]);
+                (b - a).perp(&(c - a)) / 2.0
+            })
+            .sum();
+        assert_eq!(material, 64.0, "the outer square, the inner one included");
+        let outside = world(vec![Obstacle::rectangle(8., 8., 12., 9.).unwrap()]);
+        assert!(Mesh::new(&outside).is_none());
+        let touching = world(vec![
+            Obstacle::rectangle(2., 2., 5., 5.).unwrap(),
+            Obstacle::rectangle(5., 5., 8., 8.).unwrap(),
+        ]);
+        assert!(Mesh::new(&touching).is_some());
+    }
+}

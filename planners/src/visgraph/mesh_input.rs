@@ -1,0 +1,234 @@
+//! The input of the free-space triangulation ([`crate::visgraph::mesh`]): the distinct obstacle
+//! vertices and workspace corners sorted by `(x, y)`, the obstacle edges as constraints between
+//! them, and the directed obstacle edges (interior on the left) that tell material triangles
+//! from free ones.
+
+use scenarios::{Point, World};
+
+/// Where the obstacle rings pass through one vertex.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct RingCorner {
+    /// How many ring positions lie at the vertex (`0` for a workspace corner that is no
+    /// obstacle vertex; saturates).
+    pub rings: u8,
+    /// The previous vertex along the (last such) ring.
+    pub prev: Point,
+    /// The next vertex along it.
+    pub next: Point,
+}
+
+/// The triangulation input of one world.
+#[derive(Debug, Clone)]
+pub struct MeshInput {
+    /// The distinct vertices sorted by `(x, y)` (obstacle vertices and workspace corners).
+    pub points: Vec<Point>,
+    /// Undirected constraint edges `[i, j]`, `i < j`, distinct.
+    pub constraints: Vec<[usize; 2]>,
+    /// Directed obstacle edges `(a, b)`, the obstacle's interior on their left, sorted.
+    pub directed: Vec<(u32, u32)>,
+    /// Where each vertex's edges start in `directed`.
+    starts: Vec<u32>,
+    /// The ring positions at each vertex.
+    pub corners: Vec<RingCorner>,
+}
+
+/// True when two of the `edges` (vertex pairs into `points`) cross properly, by exact
+/// orientation signs. `ranges[k]` are obstacle `k`'s edges and `boxes[k]` its bounding box:
+/// the edges of one obstacle cannot cross (its rings are simple and nested), so only pairs of
+/// obstacles whose boxes overlap are compared (a sweep in x over the boxes), and edges sharing
+/// a vertex are skipped.
+fn any_crossing(
+    points: &[Point],
+    edges: &[(u32, u32)],
+    ranges: &[(usize, usize)],
+    boxes: &[(Point, Point)],
+) -> bool {
+    let mut by_x: Vec<usize> = (0..boxes.len()).collect();
+    by_x.sort_unstable_by(|&i, &j| boxes[i].0.x.total_cmp(&boxes[j].0.x));
+    let mut active: Vec<usize> = Vec::new();
+    for &i in &by_x {
+        let (lo, hi) = boxes[i];
+        active.retain(|&j| boxes[j].1.x >= lo.x);
+        for &j in &active {
+            let (lo2, hi2) = boxes[j];
+            if hi.y >= lo2.y && hi2.y >= lo.y && edges_cross(points, edges, ranges[i], ranges[j]) {
+                return true;
+            }
+        }
+        active.push(i);
+    }
+    false
+}
+
+/// True when an edge of `first` crosses an edge of `second` properly (ranges into `edges`).
+fn edges_cross(
+    points: &[Point],
+    edges: &[(u32, u32)],
+    first: (usize, usize),
+    second: (usize, usize),
+) -> bool {
+    let p = |v: u32| points[v as usize];
+    edges[first.0..first.1].iter().any(|&(a, b)| {
+        edges[second.0..second.1].iter().any(|&(c, d)| {
+            if a == c || a == d || b == c || b == d {
+                return false;
+            }
+            let (pa, pb, pc, pd) = (p(a), p(b), p(c), p(d));
+            exact_orient(pa, pb, pc) * exact_orient(pa, pb, pd) < 0.0
+                && exact_orient(pc, pd, pa) * exact_orient(pc, pd, pb) < 0.0
+        })
+    })
+}
+
+/// The exact sign of `orient(a, b, c)` (adaptive arithmetic).
+fn exact_orient(a: Point, b: Point, c: Point) -> f64 {
+    let q = |p: Point| robust::Coord { x: p.x, y: p.y };
+    robust::orient2d(q(a), q(b), q(c))
+}
+
+/// The index of `p` in `points`, which are sorted by `(x, y)` (`f64::total_cmp`), if it is
+/// there.
+pub fn index_of(points: &[Point], p: Point) -> Option<u32> {
+    points
+        .binary_search_by(|q| q.x.total_cmp(&p.x).then(q.y.total_cmp(&p.y)))
+        .ok()
+        .map(|k| k as u32)
+}
+
+/// `f64::total_cmp` as an unsigned integer key.
+fn key(v: f64) -> u64 {
+    let bits = v.to_bits() as i64;
+    ((bits ^ (((bits >> 63) as u64) >> 1) as i64) as u64) ^ (1 << 63)
+}
+
+impl MeshInput {
+    /// The input of `world`, or `None` when an obstacle vertex lies outside the workspace or
+    /// two obstacle edges cross (decided exactly).
+    pub fn new(world: &World) -> Option<MeshInput> {
+        let (w, h) = (world.width(), world.height());
+        let mut occ: Vec<Point> = Vec::new();
+        let mut rings: Vec<(usize, usize)> = Vec::new();
+        // Each obstacle's occurrences are `occ[ranges[k].0..ranges[k].1]`, and its edges have
+        // the same indices.
+        let mut ranges: Vec<(usize, usize)> = Vec::new();
+        for ob in world.obstacles() {
+            let first = occ.len();
+            for ring in ob.rings() {
+                rings.push((occ.len(), ring.len()));
+                occ.extend_from_slice(ring);
+            }
+            ranges.push((first, occ.len()));
+        }
+        if !occ.iter().all(|&p| world.in_workspace(p)) {
+            return None;
+        }
+        occ.extend([(0.0, 0.0), (w, 0.0), (w, h), (0.0, h)].map(|(x, y)| Point::new(x, y)));
+        let mut order: Vec<(u64, u64, u32)> = occ
+            .iter()
+            .enumerate()
+            .map(|(k, p)| (key(p.x), key(p.y), k as u32))
+            .collect();
+        order.sort_unstable();
+        let mut id = vec![0u32; occ.len()];
+        let mut points: Vec<Point> = Vec::with_capacity(occ.len());
+        for (k, &(kx, ky, o)) in order.iter().enumerate() {
+            if k == 0 || (kx, ky) != (order[k - 1].0, order[k - 1].1) {
+                points.push(occ[o as usize]);
+            }
+            id[o as usize] = points.len() as u32 - 1;
+        }
+        let mut edges = Vec::with_capacity(occ.len());
+        let mut corners = vec![RingCorner::default(); points.len()];
+        for &(start, len) in &rings {
+            for k in 0..len {
+                let c = &mut corners[id[start + k] as usize];
+                c.rings = c.rings.saturating_add(1);
+                c.prev = occ[start + (k + len - 1) % len];
+                c.next = occ[start + (k + 1) % len];
+                edges.push((id[start + k], id[start + (k + 1) % len]));
+            }
+        }
+        let boxes: Vec<(Point, Point)> = world.obstacles().iter().map(|o| o.bbox()).collect();
+        if any_crossing(&points, &edges, &ranges, &boxes) {
+            return None;
+        }
+        let mut constraints: Vec<[usize; 2]> = edges
+            .iter()
+            .map(|&(a, b)| [a.min(b) as usize, a.max(b) as usize])
+            .collect();
+        let mut directed = edges;
+        constraints.sort_unstable();
+        constraints.dedup();
+        directed.sort_unstable();
+        let mut starts = vec![0u32; points.len() + 1];
+        for &(a, _) in &directed {
+            starts[a as usize + 1] += 1;
+        }
+        for k in 0..points.len() {
+            starts[k + 1] += starts[k];
+        }
+        Some(MeshInput {
+            points,
+            constraints,
+            directed,
+            starts,
+            corners,
+        })
+    }
+
+    /// True when `a -> b` is an obstacle edge (its obstacle's interior on the left).
+    pub fn is_obstacle_edge(&self, a: u32, b: u32) -> bool {
+        let a = a as usize;
+        self.directed[self.starts[a] as usize..self.starts[a + 1] as usize]
+            .iter()
+            .any(|&(_, x)| x == b)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use scenarios::Obstacle;
+
+    #[test]
+    fn key_orders_like_total_cmp() {
+        let vals = [-3.5, -0.0, 0.0, 1e-300, 2.0, 1e300, -1e-300];
+        for a in vals {
+            for b in vals {
+                assert_eq!(key(a).cmp(&key(b)), a.total_cmp(&b), "{a} {b}");
+            }
+        }
+    }
+
+    #[test]
+    fn shared_vertices_are_merged_and_edges_directed() {
+        let world = World::new(
+            10.0,
+            10.0,
+            1.0,
+            vec![
+                Obstacle::rectangle(2., 2., 5., 5.).unwrap(),
+                Obstacle::rectangle(5., 5., 8., 8.).unwrap(),
+            ],
+        )
+        .unwrap();
+        let input = MeshInput::new(&world).unwrap();
+        assert_eq!(input.points.len(), 7 + 4);
+        assert!(
+            input
+                .points
+                .windows(2)
+                .all(|w| (w[0].x, w[0].y) < (w[1].x, w[1].y))
+        );
+        assert_eq!(input.constraints.len(), 8);
+        let at = |x, y| {
+            input
+                .points
+                .iter()
+                .position(|&p| p == Point::new(x, y))
+                .unwrap() as u32
+        };
+        assert!(input.is_obstacle_edge(at(2., 2.), at(5., 2.)));
+        assert!(!input.is_obstacle_edge(at(5., 2.), at(2., 2.)));
+    }
+}

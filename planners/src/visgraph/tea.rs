@@ -1,0 +1,452 @@
+//! The graph build of [`crate::visgraph`] by triangular expansion: from every node, the
+//! visibility region is swept through the free-space triangulation ([`crate::visgraph::mesh`]),
+//! so the work per node is the number of triangles it sees, not the number of nodes.
+//!
+//! From node `p`, each free triangle `(p, a, b)` opens a window, the cone from ray `p a`
+//! counter-clockwise to ray `p b`, and the expansion crosses passable edges into the next
+//! triangle, narrowing the cone at every vertex it meets. A vertex strictly inside a cone is
+//! visible from `p`: the segment to it crosses only passable edges.
+//!
+//! Every verdict equals the pairwise build's ([`crate::visgraph::build`]):
+//! - Cones are tested with a relative angular margin [`MARGIN`] (far above rounding error):
+//!   a vertex farther than the margin inside a cone is *seen* (the segment is free, with no
+//!   other vertex near it); one within the margin of a boundary, or a neighbour of `p` in the
+//!   triangulation, is *unsure* and gets the exact segment check; cones are expanded with the
+//!   margin added, so a vertex that is never reached is robustly hidden (blocked).
+//! - Only pairs bitangent at both ends ([`crate::visgraph::Node::is_tangent`], computed from the
+//!   lower index as the pairwise build does) become edges, and the pairs of a node are emitted
+//!   in the pairwise build's order, so the graph's rows are identical.
+//! - A world the mesh cannot describe exactly, or an expansion that runs away (more triangle
+//!   visits than [`VISIT_LIMIT`] per triangle), falls back to the pairwise build.
+
+use scenarios::{Point, Vector, World};
+
+use crate::cancel::{self, Poll};
+use crate::visgraph::Node;
+use crate::visgraph::build::{pseudo_angle, sector_of};
+use crate::visgraph::mesh::{Mesh, NONE};
+use crate::visgraph::sectors::convex_hull_sector;
+use crate::visgraph::visibility::{Sight, Visibility};
+
+/// The relative angular margin (radians, as a sine) inside which a cone test is unsure.
+pub const MARGIN: f64 = 1e-9;
+
+/// Triangle visits allowed per node, per triangle of the mesh, before the build gives up.
+pub const VISIT_LIMIT: usize = 4;
+
+/// What the expansion from one node found about a vertex (a larger value is a stronger
+/// verdict): not reached, ...
+const HIDDEN: u8 = 0;
+/// ... a neighbour in the triangulation, decided by [`Expansion::along_edge`] on demand, ...
+const STAR: u8 = 1;
+/// ... reached within the margin of a cone boundary, ...
+const UNSURE: u8 = 2;
+/// ... or clearly inside a cone.
+const VISIBLE: u8 = 3;
+
+/// A cone boundary: a direction from the node and its squared length times `MARGIN`.
+#[derive(Debug, Clone, Copy)]
+struct Dir {
+    v: Vector,
+    n2: f64,
+}
+
+impl Dir {
+    fn new(v: Vector) -> Self {
+        Dir {
+            v,
+            n2: MARGIN * v.norm_squared(),
+        }
+    }
+
+    /// `1` when `w` is clearly counter-clockwise of this direction, `-1` clearly clockwise,
+    /// `0` within the margin (`w2` is `w`'s own `n2`, see [`Dir::new`]).
+    fn side(&self, w: Vector, w2: f64) -> i8 {
+        let o = cross(self.v, w);
+        if o * o <= self.n2 * w2 {
+            0
+        } else if o > 0.0 {
+            1
+        } else {
+            -1
+        }
+    }
+}
+
+/// Reusable state of the expansion from one node.
+struct Expansion<'m> {
+    mesh: &'m Mesh,
+    p: Point,
+    /// One more than the node index of each mesh vertex (`0` for other vertices).
+    rank: Vec<u32>,
+    /// One more than the current node's index: only vertices of higher rank are recorded.
+    current: u32,
+    seen: Vec<u8>,
+    /// For a [`STAR`] vertex: the triangle and edge joining it to the node.
+    star_edge: Vec<(u32, u8)>,
+    /// The recorded vertices, in the order first reached: `reached[..count]`.
+    reached: Vec<u32>,
+    count: usize,
+    /// Cones waiting to be expanded: `(link, right boundary, left boundary, clean)`.
+    stack: Vec<(u32, Dir, Dir, bool)>,
+    visits: usize,
+    limit: usize,
+}
+
+impl<'m> Expansion<'m> {
+    fn new(mesh: &'m Mesh, rank: Vec<u32>) -> Self {
+        Expansion {
+            mesh,
+            p: Point::origin(),
+            rank,
+            current: 0,
+            seen: vec![HIDDEN; mesh.points.len()],
+            star_edge: vec![(0, 0); mesh.points.len()],
+            reached: vec![0; mesh.points.len()],
+            count: 0,
+            stack: Vec::new(),
+            visits: 0,
+            limit: 0,
+        }
+    }
+
+    /// Records what was found about vertex `v` (a visible verdict overrides the others).
+    /// Branch-free: `how` may be [`HIDDEN`] (nothing found).
+    fn mark(&mut self, v: u32, how: u8) {
+        let how = how * (self.rank[v as usize] > self.current) as u8;
+        let slot = &mut self.seen[v as usize];
+        let old = *slot;
+        *slot = old.max(how);
+        self.reached[self.count] = v;
+        self.count += (old == HIDDEN && how != HIDDEN) as usize;
+    }
+
+    /// Sweeps, from vertex `from`, the part of its visibility region within the cones
+    /// `sectors` (each narrower than pi); false when it ran away (over `limit` visits).
+    fn run(&mut self, from: u32, sectors: &[(Vector, Vector)], limit: usize) -> bool {
+        for &v in &self.reached[..self.count] {
+            self.seen[v as usize] = HIDDEN;
+        }
+        self.count = 0;
+        self.current = self.rank[from as usize];
+        self.p = self.mesh.points[from as usize];
+        self.visits = 0;
+        self.limit = limit;
+        for &(t, k) in self.mesh.star(from) {
+            let tri = self.mesh.tris[t as usize];
+            let (a, b) = (tri[(k as usize + 1) % 3], tri[(k as usize + 2) % 3]);
+            let k = k as usize;
+            self.mark(a, STAR);
+            self.star_edge[a as usize] = (t, k as u8);
+            self.mark(b, STAR);
+            self.star_edge[b as usize] = (t, PREV[k] as u8);
+            let link = self.mesh.cells[t as usize].links[(k + 1) % 3];
+            if link == NONE {
+                continue;
+            }
+            let face = (self.pos(a), self.pos(b));
+            for &s in sectors {
+                if let Some((r, l)) = intersect(face, s) {
+                    self.cross(link, Dir::new(r), Dir::new(l));
+                }
+            }
+        }
+        self.visits <= limit
+    }
+
+    /// The verdict on the segment from the node to its neighbour `far` in the triangulation,
+    /// along edge `k` of triangle `t` (from [`Expansion::star_edge`]): visible when the triangles on both sides are free, or one is free and the
+    /// other material (the edge is an obstacle side), with both opposite vertices clearly off
+    /// the segment's line; unsure otherwise (the workspace border, two material sides, a
+    /// vertex near the line).
+    fn along_edge(&self, far: u32) -> u8 {
+        let (t, k) = self.star_edge[far as usize];
+        let (t, k) = (t, k as usize);
+        let m = self.mesh;
+        let tri = m.tris[t as usize];
+        let far = Dir::new(self.pos(far));
+        let u = m.nbr[t as usize][k];
+        if u == 0 || (m.free[u as usize] && m.across[t as usize][k] == NONE) {
+            return UNSURE;
+        }
+        let x = tri[(k + 2) % 3];
+        let y = m.tris[u as usize][(m.back[t as usize][k] as usize + 2) % 3];
+        let clear = |v: u32| {
+            let d = Dir::new(self.pos(v));
+            far.side(d.v, d.n2) != 0
+        };
+        if clear(x) && clear(y) {
+            VISIBLE
+        } else {
+            UNSURE
+        }
+    }
+
+    /// Vertex `v` relative to the node.
+    fn pos(&self, v: u32) -> Vector {
+        self.mesh.points[v as usize] - self.p
+    }
+
+    /// Expands the triangle of `link` (see [`crate::visgraph::mesh::Cell::links`]) and
+    /// everything beyond it within the cone from `r` counter-clockwise to `l`, unless the cone
+    /// is clearly empty. One branch of every split continues in the loop, the other waits on
+    /// the stack.
+    ///
+    /// A cone is *clean* while every boundary it took was a vertex clearly inside the cone
+    /// before (so it only narrowed, as the exact expansion's would). A vertex within the margin
+    /// of a boundary still becomes one, so that nothing visible is missed, but the cones it
+    /// bounds are no longer clean, and nothing found in them counts as visible: a chain of
+    /// such boundaries could drift outwards by up to the margin each.
+    fn cross(&mut self, link: u32, r: Dir, l: Dir) {
+        if r.side(l.v, l.n2) < 0 {
+            return;
+        }
+        let m = self.mesh;
+        let (mut link, mut r, mut l, mut clean) = (link, r, l, true);
+        loop {
+            self.visits += 1;
+            if self.visits > self.limit {
+                self.stack.clear();
+                return;
+            }
+            let (t, e) = ((link >> 2) as usize, (link & 3) as usize);
+            let (ka, kc) = (NEXT[e], PREV[e]);
+            let cell = &m.cells[t];
+            let dc = Dir::new(cell.corners[kc] - self.p);
+            let (sr, sl) = (r.side(dc.v, dc.n2), l.side(dc.v, dc.n2));
+            let (in_r, in_l) = (sr >= 0, sl <= 0);
+            if in_r && in_l {
+                let clearly = (clean & (sr > 0) & (sl < 0)) as u8;
+                self.mark(m.tris[t][kc], UNSURE + clearly);
+            }
+            let links = cell.links;
+            // Through edge a -> c (the cone ends at c unless c lies clearly beyond l), and
+            // through edge c -> b (it starts at c unless c lies clearly before r).
+            let left_a = if in_l { dc } else { l };
+            let right_b = if in_r { dc } else { r };
+            let (clean_a, clean_b) = (clean && sl != 0, clean && sr != 0);
+            // Both sub-cones are non-empty by construction: `r .. c` when `c` is not clearly
+            // before `r` (sr >= 0), `c .. l` when not clearly beyond `l` (sl <= 0; the margin
+            // test is symmetric), and `r .. l` itself (checked on entry).
+            let go_a = in_r && links[ka] != NONE;
+            let go_b = in_l && links[kc] != NONE;
+            match (go_a, go_b) {
+                (true, true) => {
+                    self.stack.push((links[kc], right_b, l, clean_b));
+                    (link, l, clean) = (links[ka], left_a, clean_a);
+                }
+                (true, false) => (link, l, clean) = (links[ka], left_a, clean_a),
+                (false, true) => (link, r, clean) = (links[kc], right_b, clean_b),
+                (false, false) => match self.stack.pop() {
+                    Some(next) => (link, r, l, clean) = next,
+                    None => return,
+                },
+            }
+        }
+    }
+}
+
+/// The next and previous corner of a triangle.
+const NEXT: [usize; 3] = [1, 2, 0];
+const PREV: [usize; 3] = [2, 0, 1];
+
+/// `u x v`.
+fn cross(u: Vector, v: Vector) -> f64 {
+    u.x * v.y - u.y * v.x
+}
+
+/// True when `x` lies in the closed cone from `r` counter-clockwise to `l` (at most pi wide).
+fn in_cone((r, l): (Vector, Vector), x: Vector) -> bool {
+    cross(r, x) >= 0.0 && cross(x, l) >= 0.0
+}
+
+/// The intersection of two cones, each at most pi wide and together narrower than two pi.
+fn intersect(a: (Vector, Vector), b: (Vector, Vector)) -> Option<(Vector, Vector)> {
+    let start = if in_cone(b, a.0) {
+        a.0
+    } else if in_cone(a, b.0) {
+        b.0
+    } else {
+        return None;
+    };
+    let end = if in_cone(b, a.1) {
+        a.1
+    } else if in_cone(a, b.1) {
+        b.1
+    } else {
+        return None;
+    };
+    Some((start, end))
+}
+
+/// The directions a graph edge from `node` to a higher-indexed node can take: bitangent at the
+/// node (outside the material hull and its mirror, boundaries included) and towards larger
+/// `(x, y)` (nodes are sorted by `(x, y)`, so `pos_j - pos_i` of a higher index `j` has
+/// `x > 0`, or `x == 0` and `y > 0`: the closed right half-plane). At most two cones, each
+/// narrower than pi.
+fn edge_sectors(node: &Node, out: &mut Vec<(Vector, Vector)>) {
+    out.clear();
+    let (c1, c2) = node.hull;
+    let right_half = (Vector::new(0.0, -1.0), Vector::new(0.0, 1.0));
+    for s in [(c2, -c1), (-c2, c1)] {
+        if let Some(c) = intersect(s, right_half) {
+            out.push(c);
+        }
+    }
+}
+
+/// The convex vertices of a world its mesh describes, as [`crate::visgraph::node::convex_nodes`]
+/// finds them but without its point location and, at a vertex where one ring passes and
+/// nothing else, without its edge search: the material hull is then the vertex's own corner.
+/// Contract: `mesh` is `world`'s and has no split edge (`!mesh.split`), so no vertex lies on
+/// another obstacle's edge.
+pub fn mesh_nodes(world: &World, mesh: &Mesh, vis: &mut Visibility) -> Vec<Node> {
+    let (w, h) = (world.width(), world.height());
+    let mut rays = Vec::new();
+    let mut nodes = Vec::new();
+    let mut poll = Poll::new();
+    for (v, c) in mesh.corners_of.iter().enumerate() {
+        if poll.stop() {
+            break;
+        }
+        // A vertex without free triangles round it lies inside an obstacle (or is sealed
+        // all round): never a node.
+        if c.rings == 0 || mesh.star(v as u32).is_empty() {
+            continue;
+        }
+        let p = mesh.points[v];
+        let on_border = p.x == 0.0 || p.y == 0.0 || p.x == w || p.y == h;
+        let hull = if c.rings == 1 && !on_border {
+            corner_hull(p, c.prev, c.next)
+        } else {
+            vis.rays_at(p, &mut rays);
+            convex_hull_sector(&rays)
+        };
+        if let Some(hull) = hull {
+            nodes.push(Node { pos: p, hull });
+        }
+    }
+    nodes
+}
+
+/// The material hull of a polygon corner `p` between `prev` and `next` (interior on the left
+/// of `prev -> p -> next`), as [`convex_hull_sector`] gives it for the corner's two rays:
+/// `(next - p, prev - p)` when the corner is convex.
+pub fn corner_hull(p: Point, prev: Point, next: Point) -> Option<(Vector, Vector)> {
+    let (out, back) = (next - p, prev - p);
+    (cross(out, back) > 0.0).then_some((out, back))
+}
+
+/// The graph's undirected edges `(i, j, length)` with `i < j`, in the order of the pairwise
+/// build, or `None` when a node is no mesh vertex or an expansion ran away. When the thread's
+/// cancellation flag is set ([`crate::cancel`], polled once per node) the edges are incomplete.
+pub fn tea_pairs(
+    nodes: &[Node],
+    mesh: &Mesh,
+    vis: &mut Visibility,
+) -> Option<Vec<(u32, u32, f64)>> {
+    // Nodes and mesh vertices are both sorted by (x, y): match them in one pass.
+    let mut rank = vec![0u32; mesh.points.len()];
+    let mut vertex_of = Vec::with_capacity(nodes.len());
+    let mut v = 0;
+    for (i, n) in nodes.iter().enumerate() {
+        while v < mesh.points.len() && mesh.points[v] != n.pos {
+            v += 1;
+        }
+        if v == mesh.points.len() {
+            return None;
+        }
+        rank[v] = i as u32 + 1;
+        vertex_of.push(v as u32);
+    }
+    let limit = VISIT_LIMIT * mesh.tris.len() + 64;
+    let mut x = Expansion::new(mesh, rank);
+    let mut pairs = Vec::new();
+    let mut row: Vec<(u8, u32)> = Vec::new();
+    let mut sectors = Vec::new();
+    for (i, node) in nodes.iter().enumerate() {
+        if cancel::requested() {
+            break;
+        }
+        edge_sectors(node, &mut sectors);
+        if !x.run(vertex_of[i], &sectors, limit) {
+            return None;
+        }
+        row.clear();
+        let pa = node.pos;
+        for &v in &x.reached[..x.count] {
+            let j = x.rank[v as usize] - 1;
+            let pb = nodes[j as usize].pos;
+            let r = pb - pa;
+            if !(node.is_tangent(r) && nodes[j as usize].is_tangent(r)) {
+                continue;
+            }
+            let mut how = x.seen[v as usize];
+            if how == STAR {
+                how = x.along_edge(v);
+            }
+            if how == VISIBLE || vis.check_tangent(pa, pb, true, true) == Sight::Free {
+                row.push((sector_of(pseudo_angle(r.x, r.y)), j));
+            }
+        }
+        row.sort_unstable();
+        pairs.extend(
+            row.iter()
+                .map(|&(_, j)| (i as u32, j, (nodes[j as usize].pos - pa).norm())),
+        );
+    }
+    Some(pairs)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::visgraph::sectors::Ray;
+
+    #[test]
+    fn corner_hull_is_the_hull_sector_of_the_two_rays() {
+        let mut st = 7u64;
+        let mut r = || {
+            st = st
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((st >> 11) as f64 / (1u64 << 53) as f64) * 20.0 - 10.0
+        };
+        for _ in 0..20000 {
+            let (p, prev, next) = (
+                Point::new(r(), r()),
+                Point::new(r(), r()),
+                Point::new(r(), r()),
+            );
+            let out = Ray {
+                dir: next - p,
+                obstacle: 3,
+                ccw_material: true,
+            };
+            let back = Ray {
+                dir: prev - p,
+                obstacle: 3,
+                ccw_material: false,
+            };
+            for rays in [[out, back], [back, out]] {
+                assert_eq!(corner_hull(p, prev, next), convex_hull_sector(&rays));
+            }
+        }
+    }
+
+    #[test]
+    fn edge_sectors_hold_only_bitangent_directions_to_the_right() {
+        let node = Node {
+            pos: Point::new(0.0, 0.0),
+            hull: (Vector::new(1.0, 0.0), Vector::new(0.0, 1.0)),
+        };
+        let mut sectors = Vec::new();
+        edge_sectors(&node, &mut sectors);
+        for k in 0..360 {
+            let a = (k as f64 + 0.5).to_radians();
+            let d = Vector::new(a.cos(), a.sin());
+            let inside = sectors.iter().any(|&s| in_cone(s, d));
+            assert_eq!(inside, node.is_tangent(d) && d.x > 0.0, "{k}");
+        }
+    }
+}

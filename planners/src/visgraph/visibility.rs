@@ -1,0 +1,310 @@
+//! The segment-in-free-space predicate of the polygon world, and the boundary rays at a point.
+//!
+//! A segment `p q` is free iff (a) no point of it lies in an obstacle's open interior, (b) it
+//! stays in the closed workspace, and (c) at no point does material (the obstacles' interiors
+//! plus the outside of the workspace) lie locally on both open sides of it (docs/design.md: no
+//! zero-width gaps). The outside of the workspace is modelled as four half-plane "obstacles"
+//! (one long edge per side), so (b) and the border part of (c) need no special case.
+//!
+//! Method: every candidate edge from the [`EdgeGrid`] is classified with `orient` sign tests. A
+//! proper crossing blocks at once. Otherwise all contacts lie at an edge vertex on the segment
+//! or a segment end on an edge; the segment's open pieces between contacts then meet no
+//! boundary, so each is wholly free or wholly inside, and deciding the rules of
+//! [`crate::visgraph::sectors`] at every contact point decides the segment (`p` itself must be free).
+
+use scenarios::math::{orient, segments_cross_properly};
+use scenarios::{Point, World};
+
+use crate::visgraph::contacts::{classify, contacts_allow, push_rays, within_box};
+use crate::visgraph::edge_grid::{Edge, EdgeGrid};
+use crate::visgraph::sectors::Ray;
+
+/// The verdict on one segment.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Sight {
+    /// The segment is free.
+    Free,
+    /// It crosses this edge (an index into [`EdgeGrid::edges`]) properly.
+    Crossed(u32),
+    /// It is blocked at a contact point (enters material there, or passes a zero-width gap).
+    Touched,
+}
+
+/// Segment checks and point queries over one world's edges, with reusable buffers.
+#[derive(Debug, Clone)]
+pub struct Visibility {
+    grid: EdgeGrid,
+    marks: Vec<u32>,
+    stamp: u32,
+    contacts: Vec<(Point, Ray)>,
+    collinear: Vec<Edge>,
+    rays: Vec<Ray>,
+}
+
+impl Visibility {
+    /// Indexes the edges of every obstacle of `world` plus the four border half-planes.
+    pub fn new(world: &World) -> Self {
+        let (w, h) = (world.width(), world.height());
+        let mut edges = Vec::new();
+        for (k, ob) in world.obstacles().iter().enumerate() {
+            edges.extend(ob.edges().map(|(a, b)| Edge {
+                a,
+                b,
+                obstacle: k as u32,
+            }));
+        }
+        let n = world.obstacles().len() as u32;
+        let m = w.max(h);
+        let p = Point::new;
+        let border = [
+            (p(w + m, 0.0), p(-m, 0.0)),
+            (p(w, h + m), p(w, -m)),
+            (p(-m, h), p(w + m, h)),
+            (p(0.0, -m), p(0.0, h + m)),
+        ];
+        for (k, (a, b)) in border.into_iter().enumerate() {
+            edges.push(Edge {
+                a,
+                b,
+                obstacle: n + k as u32,
+            });
+        }
+        let grid = EdgeGrid::new(edges, w, h);
+        Visibility {
+            marks: vec![0; grid.len()],
+            grid,
+            stamp: 0,
+            contacts: Vec::new(),
+            collinear: Vec::new(),
+            rays: Vec::new(),
+        }
+    }
+
+    /// The edge index (obstacle edges then the four border edges).
+    pub fn grid(&self) -> &EdgeGrid {
+        &self.grid
+    }
+
+    fn next_stamp(&mut self) -> u32 {
+        self.stamp = self.stamp.wrapping_add(1);
+        if self.stamp == 0 {
+            self.marks.fill(0);
+            self.stamp = 1;
+        }
+        self.stamp
+    }
+
+    /// True when the segment `p q` is free. Contract: `p` and `q` are free points (in the
+    /// closed workspace and in no obstacle's interior); a degenerate segment (`p == q`) is free.
+    pub fn segment_is_free(&mut self, p: Point, q: Point) -> bool {
+        self.check(p, q) == Sight::Free
+    }
+
+    /// True when the segment `p q` crosses edge `id` properly (then it is blocked, whatever
+    /// else it meets): the cheap first test against a cached blocker.
+    pub fn crosses(&self, id: u32, p: Point, q: Point) -> bool {
+        let e = &self.grid.edges()[id as usize];
+        segments_cross_properly(p, q, e.a, e.b)
+    }
+
+    /// Decides the segment `p q` (same contract as [`Visibility::segment_is_free`]), naming the
+    /// edge it crosses properly when that is why it is blocked.
+    pub fn check(&mut self, p: Point, q: Point) -> Sight {
+        if p == q {
+            return Sight::Free;
+        }
+        let mut crossed = u32::MAX;
+        let stamp = self.next_stamp();
+        let Visibility {
+            grid,
+            marks,
+            contacts,
+            collinear,
+            ..
+        } = self;
+        contacts.clear();
+        collinear.clear();
+        let edges = grid.edges();
+        let clear = grid.along_segment(p, q, |ids| {
+            for &id in ids {
+                let slot = &mut marks[id as usize];
+                if *slot == stamp {
+                    continue;
+                }
+                *slot = stamp;
+                if !classify(&edges[id as usize], p, q, contacts, collinear) {
+                    crossed = id;
+                    return false;
+                }
+            }
+            true
+        });
+        if !clear {
+            Sight::Crossed(crossed)
+        } else if contacts_allow(&mut self.contacts, &self.collinear, &mut self.rays, p, q) {
+            Sight::Free
+        } else {
+            Sight::Touched
+        }
+    }
+
+    /// The verdict of [`Visibility::check`] on `p q`, faster when an end is a graph node and
+    /// the segment is bitangent there (`p_node`, `q_node`): the departure rule can never block
+    /// at such an end (all material there lies in a sector narrower than pi that the direction
+    /// does not enter), so when every contact lies at such an end the segment is free unless an
+    /// edge crosses it properly, and the contacts need no sorting or ray analysis. Any other
+    /// contact (an edge vertex inside the segment, or an end that is not a node on an edge)
+    /// falls back to the full check.
+    pub fn check_tangent(&mut self, p: Point, q: Point, p_node: bool, q_node: bool) -> Sight {
+        if p == q {
+            return Sight::Free;
+        }
+        let stamp = self.next_stamp();
+        let mut crossed = u32::MAX;
+        let mut unsure = false;
+        let Visibility { grid, marks, .. } = self;
+        let edges = grid.edges();
+        let clear = grid.along_segment(p, q, |ids| {
+            for &id in ids {
+                let slot = &mut marks[id as usize];
+                if *slot == stamp {
+                    continue;
+                }
+                *slot = stamp;
+                match touch(&edges[id as usize], p, q, p_node, q_node) {
+                    Touch::Apart => {}
+                    Touch::Crosses => {
+                        crossed = id;
+                        return false;
+                    }
+                    Touch::Unsure => unsure = true,
+                }
+            }
+            true
+        });
+        if !clear {
+            Sight::Crossed(crossed)
+        } else if unsure {
+            self.check(p, q)
+        } else {
+            Sight::Free
+        }
+    }
+
+    /// Appends to `out` the boundary rays of every edge (and border) through `x`, sorted by
+    /// obstacle.
+    pub fn rays_at(&mut self, x: Point, out: &mut Vec<Ray>) {
+        out.clear();
+        let stamp = self.next_stamp();
+        let Visibility { grid, marks, .. } = self;
+        let edges = grid.edges();
+        grid.near_point(x, |ids| {
+            for &id in ids {
+                let slot = &mut marks[id as usize];
+                if *slot != stamp {
+                    *slot = stamp;
+                    push_rays(&edges[id as usize], x, out);
+                }
+            }
+        });
+        out.sort_by_key(|r| r.obstacle);
+    }
+}
+
+/// How an edge meets a segment, for [`Visibility::check_tangent`].
+enum Touch {
+    /// No contact, or contacts only at a node end.
+    Apart,
+    /// A proper crossing.
+    Crosses,
+    /// Some other contact: the full rules decide.
+    Unsure,
+}
+
+/// Classifies edge `e` against `p q` with the `orient` values [`classify`] uses.
+#[inline]
+fn touch(e: &Edge, p: Point, q: Point, p_node: bool, q_node: bool) -> Touch {
+    let (oa, ob) = (orient(p, q, e.a), orient(p, q, e.b));
+    // A positive product means both signs are strict and equal (the common miss, one branch).
+    if oa * ob > 0.0 {
+        return Touch::Apart;
+    }
+    if (oa > 0.0 && ob > 0.0) || (oa < 0.0 && ob < 0.0) {
+        return Touch::Apart;
+    }
+    let (op, oq) = (orient(e.a, e.b, p), orient(e.a, e.b, q));
+    if (op > 0.0 && oq > 0.0) || (op < 0.0 && oq < 0.0) {
+        return Touch::Apart;
+    }
+    if oa * ob < 0.0 && op * oq < 0.0 {
+        return Touch::Crosses;
+    }
+    // Some contact exists (or a rounding-level near miss): allow it only at a node end.
+    let at_node = |x: Point| (p_node && x == p) || (q_node && x == q);
+    let vertex_ok = |x: Point, o: f64| o != 0.0 || !within_box(x, p, q) || at_node(x);
+    let end_ok = |x: Point, o: f64| o != 0.0 || !within_box(x, e.a, e.b) || at_node(x);
+    if vertex_ok(e.a, oa) && vertex_ok(e.b, ob) && end_ok(p, op) && end_ok(q, oq) {
+        Touch::Apart
+    } else {
+        Touch::Unsure
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use scenarios::Obstacle;
+
+    fn vis(obstacles: Vec<Obstacle>) -> Visibility {
+        Visibility::new(&World::new(10.0, 10.0, 1.0, obstacles).unwrap())
+    }
+
+    #[test]
+    fn crossing_an_obstacle_names_the_edge() {
+        let mut v = vis(vec![Obstacle::rectangle(4., 4., 6., 6.).unwrap()]);
+        let (p, q) = (Point::new(0., 5.), Point::new(10., 5.));
+        let Sight::Crossed(e) = v.check(p, q) else {
+            panic!("expected a crossing");
+        };
+        assert!(v.crosses(e, p, q));
+        assert!(v.segment_is_free(Point::new(0., 6.), Point::new(10., 6.)));
+        assert!(v.segment_is_free(Point::new(4., 4.), Point::new(6., 4.)));
+        assert!(!v.segment_is_free(Point::new(4., 4.), Point::new(6., 6.)));
+    }
+
+    #[test]
+    fn border_contacts_seal() {
+        let mut v = vis(vec![Obstacle::rectangle(4., 8., 6., 10.).unwrap()]);
+        assert_eq!(
+            v.check(Point::new(0., 10.), Point::new(10., 10.)),
+            Sight::Touched
+        );
+        assert!(v.segment_is_free(Point::new(0., 0.), Point::new(10., 0.)));
+        let mut v = vis(vec![
+            Obstacle::new(vec![
+                Point::new(5., 10.),
+                Point::new(4., 8.),
+                Point::new(6., 8.),
+            ])
+            .unwrap(),
+        ]);
+        assert_eq!(
+            v.check(Point::new(0., 10.), Point::new(10., 10.)),
+            Sight::Touched
+        );
+        assert!(v.segment_is_free(Point::new(0., 10.), Point::new(5., 10.)));
+    }
+
+    #[test]
+    fn rays_at_a_shared_corner() {
+        let mut v = vis(vec![
+            Obstacle::rectangle(2., 2., 5., 5.).unwrap(),
+            Obstacle::rectangle(5., 5., 8., 8.).unwrap(),
+        ]);
+        let mut rays = Vec::new();
+        v.rays_at(Point::new(5., 5.), &mut rays);
+        assert_eq!(rays.len(), 4);
+        assert!(rays.windows(2).all(|w| w[0].obstacle <= w[1].obstacle));
+        assert!(!v.segment_is_free(Point::new(3., 7.), Point::new(7., 3.)));
+    }
+}
