@@ -4,31 +4,33 @@
 //!   counters, role); the harness and the reports derive their planner lists from it.
 //! - [`planner`]: the [`Planner`] / [`Prepared`] traits, [`Outcome`], work [`Counters`] and
 //!   the [`Precision`] a planner computes in.
-//! - [`heightmap`]: the paper's planner on the three-dimensional-like map, kept faithful.
-//! - [`heightmap_plus`]: `heightmap+`, the same method with backtracking over more corner
-//!   points and path shortening.
-//! - [`height_map`]: the three-dimensional-like map (regions, types, heights, highest points,
-//!   corner points); [`region_hull`]: the regions' convex hull corners.
-//! - [`runs`]: run-based union-find labelling of grid components.
-//! - [`height_model`]: what both height-map planners share (model, segment check, marks).
-//! - [`supercover`]: the supercover walk of a segment over a grid.
-//! - [`astar`]: grid A* (8-connected, octile, no corner cutting) on the height-map planner's
-//!   raster; its cell-path cost is the MovingAI octile optimum ([`AStar`], [`AStarGrid`]).
-//! - [`potential`]: Khatib artificial potential field, steepest descent over 8 neighbours, with
-//!   named failures ([`PotentialField`]).
-//! - [`lattice`]: the 8-connected move masks both grid baselines share; [`astar_search`]: the
-//!   A* core; [`distance_transform`]: the exact Euclidean distance transform of a grid.
-//! - [`visgraph`]: visibility graph + A*, the exact Euclidean optimum in the polygon world.
-//!   Its helpers: [`visibility`] (the segment-in-free-space predicate), [`contacts`] (a
-//!   segment's contacts with the edges), [`sectors`] (local material around a boundary point),
-//!   [`edge_grid`] (uniform-grid edge index), [`visgraph_build`] (the graph build),
-//!   [`visgraph_cells`] (node cells for lazy start linking) and [`visgraph_search`] (graph and
-//!   lazy A*); `visgraph_reference` is the frozen plain implementation the tests compare with.
+//! - [`visgraph`]: visibility graph + A*, the exact Euclidean optimum in the polygon world
+//!   ([`VisGraph`]). Its folder holds the planner's parts, crate-private: the graph nodes
+//!   (`node`), the pairwise graph build (`build`, with the blocker caches of `blockers`), the
+//!   triangular-expansion build (`tea`) over the free-space mesh (`mesh`, its input
+//!   `mesh_input`, the constrained triangulation `cdt`), the graph and the lazy query search
+//!   (`search`, with the node cells of `cells`), and the geometry only it uses: the
+//!   segment-in-free-space predicate (`visibility`), a segment's contacts with the edges
+//!   (`contacts`), the material around a boundary point (`sectors`) and the uniform-grid edge
+//!   index (`edge_grid`). The frozen plain implementation the tests compare with is the
+//!   dev-only crate `visgraph-reference` (`planners/reference/`).
+//! - [`heightmap`]: the paper's method. [`heightmap::faithful`] is its planner on the
+//!   three-dimensional-like map, kept faithful ([`HeightMapPlanner`]); [`heightmap::plus`] is
+//!   `heightmap+`, the same method with backtracking over more corner points and path
+//!   shortening ([`HeightMapPlusPlanner`]); [`heightmap::map`] is the map itself (regions,
+//!   types, heights, highest points, corner points, [`heightmap::HeightMap`]); the shared
+//!   model and segment check, the regions' hull corners, run-based component labelling and
+//!   the supercover walk are crate-private beside them.
+//! - [`grid`]: the grid baselines on the conservative raster. [`grid::astar`]: grid A*
+//!   (8-connected, octile, no corner cutting); its cell-path cost is the MovingAI octile
+//!   optimum ([`AStar`], [`AStarGrid`]). [`grid::potential`]: Khatib artificial potential field,
+//!   steepest descent over 8 neighbours, with named failures ([`PotentialField`]). Both move on
+//!   the 8-connected [`grid::Lattice`]; the A* core and the exact Euclidean distance transform
+//!   are crate-private.
 //!
-//! - With the `peers` feature, other people's planners on the same maps: [`polyanya_peer`]
-//!   (the `polyanya` crate's any-angle search on a navigation mesh of the free space, built by
-//!   [`polyanya_mesh`]) and [`pathfinding_astar`]
-//!   (the `pathfinding` crate's `astar` on our lattice).
+//! - With the `peers` feature, `peers`: other people's planners on the same maps, `polyanya`
+//!   (the `polyanya` crate's any-angle search on a navigation mesh of the free space) and
+//!   `pathfinding_astar` (the `pathfinding` crate's `astar` on our lattice).
 //!
 //! - [`cancel`]: the cooperative cancellation flag a harness installs for a planner thread and
 //!   the planners' long loops poll.
@@ -48,8 +50,8 @@ pub mod visgraph;
 /// What the frozen reference planner (the dev-only `visgraph-reference` crate, the oracle of
 /// `visgraph`'s tests) and those tests need of `visgraph`'s crate-private helpers: the
 /// segment predicate and the node sectors the reference shares, and the two graph builds and
-/// the mesh the tests compare. Not an API: nothing outside the workspace's tests and benches
-/// may use it.
+/// the mesh the tests compare. Not an API: only the `visgraph-reference` crate and its tests
+/// use it.
 #[doc(hidden)]
 pub mod reference_support {
     pub use crate::visgraph::build::{build_rows, compress};
