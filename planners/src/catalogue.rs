@@ -205,8 +205,8 @@ const OURS: [Entry; 5] = [
         paper_method: false,
         default: true,
         peer_comparison: false,
-        keys: crate::potential::KEYS,
-        build: crate::potential::from_settings,
+        keys: crate::grid::potential::KEYS,
+        build: crate::grid::potential::from_settings,
     },
 ];
 
