@@ -7,7 +7,7 @@ use std::sync::atomic::AtomicBool;
 use reports::read_runs;
 use scenarios::generators::{Family, GenParams, generate};
 
-use crate::Failure;
+use crate::Error;
 use crate::cli::{CompareArgs, GenArgs, MovingAiArgs, RunArgs, SweepArgs};
 use crate::config::{
     ExternalEntry, MovingAiSpec, SweepConfig, config_base, no_repeats, our_planners, preset_base,
@@ -17,37 +17,34 @@ use crate::runner::SweepItem;
 use crate::sweep::{Shard, SweepOptions, build_items, movingai_item, run_sweep};
 
 /// `pathbench sweep`: the preset or config, overridden by flags, validated, then run.
-pub fn sweep(args: &SweepArgs, stop: Arc<AtomicBool>, command: String) -> Result<PathBuf, Failure> {
+pub fn sweep(args: &SweepArgs, stop: Arc<AtomicBool>, command: String) -> Result<PathBuf, Error> {
     let mut cfg = match (&args.preset, &args.config) {
-        (_, Some(path)) => SweepConfig::from_file(path).map_err(Failure::Usage)?,
+        (_, Some(path)) => SweepConfig::from_file(path)?,
         (Some(name), None) => SweepConfig::preset(name.trim()).ok_or_else(|| {
-            Failure::Usage(format!(
-                "--preset: unknown preset `{name}`{} (known: {})",
-                crate::suggest::hint(name.trim(), crate::config::PRESETS),
-                crate::config::PRESETS.join(", ")
-            ))
+            Error::config(
+                "--preset",
+                format!(
+                    "unknown preset `{name}`{} (known: {})",
+                    crate::suggest::hint(name.trim(), crate::config::PRESETS),
+                    crate::config::PRESETS.join(", ")
+                ),
+            )
         })?,
-        (None, None) => {
-            SweepConfig::preset("fig14").ok_or_else(|| Failure::Usage("no fig14 preset".into()))?
-        }
+        (None, None) => SweepConfig::preset("fig14")
+            .ok_or_else(|| Error::config("--preset", "no fig14 preset"))?,
     };
     apply_overrides(&mut cfg, args);
     add_external(&mut cfg, &args.external, args.planners.is_some())?;
     cfg.normalise();
     cfg.validate().map_err(|e| match &args.config {
-        Some(path) => Failure::Usage(format!("{}: {e}", path.display())),
-        None => Failure::Usage(e),
+        Some(path) => e.in_file(path, |_| None),
+        None => e,
     })?;
-    crate::limits::check_threads("--threads", args.threads).map_err(Failure::Usage)?;
+    crate::limits::check_threads("--threads", args.threads)?;
     let base = args.config.as_deref().map_or_else(preset_base, config_base);
-    let shard = args
-        .shard
-        .as_deref()
-        .map(Shard::parse)
-        .transpose()
-        .map_err(Failure::Usage)?;
+    let shard = args.shard.as_deref().map(Shard::parse).transpose()?;
     let out = args.out.clone().unwrap_or_else(|| default_out(&cfg.name));
-    let items = build_items(&cfg, &base).map_err(Failure::Usage)?;
+    let items = build_items(&cfg, &base)?;
     let opts = SweepOptions {
         out: out.clone(),
         resume: args.resume,
@@ -98,10 +95,9 @@ fn add_external(
     cfg: &mut SweepConfig,
     external: &[String],
     planners_given: bool,
-) -> Result<(), Failure> {
+) -> Result<(), Error> {
     for text in external {
-        let entry =
-            ExternalEntry::parse(text).map_err(|e| Failure::Usage(format!("--external: {e}")))?;
+        let entry = ExternalEntry::parse(text).map_err(|e| e.for_field("--external"))?;
         if !planners_given {
             cfg.planners.push(entry.name.clone());
         }
@@ -160,9 +156,8 @@ impl Single<'_> {
 }
 
 /// `pathbench run SCENARIO.json`: every query of one file, records written, a table printed.
-pub fn run(args: &RunArgs, stop: Arc<AtomicBool>, command: String) -> Result<PathBuf, Failure> {
-    let scenario = scenarios::json::read_scenario(&args.scenario)
-        .map_err(|e| Failure::Usage(e.to_string()))?;
+pub fn run(args: &RunArgs, stop: Arc<AtomicBool>, command: String) -> Result<PathBuf, Error> {
+    let scenario = scenarios::json::read_scenario(&args.scenario)?;
     let item = SweepItem {
         obstacles: scenario.world.obstacles().len(),
         scen_optimal: vec![None; scenario.queries.len()],
@@ -203,8 +198,9 @@ pub fn movingai(
     args: &MovingAiArgs,
     stop: Arc<AtomicBool>,
     command: String,
-) -> Result<PathBuf, Failure> {
-    let item = movingai_item(&args.map, &args.scen, args.limit).map_err(Failure::Usage)?;
+) -> Result<PathBuf, Error> {
+    let item =
+        movingai_item(&args.map, &args.scen, args.limit).map_err(|e| e.for_field("--limit"))?;
     let single = Single {
         name: "movingai",
         planners: &args.planners,
@@ -221,7 +217,7 @@ pub fn movingai(
     add_external(&mut cfg, &args.external, args.planners.is_some())?;
     cfg.reference_timeout_s = args.reference_timeout;
     check_single(&mut cfg)?;
-    crate::limits::check_threads("--threads", args.threads).map_err(Failure::Usage)?;
+    crate::limits::check_threads("--threads", args.threads)?;
     check_world_memory(&args.map, &item.scenario.world, &cfg)?;
     let out = args
         .out
@@ -236,8 +232,7 @@ pub fn movingai(
     };
     run_sweep(&cfg, vec![item], &opts, stop)?;
     print_table(&out)?;
-    let failed = read_runs(&out.join("runs.csv"))
-        .map_err(|e| Failure::Io(e.to_string()))?
+    let failed = read_runs(&out.join("runs.csv"))?
         .iter()
         .filter(|r| r.status == reports::Status::Invalid)
         .count();
@@ -246,7 +241,7 @@ pub fn movingai(
             "pathbench: records in {0}/runs.csv, report at {0}/index.html",
             out.display()
         ))?;
-        return Err(Failure::Found(format!(
+        return Err(Error::Found(format!(
             "{failed} runs failed a check (`invalid`: a path the validator refused, or an \
              octile length that differs from the .scen optimum)"
         )));
@@ -255,23 +250,21 @@ pub fn movingai(
 }
 
 /// Trims the planner names and checks the flags `run` and `movingai` share.
-fn check_single(cfg: &mut SweepConfig) -> Result<(), Failure> {
+fn check_single(cfg: &mut SweepConfig) -> Result<(), Error> {
     cfg.normalise();
     cfg.validate_external()
-        .map_err(|e| Failure::Usage(format!("--external: {e}")))?;
+        .map_err(|e| e.for_field("--external"))?;
     cfg.check_planner_names()
-        .map_err(|e| Failure::Usage(format!("--planners: {e}")))?;
-    no_repeats("--planners", &cfg.planners).map_err(Failure::Usage)?;
-    let usage = Failure::Usage;
+        .map_err(|e| e.for_field("--planners"))?;
+    no_repeats("--planners", &cfg.planners)?;
     crate::limits::check_count(
         "--repeats",
         cfg.repeats as usize,
         crate::limits::MAX_REPEATS as usize,
-    )
-    .map_err(usage)?;
-    crate::limits::check_timeout("--timeout", cfg.timeout_s).map_err(usage)?;
+    )?;
+    crate::limits::check_timeout("--timeout", cfg.timeout_s)?;
     crate::config::check_reference_timeout(cfg.reference_timeout_s)
-        .map_err(|e| Failure::Usage(format!("--reference-timeout: {e}")))?;
+        .map_err(|e| e.for_field("--reference-timeout"))?;
     Ok(())
 }
 
@@ -280,50 +273,50 @@ fn check_world_memory(
     file: &Path,
     world: &scenarios::World,
     cfg: &SweepConfig,
-) -> Result<(), Failure> {
+) -> Result<(), Error> {
     scenarios::check_memory(world, cfg.max_memory_mb())
-        .map_err(|e| Failure::Usage(format!("{}: {e}", file.display())))
+        .map_err(|e| Error::input(file, e.to_string()))
 }
 
 /// `pathbench gen`: one generated scenario as JSON, to a file or standard output.
-pub fn gen_scenario(args: &GenArgs) -> Result<(), Failure> {
+pub fn gen_scenario(args: &GenArgs) -> Result<(), Error> {
     let name = args.family.trim();
     let family = Family::from_name(name).ok_or_else(|| {
         let known: Vec<_> = Family::ALL.iter().map(|f| f.name()).collect();
-        Failure::Usage(format!(
-            "--family: unknown family `{name}`{} (known: {})",
-            crate::suggest::hint(name, known.iter().copied()),
-            known.join(", ")
-        ))
+        Error::config(
+            "--family",
+            format!(
+                "unknown family `{name}`{} (known: {})",
+                crate::suggest::hint(name, known.iter().copied()),
+                known.join(", ")
+            ),
+        )
     })?;
-    crate::limits::check_count("--queries", args.queries, crate::limits::MAX_QUERIES)
-        .map_err(Failure::Usage)?;
+    crate::limits::check_count("--queries", args.queries, crate::limits::MAX_QUERIES)?;
     let mut params = GenParams::new(family, args.obstacles, args.seed);
     params.queries = args.queries;
     params.width = args.width;
     params.height = args.height;
     params.cell_size = args.cell_size;
-    params
-        .validate()
-        .map_err(|e| Failure::Usage(e.to_string()))?;
+    params.validate().map_err(|e| Error::usage(e.to_string()))?;
     let empty = scenarios::World::new(args.width, args.height, args.cell_size, Vec::new())
-        .map_err(|e| Failure::Usage(e.to_string()))?;
+        .map_err(|e| Error::usage(e.to_string()))?;
     let limit = args.max_memory.unwrap_or(scenarios::DEFAULT_MAX_MEMORY_MB);
     scenarios::check_memory(&empty, limit)
-        .map_err(|e| Failure::Usage(format!("--width/--height/--cell-size: {e}")))?;
-    let scenario = generate(&params).map_err(|e| Failure::Usage(e.to_string()))?;
+        .map_err(|e| Error::config("--width/--height/--cell-size", e.to_string()))?;
+    let scenario = generate(&params).map_err(|e| Error::usage(e.to_string()))?;
+    let text = scenarios::json::to_json_string(&scenario);
     match &args.out {
-        Some(path) => {
-            scenarios::json::write_scenario(&scenario, path).map_err(|e| Failure::Io(e.to_string()))
-        }
-        None => crate::stdout::println(&scenarios::json::to_json_string(&scenario)),
+        Some(path) => scenarios::files::write_atomic(path, text.as_bytes())
+            .map_err(|e| Error::io(path, "cannot write", e)),
+        None => crate::stdout::println(&text),
     }
 }
 
 /// Prints the records of a run folder as a table, the planner column as wide as its longest
 /// name.
-fn print_table(dir: &Path) -> Result<(), Failure> {
-    let records = read_runs(&dir.join("runs.csv")).map_err(|e| Failure::Io(e.to_string()))?;
+fn print_table(dir: &Path) -> Result<(), Error> {
+    let records = read_runs(&dir.join("runs.csv"))?;
     crate::stdout::print(&table(&records))
 }
 
@@ -358,16 +351,14 @@ fn table(records: &[reports::RunRecord]) -> String {
 
 /// `pathbench compare BASELINE CURRENT`: prints what changed; a regression is exit 1, folders
 /// that cannot be compared exit 2.
-pub fn compare(args: &CompareArgs) -> Result<(), Failure> {
+pub fn compare(args: &CompareArgs) -> Result<(), Error> {
     use reports::compare::{compare, read_folder, render};
     if !(args.time_tolerance.is_finite() && args.time_tolerance >= 1.0) {
-        return Err(Failure::Usage(
-            "--time-tolerance: must be at least 1".into(),
-        ));
+        return Err(Error::config("--time-tolerance", "must be at least 1"));
     }
-    let base = read_folder(&args.baseline).map_err(Failure::Usage)?;
-    let cur = read_folder(&args.current).map_err(Failure::Usage)?;
-    let cmp = compare(&base, &cur, args.time_tolerance).map_err(Failure::Usage)?;
+    let base = read_folder(&args.baseline)?;
+    let cur = read_folder(&args.current)?;
+    let cmp = compare(&base, &cur, args.time_tolerance)?;
     crate::stdout::print(&render(&cmp, args.time_tolerance))?;
     if cmp.regressed() {
         let runs = cmp.changes.iter().filter(|c| c.worse).count();
@@ -377,7 +368,7 @@ pub fn compare(args: &CompareArgs) -> Result<(), Failure> {
             .filter(|t| t.worse)
             .map(|t| t.planner.as_str())
             .collect();
-        return Err(Failure::Found(format!(
+        return Err(Error::Found(format!(
             "regressions: {runs} runs got worse; slower beyond {}x: {}",
             args.time_tolerance,
             if slow.is_empty() {

@@ -5,6 +5,8 @@ use std::path::{Path, PathBuf};
 
 use serde::{Deserialize, Serialize};
 
+use crate::Error;
+
 /// A MovingAI map and scenario file to include in a sweep.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -30,7 +32,7 @@ pub struct ExternalEntry {
 
 impl ExternalEntry {
     /// Parses `NAME=COMMAND`, checking the name and the command's quoting.
-    pub fn parse(text: &str) -> Result<ExternalEntry, String> {
+    pub fn parse(text: &str) -> Result<ExternalEntry, Error> {
         let spec = crate::external::ExternalSpec::parse(text)?;
         let (_, command) = text.split_once('=').unwrap_or_default();
         Ok(ExternalEntry {
@@ -40,7 +42,7 @@ impl ExternalEntry {
     }
 
     /// The entry as a spec the harness can start.
-    pub fn spec(&self) -> Result<crate::external::ExternalSpec, String> {
+    pub fn spec(&self) -> Result<crate::external::ExternalSpec, Error> {
         crate::external::ExternalSpec::parse(&format!("{}={}", self.name, self.command))
     }
 }
@@ -292,31 +294,28 @@ impl SweepConfig {
     /// Reads a TOML config file; errors name the file, line and field. A config naming a
     /// `preset` starts from it (and takes its `name` unless it gives one); list items are trimmed
     /// and every field is validated, naming the line it is on.
-    pub fn from_file(path: &Path) -> Result<SweepConfig, String> {
-        let file = path.display();
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| format!("{file}: cannot read config: {e}"))?;
+    pub fn from_file(path: &Path) -> Result<SweepConfig, Error> {
+        let text =
+            std::fs::read_to_string(path).map_err(|e| Error::io(path, "cannot read config", e))?;
         if text.starts_with('\u{feff}') {
-            return Err(format!(
-                "{file}:1: the file starts with a byte-order mark (U+FEFF); save it as UTF-8 \
-                 without one"
-            ));
+            return Err(Error::Input {
+                file: path.to_path_buf(),
+                line: Some(1),
+                field: None,
+                message: "the file starts with a byte-order mark (U+FEFF); save it as UTF-8 \
+                          without one"
+                    .into(),
+            });
         }
-        let raw: ConfigFile = toml::from_str(&text).map_err(|e| {
-            let line = e.span().map(|s| line_of(&text, s.start));
-            let at = line.map_or(String::new(), |l| format!(":{l}"));
-            format!("{file}{at}: {}", e.message().trim_end())
-        })?;
-        let mut cfg = raw.into_config().map_err(|e| {
-            let (field, _) = e.split_once(':').unwrap_or((&e, ""));
-            format!("{file}:{}: {e}", field_line(&text, field))
-        })?;
+        let raw: ConfigFile = toml::from_str(&text).map_err(|e| toml_error(path, &text, &e))?;
+        let place = |e: Error| {
+            e.in_file(path, |field| {
+                Some(field_line(&text, field.split('/').next().unwrap_or(field)))
+            })
+        };
+        let mut cfg = raw.into_config().map_err(place)?;
         cfg.normalise();
-        cfg.validate().map_err(|e| {
-            let (field, _) = e.split_once(':').unwrap_or((&e, ""));
-            let field = field.split('/').next().unwrap_or(field);
-            format!("{file}:{}: {e}", field_line(&text, field))
-        })?;
+        cfg.validate().map_err(place)?;
         Ok(cfg)
     }
 
@@ -346,8 +345,8 @@ impl SweepConfig {
     }
 
     /// Checks every field before anything runs; the message names the field at fault.
-    pub fn validate(&self) -> Result<(), String> {
-        scenarios::files::check_id(&self.name).map_err(|e| format!("name: {e}"))?;
+    pub fn validate(&self) -> Result<(), Error> {
+        scenarios::files::check_id(&self.name).map_err(|e| Error::config("name", e))?;
         no_repeats("planners", &self.planners)?;
         no_repeats("families", &self.families)?;
         no_repeats("obstacles", &self.obstacles)?;
@@ -358,28 +357,37 @@ impl SweepConfig {
             .collect();
         for f in &self.families {
             if scenarios::generators::Family::from_name(f).is_none() {
-                return Err(format!(
-                    "families: unknown family `{f}`{} (known: {})",
-                    crate::suggest::hint(f, families.iter().copied()),
-                    families.join(", ")
+                return Err(Error::config(
+                    "families",
+                    format!(
+                        "unknown family `{f}`{} (known: {})",
+                        crate::suggest::hint(f, families.iter().copied()),
+                        families.join(", ")
+                    ),
                 ));
             }
         }
         self.validate_external()?;
-        self.check_planner_names()
-            .map_err(|e| format!("planners: {e}"))?;
+        self.check_planner_names()?;
         if self.planners.is_empty() {
-            return Err("planners: at least one planner is needed".into());
+            return Err(Error::config("planners", "at least one planner is needed"));
         }
         if self.families.is_empty() && self.movingai.is_empty() {
-            return Err("families: at least one family (or a movingai entry) is needed".into());
+            return Err(Error::config(
+                "families",
+                "at least one family (or a movingai entry) is needed",
+            ));
         }
         if !self.families.is_empty() && (self.obstacles.is_empty() || self.maps == 0) {
-            return Err("obstacles and maps: at least one count and one map are needed".into());
+            return Err(Error::config(
+                "obstacles and maps",
+                "at least one count and one map are needed",
+            ));
         }
         if let Some(&n) = self.obstacles.iter().find(|&&n| n > MAX_OBSTACLES) {
-            return Err(format!(
-                "obstacles: {n} obstacles is more than the {MAX_OBSTACLES} a sweep allows"
+            return Err(Error::config(
+                "obstacles",
+                format!("{n} obstacles is more than the {MAX_OBSTACLES} a sweep allows"),
             ));
         }
         limits::check_at_most("maps", self.maps, MAX_MAPS)?;
@@ -387,12 +395,11 @@ impl SweepConfig {
         limits::check_count("repeats", self.repeats as usize, MAX_REPEATS as usize)?;
         limits::check_timeout("timeout_s", self.timeout_s)?;
         self.check_size()?;
+        let size = |e: String| Error::config("width/height/cell_size", e);
         let world = scenarios::World::new(self.width, self.height, self.cell_size, Vec::new())
-            .map_err(|e| format!("width/height/cell_size: {e}"))?;
-        check_reference_timeout(self.reference_timeout_s)
-            .map_err(|e| format!("reference_timeout_s: {e}"))?;
-        scenarios::check_memory(&world, self.max_memory_mb())
-            .map_err(|e| format!("width/height/cell_size: {e}"))?;
+            .map_err(|e| size(e.to_string()))?;
+        check_reference_timeout(self.reference_timeout_s)?;
+        scenarios::check_memory(&world, self.max_memory_mb()).map_err(|e| size(e.to_string()))?;
         Ok(())
     }
 
@@ -404,7 +411,7 @@ impl SweepConfig {
 
     /// Bounds the sweep's generated scenarios and its runs (all scenarios are built before the
     /// first run, so an unbounded product would exhaust memory first).
-    fn check_size(&self) -> Result<(), String> {
+    fn check_size(&self) -> Result<(), Error> {
         use crate::limits::{MAX_RUNS, MAX_SCENARIOS};
         let scenarios = self
             .families
@@ -412,18 +419,24 @@ impl SweepConfig {
             .saturating_mul(self.obstacles.len())
             .saturating_mul(self.maps);
         if scenarios > MAX_SCENARIOS {
-            return Err(format!(
-                "maps: families x obstacle counts x maps makes {scenarios} scenarios, more than \
-                 the limit of {MAX_SCENARIOS}"
+            return Err(Error::config(
+                "maps",
+                format!(
+                    "families x obstacle counts x maps makes {scenarios} scenarios, more than \
+                     the limit of {MAX_SCENARIOS}"
+                ),
             ));
         }
         let runs = scenarios
             .saturating_mul(self.queries)
             .saturating_mul(self.planners.len());
         if runs > MAX_RUNS {
-            return Err(format!(
-                "queries: scenarios x queries x planners makes {runs} runs, more than the limit \
-                 of {MAX_RUNS}"
+            return Err(Error::config(
+                "queries",
+                format!(
+                    "scenarios x queries x planners makes {runs} runs, more than the limit of \
+                     {MAX_RUNS}"
+                ),
             ));
         }
         Ok(())
@@ -432,15 +445,18 @@ impl SweepConfig {
 
 impl ConfigFile {
     /// The preset named (or, without one, an all-required config) with the given fields set.
-    fn into_config(self) -> Result<SweepConfig, String> {
+    fn into_config(self) -> Result<SweepConfig, Error> {
         let mut cfg = match &self.preset {
             Some(p) => {
                 let p = p.trim();
                 SweepConfig::preset(p).ok_or_else(|| {
-                    format!(
-                        "preset: unknown preset `{p}`{} (known: {})",
-                        crate::suggest::hint(p, PRESETS),
-                        PRESETS.join(", ")
+                    Error::config(
+                        "preset",
+                        format!(
+                            "unknown preset `{p}`{} (known: {})",
+                            crate::suggest::hint(p, PRESETS),
+                            PRESETS.join(", ")
+                        ),
                     )
                 })?
             }
@@ -456,12 +472,13 @@ impl ConfigFile {
                     self.planners.is_some(),
                 ];
                 if let Some(k) = given.iter().position(|g| !g) {
-                    return Err(format!(
-                        "{}: missing (every config needs it unless it names a `preset`)",
-                        REQUIRED[k]
+                    return Err(Error::config(
+                        REQUIRED[k],
+                        "missing (every config needs it unless it names a `preset`)",
                     ));
                 }
-                let mut base = SweepConfig::preset("fig14").ok_or("preset: no fig14 preset")?;
+                let mut base = SweepConfig::preset("fig14")
+                    .ok_or_else(|| Error::config("preset", "no fig14 preset"))?;
                 base.movingai.clear();
                 base
             }
@@ -496,6 +513,32 @@ impl ConfigFile {
     }
 }
 
+/// A TOML parse error of the config `file` (whose text is `text`): its line, and the key set on
+/// that line as the field when there is one.
+fn toml_error(file: &Path, text: &str, e: &toml::de::Error) -> Error {
+    let line = e.span().map(|s| line_of(text, s.start));
+    let message = e.message().trim_end().to_string();
+    let key = line
+        .and_then(|l| text.lines().nth(l - 1))
+        .and_then(|l| l.split_once('='))
+        .map(|(k, _)| k.trim())
+        .filter(|k| !k.is_empty() && !k.starts_with(['#', '[']));
+    match key {
+        Some(field) => Error::Config {
+            file: Some(file.to_path_buf()),
+            line,
+            field: field.to_string(),
+            message,
+        },
+        None => Error::Input {
+            file: file.to_path_buf(),
+            line,
+            field: None,
+            message,
+        },
+    }
+}
+
 /// The 1-based line of byte offset `at` in `text`.
 fn line_of(text: &str, at: usize) -> usize {
     text[..at.min(text.len())].matches('\n').count() + 1
@@ -514,28 +557,32 @@ fn field_line(text: &str, field: &str) -> usize {
 
 impl SweepConfig {
     /// `Err` naming the first planner that is neither built in nor an `external` entry.
-    pub fn check_planner_names(&self) -> Result<(), String> {
+    pub fn check_planner_names(&self) -> Result<(), Error> {
         let known = |p: &String| {
             self.external.iter().any(|e| &e.name == p) || planners::catalogue::find(p).is_some()
         };
         match self.planners.iter().find(|p| !known(p)) {
-            Some(p) => Err(unknown_planner(p)),
+            Some(p) => Err(Error::config("planners", unknown_planner(p))),
             None => Ok(()),
         }
     }
 
     /// External entries: valid specs, names unique and distinct from the built-in planners.
-    pub fn validate_external(&self) -> Result<(), String> {
+    pub fn validate_external(&self) -> Result<(), Error> {
         for (k, e) in self.external.iter().enumerate() {
-            e.spec().map_err(|why| format!("external[{k}]: {why}"))?;
+            let field = format!("external[{k}]");
+            e.spec().map_err(|why| why.for_field(&field))?;
             if planners::catalogue::find(&e.name).is_some() {
-                return Err(format!(
-                    "external[{k}]: `{}` is a built-in planner's name; choose another",
-                    e.name
+                return Err(Error::config(
+                    field,
+                    format!("`{}` is a built-in planner's name; choose another", e.name),
                 ));
             }
             if self.external[..k].iter().any(|o| o.name == e.name) {
-                return Err(format!("external[{k}]: `{}` is defined twice", e.name));
+                return Err(Error::config(
+                    field,
+                    format!("`{}` is defined twice", e.name),
+                ));
             }
         }
         Ok(())
@@ -545,12 +592,13 @@ impl SweepConfig {
 /// The longest reference time limit accepted, seconds (a week).
 pub const MAX_REFERENCE_TIMEOUT_S: f64 = 604_800.0;
 
-/// `Err` with the reason unless `secs` is absent or a number of seconds in
-/// `[0, MAX_REFERENCE_TIMEOUT_S]`.
-pub fn check_reference_timeout(secs: Option<f64>) -> Result<(), String> {
+/// `Err` naming the field `reference_timeout_s` unless `secs` is absent or a number of
+/// seconds in `[0, MAX_REFERENCE_TIMEOUT_S]`.
+pub fn check_reference_timeout(secs: Option<f64>) -> Result<(), Error> {
     match secs {
-        Some(s) if !(0.0..=MAX_REFERENCE_TIMEOUT_S).contains(&s) => Err(format!(
-            "must be 0 (skip the reference) to {MAX_REFERENCE_TIMEOUT_S} seconds, got {s}"
+        Some(s) if !(0.0..=MAX_REFERENCE_TIMEOUT_S).contains(&s) => Err(Error::config(
+            "reference_timeout_s",
+            format!("must be 0 (skip the reference) to {MAX_REFERENCE_TIMEOUT_S} seconds, got {s}"),
         )),
         _ => Ok(()),
     }
@@ -569,14 +617,14 @@ impl SweepConfig {
 }
 
 /// Refuses a list that names one value twice (its runs would be recorded, and counted, twice);
-/// `field` names the list in the message.
+/// `field` names the list (config field or flag) in the error.
 pub fn no_repeats<T: PartialEq + std::fmt::Display>(
     field: &str,
     values: &[T],
-) -> Result<(), String> {
+) -> Result<(), Error> {
     for (k, v) in values.iter().enumerate() {
         if values[..k].contains(v) {
-            return Err(format!("{field}: `{v}` is listed twice"));
+            return Err(Error::config(field, format!("`{v}` is listed twice")));
         }
     }
     Ok(())
@@ -642,13 +690,15 @@ mod tests {
         assert!(
             cfg.validate()
                 .unwrap_err()
-                .starts_with("planners: unknown planner `dstar`")
+                .to_string()
+                .starts_with("error: planners: unknown planner `dstar`")
         );
         let mut cfg = SweepConfig::preset("smoke").unwrap();
         cfg.cell_size = 1e-5;
         assert!(
             cfg.validate()
                 .unwrap_err()
+                .to_string()
                 .contains("limit of 100000000 cells")
         );
         let mut cfg = SweepConfig::preset("smoke").unwrap();
@@ -656,7 +706,8 @@ mod tests {
         assert!(
             cfg.validate()
                 .unwrap_err()
-                .starts_with("families: unknown family")
+                .to_string()
+                .starts_with("error: families: unknown family")
         );
     }
 
@@ -665,24 +716,29 @@ mod tests {
         let mut cfg = SweepConfig::preset("smoke").unwrap();
         cfg.planners = vec!["astar".into(), "astar".into()];
         assert_eq!(
-            cfg.validate().unwrap_err(),
-            "planners: `astar` is listed twice"
+            cfg.validate().unwrap_err().to_string(),
+            "error: planners: `astar` is listed twice"
         );
         let mut cfg = SweepConfig::preset("smoke").unwrap();
         cfg.obstacles = vec![5, 5];
         assert_eq!(
-            cfg.validate().unwrap_err(),
-            "obstacles: `5` is listed twice"
+            cfg.validate().unwrap_err().to_string(),
+            "error: obstacles: `5` is listed twice"
         );
         let mut cfg = SweepConfig::preset("smoke").unwrap();
         cfg.families = vec!["mixed".into(), "mixed".into()];
         assert_eq!(
-            cfg.validate().unwrap_err(),
-            "families: `mixed` is listed twice"
+            cfg.validate().unwrap_err().to_string(),
+            "error: families: `mixed` is listed twice"
         );
         let mut cfg = SweepConfig::preset("smoke").unwrap();
         cfg.name = "../../evil".into();
-        assert!(cfg.validate().unwrap_err().starts_with("name: "));
+        assert!(
+            cfg.validate()
+                .unwrap_err()
+                .to_string()
+                .starts_with("error: name: ")
+        );
     }
 
     #[test]
@@ -699,7 +755,14 @@ mod tests {
         )
         .unwrap();
         let err = SweepConfig::from_file(&path).unwrap_err();
-        assert!(err.contains("c.toml:3"), "{err}");
+        assert!(
+            matches!(&err, Error::Config { line: Some(3), field, .. } if field == "obstacles"),
+            "{err:?}"
+        );
+        assert!(err.to_string().contains("c.toml:3: obstacles: "), "{err}");
+        std::fs::write(&path, "name = \"x\"\n[[oops\n").unwrap();
+        let err = SweepConfig::from_file(&path).unwrap_err();
+        assert!(matches!(err, Error::Input { line: Some(2), .. }), "{err:?}");
         std::fs::remove_dir_all(&dir).unwrap();
     }
 
@@ -721,13 +784,13 @@ mod tests {
         std::fs::write(&path, "preset = \"smoke\"\nname = \"mine\"\n").unwrap();
         assert_eq!(SweepConfig::from_file(&path).unwrap().name, "mine");
         std::fs::write(&path, "\n\npreset = \"smok\"\n").unwrap();
-        let err = SweepConfig::from_file(&path).unwrap_err();
+        let err = SweepConfig::from_file(&path).unwrap_err().to_string();
         assert!(
             err.contains("c.toml:3: preset: unknown preset `smok` (did you mean `smoke`?)"),
             "{err}"
         );
         std::fs::write(&path, "preset = \"smoke\"\nrepeats = 0\n").unwrap();
-        let err = SweepConfig::from_file(&path).unwrap_err();
+        let err = SweepConfig::from_file(&path).unwrap_err().to_string();
         assert!(err.ends_with("c.toml:2: repeats: at least 1"), "{err}");
     }
 

@@ -3,6 +3,7 @@
 //! - [`cli`]: the command line (clap), every flag with its default.
 //! - [`commands`]: the subcommands `sweep`, `run`, `gen`, `movingai`.
 //! - [`config`]: presets, TOML configs and their validation.
+//! - [`error`]: [`Error`], why a command failed (file, line, field) and its exit code.
 //! - [`sweep`]: scenarios of a config, shards, the parallel run with progress and the reports.
 //! - [`runner`]: per scenario, the exact reference, then each planner, each path validated.
 //! - [`execute`]: one planner on one world in its own thread: timing, panics, time limits.
@@ -10,7 +11,7 @@
 //! - [`validate`]: the exact validator (parry2d-f64) that decides `ok` versus `invalid`.
 //! - [`metrics`]: length, turning, ratios, medians.
 //! - [`output`]: streaming `runs.csv` / `paths.jsonl`, resume, atomic whole-file writes.
-//! - [`manifest`]: the run manifest (`manifest.json`).
+//! - [`manifest`]: the run manifest (`manifest.json`, the struct [`reports::Manifest`]).
 //! - [`merge`]: joining shard folders.
 //! - [`report`]: summary, plots, gallery and `index.html` of a run folder.
 //! - [`registry`]: planner names.
@@ -25,6 +26,7 @@ pub mod calibrate;
 pub mod cli;
 pub mod commands;
 pub mod config;
+pub mod error;
 pub mod execute;
 pub mod external;
 pub mod limits;
@@ -40,33 +42,7 @@ pub mod suggest;
 pub mod sweep;
 pub mod validate;
 
+pub use error::Error;
+
 #[global_allocator]
 static ALLOCATOR: alloc_counter::CountingAllocator = alloc_counter::CountingAllocator;
-
-/// Why a command did not succeed, and its exit code.
-#[derive(Debug, thiserror::Error)]
-pub enum Failure {
-    /// Bad flags, config or input files (exit 2).
-    #[error("error: {0}")]
-    Usage(String),
-    /// Reading or writing outputs failed (exit 2).
-    #[error("error: {0}")]
-    Io(String),
-    /// A regression or failure was found (exit 1).
-    #[error("{0}")]
-    Found(String),
-    /// Ctrl-C stopped the run (exit 130); finished rows are kept.
-    #[error("interrupted: finished runs are kept; complete them with --resume")]
-    Interrupted,
-}
-
-impl Failure {
-    /// The process exit code.
-    pub fn exit_code(&self) -> u8 {
-        match self {
-            Failure::Usage(_) | Failure::Io(_) => 2,
-            Failure::Found(_) => 1,
-            Failure::Interrupted => 130,
-        }
-    }
-}

@@ -4,6 +4,8 @@
 //! The bounds keep every product the sweep computes (runs, time budgets, allocations sized by a
 //! count) far from overflow and from exhausting memory before the first run starts.
 
+use crate::Error;
+
 /// The longest per-run time limit, seconds (one day).
 pub const MAX_TIMEOUT_S: f64 = 86_400.0;
 
@@ -31,40 +33,49 @@ pub use scenarios::generators::MAX_OBSTACLES;
 
 /// Checks a per-run time limit: positive, finite and at most [`MAX_TIMEOUT_S`]. `field` is the
 /// flag or config field named in the error.
-pub fn check_timeout(field: &str, seconds: f64) -> Result<(), String> {
+pub fn check_timeout(field: &str, seconds: f64) -> Result<(), Error> {
     if !(seconds.is_finite() && seconds > 0.0) {
-        return Err(format!(
-            "{field}: must be a positive number of seconds, got {}",
-            number(seconds)
+        return Err(Error::config(
+            field,
+            format!(
+                "must be a positive number of seconds, got {}",
+                number(seconds)
+            ),
         ));
     }
     if seconds > MAX_TIMEOUT_S {
-        return Err(format!(
-            "{field}: {} s is more than the limit of {MAX_TIMEOUT_S} s (one day)",
-            number(seconds)
+        return Err(Error::config(
+            field,
+            format!(
+                "{} s is more than the limit of {MAX_TIMEOUT_S} s (one day)",
+                number(seconds)
+            ),
         ));
     }
     Ok(())
 }
 
 /// Checks that `value` of `field` lies in `1..=max`.
-pub fn check_count(field: &str, value: usize, max: usize) -> Result<(), String> {
+pub fn check_count(field: &str, value: usize, max: usize) -> Result<(), Error> {
     if value == 0 {
-        return Err(format!("{field}: at least 1"));
+        return Err(Error::config(field, "at least 1"));
     }
     check_at_most(field, value, max)
 }
 
 /// Checks that `value` of `field` is at most `max`.
-pub fn check_at_most(field: &str, value: usize, max: usize) -> Result<(), String> {
+pub fn check_at_most(field: &str, value: usize, max: usize) -> Result<(), Error> {
     if value > max {
-        return Err(format!("{field}: {value} is more than the limit of {max}"));
+        return Err(Error::config(
+            field,
+            format!("{value} is more than the limit of {max}"),
+        ));
     }
     Ok(())
 }
 
 /// Checks a thread count: 0 (one per core) up to [`MAX_THREADS`].
-pub fn check_threads(field: &str, threads: usize) -> Result<(), String> {
+pub fn check_threads(field: &str, threads: usize) -> Result<(), Error> {
     check_at_most(field, threads, MAX_THREADS)
 }
 
@@ -90,10 +101,10 @@ mod tests {
     fn timeouts_are_bounded() {
         assert!(check_timeout("--timeout", 10.0).is_ok());
         assert!(check_timeout("--timeout", MAX_TIMEOUT_S).is_ok());
-        let err = check_timeout("--timeout", 1e300).unwrap_err();
+        let err = check_timeout("--timeout", 1e300).unwrap_err().to_string();
         assert_eq!(
             err,
-            "--timeout: 1e300 s is more than the limit of 86400 s (one day)"
+            "error: --timeout: 1e300 s is more than the limit of 86400 s (one day)"
         );
         for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
             assert!(check_timeout("timeout_s", bad).is_err(), "{bad}");
@@ -103,12 +114,14 @@ mod tests {
     #[test]
     fn counts_name_their_field() {
         assert_eq!(
-            check_count("--maps", 0, MAX_MAPS).unwrap_err(),
-            "--maps: at least 1"
+            check_count("--maps", 0, MAX_MAPS).unwrap_err().to_string(),
+            "error: --maps: at least 1"
         );
         assert_eq!(
-            check_count("--maps", MAX_MAPS + 1, MAX_MAPS).unwrap_err(),
-            "--maps: 10001 is more than the limit of 10000"
+            check_count("--maps", MAX_MAPS + 1, MAX_MAPS)
+                .unwrap_err()
+                .to_string(),
+            "error: --maps: 10001 is more than the limit of 10000"
         );
         assert!(check_threads("--threads", 0).is_ok());
         assert!(check_threads("--threads", 100_000).is_err());

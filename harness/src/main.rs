@@ -8,7 +8,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 
 use clap::Parser;
 use harness::cli::{Cli, Command, SweepArgs};
-use harness::{Failure, commands};
+use harness::{Error, commands};
 
 fn main() -> ExitCode {
     quiet_planner_panics();
@@ -32,9 +32,7 @@ fn main() -> ExitCode {
         Command::Gen(a) => commands::gen_scenario(&a),
         Command::Merge(a) => harness::merge::merge(&a.dirs, &a.out).and_then(report_where),
         Command::Compare(a) => commands::compare(&a),
-        Command::Report(a) => harness::report::draw_dir(&a.dir)
-            .map_err(Failure::Io)
-            .and_then(|_| report_where(a.dir)),
+        Command::Report(a) => harness::report::draw_dir(&a.dir).and_then(|_| report_where(a.dir)),
     };
     harness::external::kill_all();
     match result {
@@ -46,7 +44,7 @@ fn main() -> ExitCode {
     }
 }
 
-fn report_where(dir: std::path::PathBuf) -> Result<(), Failure> {
+fn report_where(dir: std::path::PathBuf) -> Result<(), Error> {
     harness::stdout::println(&format!(
         "pathbench: records in {0}/runs.csv, report at {0}/index.html",
         dir.display()

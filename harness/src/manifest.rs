@@ -1,101 +1,43 @@
 //! `manifest.json`: what produced a run folder (version, git revision, compiler, CPU, threads,
-//! seed, the whole config, start and end time) and whether the run completed.
+//! seed, the whole config, start and end time) and whether the run completed. The struct is
+//! [`reports::Manifest`], shared with every reader; here it is started and checked on resume.
 
 use std::path::Path;
 use std::time::{SystemTime, UNIX_EPOCH};
 
-use serde::{Deserialize, Serialize};
-
+use crate::Error;
 use crate::config::SweepConfig;
-use crate::output::write_atomic;
 use crate::sweep::Shard;
 
-/// The manifest of a run folder.
-#[derive(Debug, Clone, Serialize, Deserialize, PartialEq)]
-pub struct Manifest {
-    /// pathbench version.
-    pub version: String,
-    /// Git revision the binary was built from.
-    pub git_revision: String,
-    /// `rustc --version` of the build.
-    pub rustc: String,
-    /// CPU model.
-    pub cpu: String,
-    /// Logical cores of the machine.
-    pub cores: usize,
-    /// Worker threads used.
-    pub threads: usize,
-    /// The base seed.
-    pub seed: u64,
-    /// `K/N` when sharded.
-    pub shard: Option<String>,
-    /// The command line.
-    pub command: String,
-    /// Start time, UTC (RFC 3339).
-    pub started: String,
-    /// End time, UTC, once finished.
-    pub finished: Option<String>,
-    /// True once every run finished and the reports were drawn.
-    pub complete: bool,
-    /// True when Ctrl-C stopped the run (resume it with `--resume`).
-    pub interrupted: bool,
-    /// The calibration workload's median time in this process, ns ([`crate::calibrate`]):
-    /// `compare` divides planner times by it.
-    pub calibration_ns: u64,
-    /// Scenario ids of this run, in sweep order.
-    pub scenarios: Vec<String>,
-    /// The whole config.
-    pub config: SweepConfig,
-}
+/// The manifest of a run folder, its config the harness's [`SweepConfig`].
+pub type Manifest = reports::Manifest<SweepConfig>;
 
-impl Manifest {
-    /// A manifest for a run starting now.
-    pub fn new(
-        cfg: &SweepConfig,
-        threads: usize,
-        shard: Option<Shard>,
-        command: &str,
-        scenarios: Vec<String>,
-    ) -> Manifest {
-        Manifest {
-            version: env!("CARGO_PKG_VERSION").to_string(),
-            git_revision: env!("PATHBENCH_GIT_REV").to_string(),
-            rustc: env!("PATHBENCH_RUSTC").to_string(),
-            cpu: cpu_model(),
-            cores: std::thread::available_parallelism().map_or(1, |n| n.get()),
-            threads,
-            seed: cfg.seed,
-            shard: shard.map(|s| format!("{}/{}", s.index, s.count)),
-            command: command.to_string(),
-            started: utc_now(),
-            finished: None,
-            complete: false,
-            interrupted: false,
-            calibration_ns: 0,
-            scenarios,
-            config: cfg.clone(),
-        }
-    }
-
-    /// Marks the run finished (or interrupted).
-    pub fn finish(&mut self, interrupted: bool) {
-        self.finished = Some(utc_now());
-        self.interrupted = interrupted;
-        self.complete = !interrupted;
-    }
-
-    /// Writes `dir/manifest.json` atomically.
-    pub fn write(&self, dir: &Path) -> std::io::Result<()> {
-        let text = serde_json::to_string_pretty(self).map_err(std::io::Error::other)?;
-        write_atomic(&dir.join("manifest.json"), text.as_bytes())
-    }
-
-    /// Reads `dir/manifest.json`.
-    pub fn read(dir: &Path) -> Result<Manifest, String> {
-        let path = dir.join("manifest.json");
-        let text =
-            std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-        serde_json::from_str(&text).map_err(|e| format!("{}:{}: {e}", path.display(), e.line()))
+/// A manifest for a run of `cfg` starting now: `threads` workers, `shard` of the sweep (none
+/// for a whole one), the `command` line, and the `scenarios` ids in sweep order.
+pub fn start(
+    cfg: &SweepConfig,
+    threads: usize,
+    shard: Option<Shard>,
+    command: &str,
+    scenarios: Vec<String>,
+) -> Manifest {
+    Manifest {
+        version: env!("CARGO_PKG_VERSION").to_string(),
+        git_revision: env!("PATHBENCH_GIT_REV").to_string(),
+        rustc: env!("PATHBENCH_RUSTC").to_string(),
+        cpu: cpu_model(),
+        cores: std::thread::available_parallelism().map_or(1, |n| n.get()),
+        threads,
+        seed: cfg.seed,
+        shard: shard.map(|s| format!("{}/{}", s.index, s.count)),
+        command: command.to_string(),
+        started: utc_now(),
+        finished: None,
+        complete: false,
+        interrupted: false,
+        calibration_ns: 0,
+        scenarios,
+        config: cfg.clone(),
     }
 }
 
@@ -107,25 +49,28 @@ pub fn check_resume(
     cfg: &SweepConfig,
     shard: Option<Shard>,
     ids: &[String],
-) -> Result<(), String> {
-    let path = dir.join("manifest.json");
+) -> Result<(), Error> {
+    let path = reports::run_folder::manifest_file(dir);
     if !path.exists() {
         return Ok(());
     }
     let old = Manifest::read(dir)?;
     let differ = |field: &str, here: &serde_json::Value, there: &serde_json::Value| {
-        format!(
-            "--resume: {field} is {} here but {} in {}",
-            shown(here),
-            shown(there),
-            path.display()
+        Error::config(
+            "--resume",
+            format!(
+                "{field} is {} here but {} in {}",
+                shown(here),
+                shown(there),
+                path.display()
+            ),
         )
     };
     let shard = shard.map(|s| format!("{}/{}", s.index, s.count));
     if shard != old.shard {
         return Err(differ("shard", &shard.into(), &old.shard.into()));
     }
-    let (here, there) = (to_fields(cfg)?, to_fields(&old.config)?);
+    let (here, there) = (to_fields(cfg), to_fields(&old.config));
     for (field, value) in &here {
         let recorded = there.get(field).unwrap_or(&serde_json::Value::Null);
         if value != recorded {
@@ -133,19 +78,23 @@ pub fn check_resume(
         }
     }
     if ids != old.scenarios.as_slice() {
-        return Err(format!(
-            "--resume: the scenario ids differ from those recorded in {}",
-            path.display()
+        return Err(Error::config(
+            "--resume",
+            format!(
+                "the scenario ids differ from those recorded in {}",
+                path.display()
+            ),
         ));
     }
     Ok(())
 }
 
-/// The fields of a config as a JSON object.
-fn to_fields(cfg: &SweepConfig) -> Result<serde_json::Map<String, serde_json::Value>, String> {
-    match serde_json::to_value(cfg).map_err(|e| e.to_string())? {
-        serde_json::Value::Object(m) => Ok(m),
-        other => Err(format!("config serialised as {other}")),
+/// The fields of a config as a JSON object (empty if it would not serialise as one, which a
+/// struct of plain fields always does).
+fn to_fields(cfg: &SweepConfig) -> serde_json::Map<String, serde_json::Value> {
+    match serde_json::to_value(cfg) {
+        Ok(serde_json::Value::Object(m)) => m,
+        _ => serde_json::Map::new(),
     }
 }
 
@@ -202,6 +151,31 @@ pub fn format_utc(secs: u64) -> String {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_written_manifest_reads_back() {
+        let dir = tempfile::tempdir().unwrap();
+        let cfg = SweepConfig::preset("ci").unwrap();
+        let mut m = start(&cfg, 1, None, "pathbench sweep", vec!["a".into()]);
+        m.calibration_ns = 5;
+        m.finish(utc_now(), false);
+        m.write(dir.path()).unwrap();
+        assert_eq!(Manifest::read(dir.path()).unwrap(), m);
+        let loose: reports::Manifest = reports::Manifest::read(dir.path()).unwrap();
+        assert_eq!(loose.config.name, "ci");
+        assert_eq!((loose.complete, loose.calibration_ns), (true, 5));
+    }
+
+    #[test]
+    fn the_committed_baseline_manifest_reads_with_its_config() {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../baselines/ci");
+        let m = Manifest::read(&dir).unwrap();
+        assert_eq!(m.config.name, "ci");
+        assert_eq!(
+            m.config.movingai,
+            SweepConfig::preset("ci").unwrap().movingai
+        );
+    }
 
     #[test]
     fn utc_formatting() {

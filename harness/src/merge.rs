@@ -7,22 +7,21 @@ use std::path::{Path, PathBuf};
 
 use reports::{COLUMNS, RunRecord, read_runs};
 
-use crate::Failure;
+use crate::Error;
 use crate::manifest::Manifest;
-use crate::output::{committed_lines, path_key, prepare_dir, read_path_lines, write_atomic};
+use crate::output::{committed_lines, prepare_dir, read_path_lines, write_atomic};
 use crate::runner::DoneSet;
 
 /// Merges `dirs` into `out` and draws its reports.
-pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<PathBuf, Failure> {
+pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<PathBuf, Error> {
     let manifests = dirs
         .iter()
         .map(|d| Manifest::read(d))
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(Failure::Usage)?;
+        .collect::<Result<Vec<_>, _>>()?;
     let first = &manifests[0];
     for (m, d) in manifests.iter().zip(dirs).skip(1) {
         if m.config != first.config {
-            return Err(Failure::Usage(format!(
+            return Err(Error::usage(format!(
                 "{}: its config differs from {}'s; only shards of one sweep can be merged",
                 d.display(),
                 dirs[0].display()
@@ -38,7 +37,7 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<PathBuf, Failure> {
         .collect();
     let mut records: BTreeMap<(String, usize, usize, String), RunRecord> = BTreeMap::new();
     for d in dirs {
-        for r in read_runs(&d.join("runs.csv")).map_err(|e| Failure::Usage(e.to_string()))? {
+        for r in read_runs(&d.join("runs.csv"))? {
             let key = (
                 r.scenario.clone(),
                 r.query,
@@ -46,7 +45,7 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<PathBuf, Failure> {
                 r.planner.clone(),
             );
             if records.insert(key, r.clone()).is_some() {
-                return Err(Failure::Usage(format!(
+                return Err(Error::usage(format!(
                     "{}: run ({}, query {}, {}) is recorded twice among the shards",
                     d.display(),
                     r.scenario,
@@ -56,9 +55,9 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<PathBuf, Failure> {
             }
         }
     }
-    prepare_dir(out, false, false).map_err(Failure::Usage)?;
+    prepare_dir(out, false, false)?;
     write_runs(out, records.values())
-        .map_err(|e| Failure::Io(format!("{}: {e}", out.join("runs.csv").display())))?;
+        .map_err(|e| Error::io(out.join("runs.csv"), "cannot write", e))?;
     let keys = records.values().map(RunRecord::key).collect();
     merge_paths(dirs, out, &order, &keys)?;
     copy_scenarios(dirs, out)?;
@@ -72,10 +71,8 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<PathBuf, Failure> {
     manifest.complete = manifests.iter().all(|m| m.complete);
     manifest.interrupted = manifests.iter().any(|m| m.interrupted);
     manifest.command = format!("merge of {} shards", dirs.len());
-    manifest
-        .write(out)
-        .map_err(|e| Failure::Io(e.to_string()))?;
-    crate::report::draw_dir(out).map_err(Failure::Io)?;
+    manifest.write(out)?;
+    crate::report::draw_dir(out)?;
     Ok(out.to_path_buf())
 }
 
@@ -104,39 +101,41 @@ fn merge_paths(
     out: &Path,
     order: &HashMap<&str, usize>,
     keys: &DoneSet,
-) -> Result<(), Failure> {
+) -> Result<(), Error> {
     let mut all = Vec::new();
     for d in dirs {
         let path = d.join("paths.jsonl");
         if !path.exists() {
             continue;
         }
-        all.extend(
-            read_path_lines(&path).map_err(|e| Failure::Io(format!("{}: {e}", path.display())))?,
-        );
+        all.extend(read_path_lines(&path).map_err(|e| Error::io(&path, "cannot read", e))?);
     }
     let mut lines: Vec<((String, usize, usize), String)> = committed_lines(all, keys)
         .into_iter()
-        .filter_map(|line| {
-            let (scenario, query, planner) = path_key(&line)?;
-            let rank = order.get(planner.as_str()).copied().unwrap_or(usize::MAX);
-            Some(((scenario, query, rank), line))
+        .map(|(p, line)| {
+            let rank = order.get(p.planner.as_str()).copied().unwrap_or(usize::MAX);
+            ((p.scenario, p.query, rank), line)
         })
         .collect();
     lines.sort();
     let text: String = lines.into_iter().map(|(_, l)| l + "\n").collect();
-    write_atomic(&out.join("paths.jsonl"), text.as_bytes()).map_err(|e| Failure::Io(e.to_string()))
+    let path = out.join("paths.jsonl");
+    write_atomic(&path, text.as_bytes()).map_err(|e| Error::io(&path, "cannot write", e))
 }
 
-fn copy_scenarios(dirs: &[PathBuf], out: &Path) -> Result<(), Failure> {
+/// Copies every shard's scenario files into `out/scenarios`, each written whole
+/// ([`write_atomic`]).
+fn copy_scenarios(dirs: &[PathBuf], out: &Path) -> Result<(), Error> {
     for d in dirs {
         let Ok(entries) = std::fs::read_dir(d.join("scenarios")) else {
             continue;
         };
         for e in entries.flatten() {
+            let source = e.path();
+            let bytes =
+                std::fs::read(&source).map_err(|err| Error::io(&source, "cannot read", err))?;
             let target = out.join("scenarios").join(e.file_name());
-            std::fs::copy(e.path(), &target)
-                .map_err(|err| Failure::Io(format!("{}: {err}", target.display())))?;
+            write_atomic(&target, &bytes).map_err(|err| Error::io(&target, "cannot write", err))?;
         }
     }
     Ok(())

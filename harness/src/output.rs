@@ -5,11 +5,12 @@
 use std::collections::HashSet;
 use std::fs::{File, OpenOptions};
 use std::io::{BufRead, BufReader, Read, Seek, SeekFrom, Write};
-use std::path::{Component, Path, PathBuf};
+use std::path::{Path, PathBuf};
 
-use reports::{COLUMNS, RunRecord};
+use reports::{COLUMNS, PathLine, RunRecord};
 use scenarios::Point;
 
+use crate::Error;
 use crate::manifest::Manifest;
 use crate::runner::DoneSet;
 
@@ -30,30 +31,32 @@ const OUTPUT_NAMES: [&str; 6] = [
 /// a folder that holds outputs but no pathbench `manifest.json`, one whose `manifest.json` does
 /// not parse, and one that already holds records unless `resume` is set. `can_resume` says
 /// whether the command printing the error has a `--resume` flag to suggest.
-pub fn prepare_dir(dir: &Path, resume: bool, can_resume: bool) -> Result<(), String> {
+pub fn prepare_dir(dir: &Path, resume: bool, can_resume: bool) -> Result<(), Error> {
     let shown = dir.display();
     check_foreign(dir)?;
     std::fs::create_dir_all(dir.join("scenarios"))
-        .map_err(|e| format!("{shown}: cannot create the output folder: {e}"))?;
+        .map_err(|e| Error::io(dir, "cannot create the output folder", e))?;
     let probe = dir.join(".pathbench-write-test");
     File::create(&probe)
         .and_then(|_| std::fs::remove_file(&probe))
-        .map_err(|e| format!("{shown}: the output folder is not writable: {e}"))?;
+        .map_err(|e| Error::io(dir, "the output folder is not writable", e))?;
     if !resume && dir.join("runs.csv").exists() {
         let hint = if can_resume {
             "pass --resume to complete that run, or choose another --out"
         } else {
             "choose another --out"
         };
-        return Err(format!("{shown} already holds runs.csv: {hint}"));
+        return Err(Error::usage(format!(
+            "{shown} already holds runs.csv: {hint}"
+        )));
     }
     Ok(())
 }
 
 /// Refuses a folder with pathbench output names but no manifest, or with a corrupt manifest.
-fn check_foreign(dir: &Path) -> Result<(), String> {
-    if dir.join("manifest.json").exists() {
-        return Manifest::read(dir).map(|_| ());
+fn check_foreign(dir: &Path) -> Result<(), Error> {
+    if reports::run_folder::manifest_file(dir).exists() {
+        return Manifest::read(dir).map(|_| ()).map_err(Error::from);
     }
     let found = OUTPUT_NAMES.iter().find(|name| {
         let p = dir.join(name);
@@ -63,11 +66,11 @@ fn check_foreign(dir: &Path) -> Result<(), String> {
         }
     });
     match found {
-        Some(name) => Err(format!(
+        Some(name) => Err(Error::usage(format!(
             "{}: holds {name} but no manifest.json, so it is not a pathbench run folder: choose \
              another --out",
             dir.display()
-        )),
+        ))),
         None => Ok(()),
     }
 }
@@ -122,7 +125,8 @@ impl<W: Write> RecordSink<W> {
     }
 
     fn write_both(&mut self, record: &RunRecord, path: Option<&[Point]>) -> std::io::Result<()> {
-        self.paths.write_all(path_line(record, path).as_bytes())?;
+        self.paths
+            .write_all(path_line(record, path).to_line().as_bytes())?;
         self.paths.flush()?;
         self.runs.write_all(&record_line(record)?)?;
         self.runs.flush()
@@ -139,36 +143,30 @@ fn record_line(record: &RunRecord) -> std::io::Result<Vec<u8>> {
         .map_err(|e| std::io::Error::other(e.to_string()))
 }
 
-/// The `paths.jsonl` line of a run.
-pub fn path_line(record: &RunRecord, path: Option<&[Point]>) -> String {
-    let pts: Vec<[f64; 2]> = path.unwrap_or(&[]).iter().map(|p| [p.x, p.y]).collect();
-    let value = serde_json::json!({
-        "scenario": record.scenario,
-        "query": record.query,
-        "planner": record.planner,
-        "status": record.status.name(),
-        "length": record.length,
-        "path": pts,
-    });
-    format!("{value}\n")
+/// The `paths.jsonl` line of the run `record`, with the waypoints `path` returned (none when
+/// no path was).
+pub fn path_line(record: &RunRecord, path: Option<&[Point]>) -> PathLine {
+    PathLine {
+        scenario: record.scenario.clone(),
+        query: record.query,
+        planner: record.planner.clone(),
+        status: record.status,
+        length: record.length,
+        path: path.unwrap_or(&[]).to_vec(),
+    }
 }
 
-/// The `(scenario, query, planner)` key of a `paths.jsonl` line; `None` when it is not one.
-pub fn path_key(line: &str) -> Option<(String, usize, String)> {
-    let v: serde_json::Value = serde_json::from_str(line).ok()?;
-    Some((
-        v["scenario"].as_str()?.to_string(),
-        usize::try_from(v["query"].as_u64()?).ok()?,
-        v["planner"].as_str()?.to_string(),
-    ))
-}
-
-/// Of `lines`, those whose key is in `keys`, the first of each key only, in order.
-pub fn committed_lines(lines: Vec<String>, keys: &DoneSet) -> Vec<String> {
+/// Of the `paths.jsonl` texts `lines`, those that parse as a [`PathLine`] whose key is in
+/// `keys`, the first of each key only, in order, with their keys.
+pub fn committed_lines(lines: Vec<String>, keys: &DoneSet) -> Vec<(PathLine, String)> {
     let mut seen = DoneSet::new();
     lines
         .into_iter()
-        .filter(|l| path_key(l).is_some_and(|k| keys.contains(&k) && seen.insert(k)))
+        .filter_map(|l| Some((PathLine::parse(&l).ok()?, l)))
+        .filter(|(p, _)| {
+            let k = p.key();
+            keys.contains(&k) && seen.insert(k)
+        })
         .collect()
 }
 
@@ -181,14 +179,14 @@ pub fn repair(dir: &Path) -> std::io::Result<()> {
     if !paths.exists() {
         return Ok(());
     }
-    let keys = done_keys(dir).map_err(std::io::Error::other)?;
+    let keys = done_keys(dir).map_err(|e| std::io::Error::other(e.to_string()))?;
     let lines = read_path_lines(&paths)?;
     let count = lines.len();
     let kept = committed_lines(lines, &keys);
     if kept.len() == count {
         return Ok(());
     }
-    let text: String = kept.into_iter().map(|l| l + "\n").collect();
+    let text: String = kept.into_iter().map(|(_, l)| l + "\n").collect();
     write_atomic(&paths, text.as_bytes())
 }
 
@@ -209,13 +207,13 @@ fn truncate_partial_line(path: &Path) -> std::io::Result<()> {
 }
 
 /// The keys of the runs already in `dir/runs.csv` (empty when there is none, or it is empty).
-pub fn done_keys(dir: &Path) -> Result<DoneSet, String> {
+pub fn done_keys(dir: &Path) -> Result<DoneSet, Error> {
     let path = dir.join("runs.csv");
-    truncate_partial_line(&path).map_err(|e| format!("{}: {e}", path.display()))?;
+    truncate_partial_line(&path).map_err(|e| Error::io(&path, "cannot cut its partial line", e))?;
     if std::fs::metadata(&path).map_or(true, |m| m.len() == 0) {
         return Ok(DoneSet::new());
     }
-    let records = reports::read_runs(&path).map_err(|e| e.to_string())?;
+    let records = reports::read_runs(&path)?;
     Ok(records.iter().map(RunRecord::key).collect())
 }
 
@@ -225,28 +223,28 @@ pub fn read_path_lines(path: &Path) -> std::io::Result<Vec<String>> {
     BufReader::new(f).lines().collect()
 }
 
-/// `dir/scenarios/<id stem>.json`, the id mapped by [`scenarios::files::file_stem`]; an error
-/// when the name would not be a single plain file name inside `dir/scenarios`.
-pub fn scenario_path(dir: &Path, id: &str) -> Result<PathBuf, String> {
-    let name = format!("{}.json", scenarios::files::file_stem(id));
-    let mut parts = Path::new(&name).components();
-    match (parts.next(), parts.next()) {
-        (Some(Component::Normal(_)), None) => Ok(dir.join("scenarios").join(name)),
-        _ => Err(format!(
-            "id: {id:?} would name a file outside {}",
-            dir.join("scenarios").display()
-        )),
-    }
+/// `dir/scenarios/<id stem>.json` ([`reports::run_folder::scenario_file`]); an error naming
+/// the id when that would not be a single plain file name inside `dir/scenarios`.
+pub fn scenario_path(dir: &Path, id: &str) -> Result<PathBuf, Error> {
+    reports::run_folder::scenario_file(dir, id).ok_or_else(|| {
+        Error::config(
+            "id",
+            format!(
+                "{id:?} would name a file outside {}",
+                dir.join("scenarios").display()
+            ),
+        )
+    })
 }
 
 /// Checks `ids` hold no repeat: two scenarios of one id would share files and record keys.
-pub fn check_unique_ids<'a>(ids: impl Iterator<Item = &'a str>) -> Result<(), String> {
+pub fn check_unique_ids<'a>(ids: impl Iterator<Item = &'a str>) -> Result<(), Error> {
     let mut seen = HashSet::new();
     for id in ids {
         if !seen.insert(id) {
-            return Err(format!(
+            return Err(Error::usage(format!(
                 "scenario id `{id}` occurs twice in this run (two MovingAI maps of one name?)"
-            ));
+            )));
         }
     }
     Ok(())
@@ -271,9 +269,13 @@ mod tests {
         prepare_dir(dir.path(), false, true).unwrap();
         std::fs::write(dir.path().join("manifest.json"), manifest_text()).unwrap();
         std::fs::write(dir.path().join("runs.csv"), "x\n").unwrap();
-        let err = prepare_dir(dir.path(), false, true).unwrap_err();
+        let err = prepare_dir(dir.path(), false, true)
+            .unwrap_err()
+            .to_string();
         assert!(err.contains("pass --resume"), "{err}");
-        let err = prepare_dir(dir.path(), false, false).unwrap_err();
+        let err = prepare_dir(dir.path(), false, false)
+            .unwrap_err()
+            .to_string();
         assert!(!err.contains("--resume"), "{err}");
         prepare_dir(dir.path(), true, true).unwrap();
     }
@@ -281,7 +283,7 @@ mod tests {
     /// A pathbench manifest, as a folder's `manifest.json`.
     fn manifest_text() -> String {
         let cfg = crate::config::SweepConfig::preset("smoke").unwrap();
-        let m = Manifest::new(&cfg, 1, None, "test", Vec::new());
+        let m = crate::manifest::start(&cfg, 1, None, "test", Vec::new());
         serde_json::to_string(&m).unwrap()
     }
 
@@ -290,7 +292,9 @@ mod tests {
         for (name, text) in [("index.html", "<html>"), ("summary.csv", "a,b\n")] {
             let dir = tempfile::tempdir().unwrap();
             std::fs::write(dir.path().join(name), text).unwrap();
-            let err = prepare_dir(dir.path(), false, true).unwrap_err();
+            let err = prepare_dir(dir.path(), false, true)
+                .unwrap_err()
+                .to_string();
             assert!(
                 err.contains(&format!("holds {name} but no manifest.json")),
                 "{err}"
@@ -303,7 +307,11 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         std::fs::write(dir.path().join("manifest.json"), "{\n  \"version\": 3,\n").unwrap();
         let err = prepare_dir(dir.path(), true, true).unwrap_err();
-        assert!(err.contains("manifest.json:"), "{err}");
+        assert!(
+            matches!(&err, Error::Input { line: Some(2), .. }),
+            "{err:?}"
+        );
+        assert!(err.to_string().contains("manifest.json:2: "), "{err}");
     }
 
     #[test]

@@ -6,6 +6,7 @@ use std::time::Duration;
 
 use planners::Planner;
 
+use crate::Error;
 use crate::config::ExternalEntry;
 use crate::external::ExternalPlanner;
 
@@ -26,7 +27,7 @@ pub fn planners(
     names: &[String],
     external: &[ExternalEntry],
     reply_limit: Duration,
-) -> Result<Vec<Arc<dyn Planner>>, String> {
+) -> Result<Vec<Arc<dyn Planner>>, Error> {
     names
         .iter()
         .map(|n| {
@@ -34,7 +35,7 @@ pub fn planners(
                 let planner = ExternalPlanner::probe(&entry.spec()?, reply_limit)?;
                 return Ok(Arc::new(planner) as Arc<dyn Planner>);
             }
-            planner(n).ok_or_else(|| crate::config::unknown_planner(n))
+            planner(n).ok_or_else(|| Error::config("planners", crate::config::unknown_planner(n)))
         })
         .collect()
 }
@@ -50,6 +51,7 @@ mod tests {
         }
         let err = planners(&["nope".to_string()], &[], Duration::from_secs(1))
             .err()
+            .map(|e| e.to_string())
             .unwrap_or_default();
         assert!(err.contains("unknown planner `nope`"), "{err}");
     }

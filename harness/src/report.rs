@@ -7,14 +7,16 @@ use std::path::Path;
 use planners::height_map::HeightMap;
 use scenarios::Scenario;
 
+use crate::Error;
+
 /// Re-creates summary, plots, gallery and page in `dir` from `runs.csv`, `manifest.json`,
 /// `paths.jsonl` and `scenarios/` (the last three optional). A `manifest.json` that does not
 /// parse is an error naming the file and line.
-pub fn draw_dir(dir: &Path) -> Result<(), String> {
-    if dir.join("manifest.json").exists() {
+pub fn draw_dir(dir: &Path) -> Result<(), Error> {
+    if reports::run_folder::manifest_file(dir).exists() {
         crate::manifest::Manifest::read(dir)?;
     }
-    reports::report_dir_with(dir, &heights).map_err(|e| e.to_string())
+    Ok(reports::report_dir_with(dir, &heights)?)
 }
 
 /// The three-dimensional-like map of a scenario: `(cols, rows, heights row-major)`.

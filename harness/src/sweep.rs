@@ -15,10 +15,12 @@ use scenarios::movingai::{MovingAiMap, cell_centre, read_scen};
 use scenarios::{Query, Scenario};
 
 use crate::config::{SweepConfig, resolve};
-use crate::manifest::{Manifest, check_resume};
-use crate::output::{RecordSink, check_unique_ids, done_keys, prepare_dir, scenario_path};
+use crate::manifest::check_resume;
+use crate::output::{
+    RecordSink, check_unique_ids, done_keys, prepare_dir, scenario_path, write_atomic,
+};
 use crate::runner::{Runner, SweepItem};
-use crate::{Failure, registry};
+use crate::{Error, registry};
 
 /// Which slice of the sweep this process runs: shard `index` (1-based) of `count`.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -31,8 +33,13 @@ pub struct Shard {
 
 impl Shard {
     /// Parses `K/N` with `1 <= K <= N`.
-    pub fn parse(s: &str) -> Result<Shard, String> {
-        let bad = || format!("--shard: expected K/N with 1 <= K <= N, got `{s}`");
+    pub fn parse(s: &str) -> Result<Shard, Error> {
+        let bad = || {
+            Error::config(
+                "--shard",
+                format!("expected K/N with 1 <= K <= N, got `{s}`"),
+            )
+        };
         let (k, n) = s.split_once('/').ok_or_else(bad)?;
         let (index, count) = (
             k.trim().parse().map_err(|_| bad())?,
@@ -69,11 +76,11 @@ fn splitmix(x: u64) -> u64 {
 
 /// Every scenario the config asks for, in sweep order; relative MovingAI paths are resolved
 /// against `base` (the config file's folder, or [`crate::config::preset_base`] for a preset).
-pub fn build_items(cfg: &SweepConfig, base: &Path) -> Result<Vec<SweepItem>, String> {
+pub fn build_items(cfg: &SweepConfig, base: &Path) -> Result<Vec<SweepItem>, Error> {
     let mut items = Vec::new();
     for name in &cfg.families {
-        let family =
-            Family::from_name(name).ok_or_else(|| format!("families: unknown family `{name}`"))?;
+        let family = Family::from_name(name)
+            .ok_or_else(|| Error::config("families", format!("unknown family `{name}`")))?;
         for &count in &cfg.obstacles {
             for map in 0..cfg.maps {
                 let mut params =
@@ -88,8 +95,9 @@ pub fn build_items(cfg: &SweepConfig, base: &Path) -> Result<Vec<SweepItem>, Str
                 if let Some(s) = cfg.min_separation {
                     params.min_separation = s;
                 }
-                let scenario = generate(&params)
-                    .map_err(|e| format!("{name} with {count} obstacles, map {map}: {e}"))?;
+                let scenario = generate(&params).map_err(|e| {
+                    Error::usage(format!("{name} with {count} obstacles, map {map}: {e}"))
+                })?;
                 items.push(SweepItem {
                     scenario: Arc::new(scenario),
                     obstacles: count,
@@ -107,7 +115,7 @@ pub fn build_items(cfg: &SweepConfig, base: &Path) -> Result<Vec<SweepItem>, Str
     }
     for it in &items {
         scenarios::check_memory(&it.scenario.world, cfg.max_memory_mb())
-            .map_err(|e| format!("{}: {e}", it.scenario.id))?;
+            .map_err(|e| Error::usage(format!("{}: {e}", it.scenario.id)))?;
     }
     Ok(items)
 }
@@ -120,31 +128,44 @@ pub fn movingai_item(
     map_path: &Path,
     scen_path: &Path,
     limit: Option<usize>,
-) -> Result<SweepItem, String> {
-    let map = MovingAiMap::read(map_path).map_err(|e| e.to_string())?;
-    let rows = read_scen(scen_path).map_err(|e| e.to_string())?;
-    let scen = scen_path.display();
+) -> Result<SweepItem, Error> {
+    let map = MovingAiMap::read(map_path)?;
+    let rows = read_scen(scen_path)?;
     if rows.is_empty() {
-        return Err(format!("{scen}: holds no scenario rows, only its header"));
+        return Err(Error::input(
+            scen_path,
+            "holds no scenario rows, only its header",
+        ));
     }
     if limit == Some(0) {
-        return Err("limit: at least 1 scenario row".into());
+        return Err(Error::config("limit", "at least 1 scenario row"));
     }
+    let at_row = |line: usize, field: &str, message: String| Error::Input {
+        file: scen_path.to_path_buf(),
+        line: Some(line),
+        field: Some(field.to_string()),
+        message,
+    };
     warn_other_map(&rows, map_path, scen_path);
     let rows = &rows[..limit.unwrap_or(rows.len()).min(rows.len())];
     let mut queries = Vec::with_capacity(rows.len());
     for r in rows {
         if (r.map_width, r.map_height) != (map.width, map.height) {
-            return Err(format!(
-                "{scen}:{}: width/height: the row says {} x {}, the map is {} x {}",
-                r.line, r.map_width, r.map_height, map.width, map.height
+            return Err(at_row(
+                r.line,
+                "width/height",
+                format!(
+                    "the row says {} x {}, the map is {} x {}",
+                    r.map_width, r.map_height, map.width, map.height
+                ),
             ));
         }
         for (what, (x, y)) in [("start", r.start), ("goal", r.goal)] {
             if !map.is_passable(x, y) {
-                return Err(format!(
-                    "{scen}:{}: {what}: cell ({x}, {y}) is blocked in the map",
-                    r.line
+                return Err(at_row(
+                    r.line,
+                    what,
+                    format!("cell ({x}, {y}) is blocked in the map"),
                 ));
             }
         }
@@ -160,8 +181,8 @@ pub fn movingai_item(
         .map_or("map".into(), |s| s.to_string_lossy());
     let scenario = Scenario::new(format!("movingai-{stem}"), "movingai", 0, world, queries)
         .map_err(|e| match e {
-            scenarios::WorldError::Id(_) => format!("{}: {e}", map_path.display()),
-            _ => format!("{scen}: {e}"),
+            scenarios::WorldError::Id(_) => Error::input(map_path, e.to_string()),
+            _ => Error::input(scen_path, e.to_string()),
         })?;
     Ok(SweepItem {
         scenario: Arc::new(scenario),
@@ -222,12 +243,11 @@ pub fn run_sweep(
     items: Vec<SweepItem>,
     opts: &SweepOptions,
     stop: Arc<AtomicBool>,
-) -> Result<(), Failure> {
-    prepare_dir(&opts.out, opts.resume, true).map_err(Failure::Usage)?;
+) -> Result<(), Error> {
+    prepare_dir(&opts.out, opts.resume, true)?;
     let reply_limit = time_limit(cfg.timeout_s).saturating_add(EXTERNAL_REPLY_SLACK);
-    let planners =
-        registry::planners(&cfg.planners, &cfg.external, reply_limit).map_err(Failure::Usage)?;
-    check_unique_ids(items.iter().map(|i| i.scenario.id.as_str())).map_err(Failure::Usage)?;
+    let planners = registry::planners(&cfg.planners, &cfg.external, reply_limit)?;
+    check_unique_ids(items.iter().map(|i| i.scenario.id.as_str()))?;
     let items: Vec<SweepItem> = items
         .into_iter()
         .enumerate()
@@ -238,11 +258,10 @@ pub fn run_sweep(
     let files = items
         .iter()
         .map(|it| scenario_path(&opts.out, &it.scenario.id))
-        .collect::<Result<Vec<_>, _>>()
-        .map_err(Failure::Usage)?;
+        .collect::<Result<Vec<_>, _>>()?;
     let done = if opts.resume {
-        check_resume(&opts.out, cfg, opts.shard, &ids).map_err(Failure::Usage)?;
-        done_keys(&opts.out).map_err(Failure::Usage)?
+        check_resume(&opts.out, cfg, opts.shard, &ids)?;
+        done_keys(&opts.out)?
     } else {
         Default::default()
     };
@@ -252,13 +271,11 @@ pub fn run_sweep(
         opts.threads
     };
     let calibration_start = crate::calibrate::calibrate(5);
-    let mut manifest = Manifest::new(cfg, threads, opts.shard, &opts.command, ids);
-    manifest
-        .write(&opts.out)
-        .map_err(|e| Failure::Io(e.to_string()))?;
+    let mut manifest = crate::manifest::start(cfg, threads, opts.shard, &opts.command, ids);
+    manifest.write(&opts.out)?;
     for (it, file) in items.iter().zip(&files) {
-        scenarios::json::write_scenario(&it.scenario, file)
-            .map_err(|e| Failure::Io(e.to_string()))?;
+        let text = scenarios::json::to_json_string(&it.scenario);
+        write_atomic(file, text.as_bytes()).map_err(|e| Error::io(file, "cannot write", e))?;
     }
     let runner = Runner {
         planners,
@@ -273,15 +290,15 @@ pub fn run_sweep(
     let total: usize = items.iter().map(|it| runner.pending(it)).sum();
     let sink = Mutex::new(
         RecordSink::open(&opts.out)
-            .map_err(|e| Failure::Io(format!("{}: {e}", opts.out.display())))?,
+            .map_err(|e| Error::io(&opts.out, "cannot open runs.csv and paths.jsonl", e))?,
     );
     let bar = progress_bar(total as u64);
-    let write_error: Mutex<Option<String>> = Mutex::new(None);
+    let write_error: Mutex<Option<std::io::Error>> = Mutex::new(None);
     let missing: Mutex<BTreeMap<OptimalStatus, usize>> = Mutex::new(BTreeMap::new());
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
-        .map_err(|e| Failure::Io(e.to_string()))?;
+        .map_err(|e| Error::usage(format!("--threads: cannot start {threads} threads: {e}")))?;
     pool.install(|| {
         items.par_iter().for_each(|item| {
             runner.run_item(item, &|out| {
@@ -291,7 +308,7 @@ pub fn run_sweep(
                 }
                 let mut guard = sink.lock().unwrap_or_else(|p| p.into_inner());
                 if let Err(e) = guard.write(&out.record, out.path.as_deref()) {
-                    *write_error.lock().unwrap_or_else(|p| p.into_inner()) = Some(e.to_string());
+                    *write_error.lock().unwrap_or_else(|p| p.into_inner()) = Some(e);
                     stop.store(true, Ordering::SeqCst);
                 }
                 bar.inc(1);
@@ -304,21 +321,16 @@ pub fn run_sweep(
         &missing.into_inner().unwrap_or_else(|p| p.into_inner()),
     );
     if let Some(e) = write_error.into_inner().unwrap_or_else(|p| p.into_inner()) {
-        return Err(Failure::Io(format!(
-            "{}: writing records: {e}",
-            opts.out.display()
-        )));
+        return Err(Error::io(&opts.out, "writing records", e));
     }
     let interrupted = stop.load(Ordering::SeqCst);
     manifest.calibration_ns = (calibration_start + crate::calibrate::calibrate(5)) / 2;
-    manifest.finish(interrupted);
-    manifest
-        .write(&opts.out)
-        .map_err(|e| Failure::Io(e.to_string()))?;
+    manifest.finish(crate::manifest::utc_now(), interrupted);
+    manifest.write(&opts.out)?;
     if interrupted {
-        return Err(Failure::Interrupted);
+        return Err(Error::Interrupted);
     }
-    crate::report::draw_dir(&opts.out).map_err(Failure::Io)?;
+    crate::report::draw_dir(&opts.out)?;
     Ok(())
 }
 

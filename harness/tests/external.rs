@@ -48,11 +48,13 @@ fn a_command_that_cannot_start_is_refused_up_front() {
         Duration::from_secs(5),
     )
     .err()
-    .unwrap();
+    .unwrap()
+    .to_string();
     assert!(err.contains("nope: cannot start"), "{err}");
     let err = ExternalPlanner::probe(&spec("mute", "true"), Duration::from_secs(5))
         .err()
-        .unwrap();
+        .unwrap()
+        .to_string();
     assert!(err.contains("did not answer hello"), "{err}");
 }
 

@@ -6,8 +6,8 @@ use std::fs::{File, OpenOptions};
 use std::io::Write;
 use std::path::Path;
 
-use harness::output::{RecordSink, done_keys, path_key, path_line, read_path_lines};
-use reports::{COLUMNS, RunRecord};
+use harness::output::{RecordSink, done_keys, path_line, read_path_lines};
+use reports::{COLUMNS, PathLine, RunRecord};
 use scenarios::Point;
 
 /// A run's `(scenario, query, planner)`.
@@ -58,7 +58,7 @@ fn keys_of(dir: &Path) -> (Vec<Key>, Vec<Key>) {
     let paths = read_path_lines(&dir.join("paths.jsonl"))
         .unwrap_or_default()
         .iter()
-        .map(|l| path_key(l).expect("a whole path line"))
+        .map(|l| PathLine::parse(l).expect("a whole path line").key())
         .collect();
     (runs, paths)
 }
@@ -118,7 +118,7 @@ fn orphan_and_repeated_path_lines_are_dropped() {
     let mut sink = RecordSink::open(dir.path()).unwrap();
     sink.write(&r, None).unwrap();
     drop(sink);
-    let line = path_line(&r, None) + &path_line(&orphan, None);
+    let line = path_line(&r, None).to_line() + &path_line(&orphan, None).to_line();
     let mut f = OpenOptions::new()
         .append(true)
         .open(dir.path().join("paths.jsonl"))

@@ -17,7 +17,9 @@
 use std::collections::BTreeMap;
 use std::path::Path;
 
+use crate::error::ReportError;
 use crate::record::{RunRecord, Status, read_runs};
+use crate::run_folder::{Manifest, manifest_file};
 use crate::stats;
 
 /// The default slowdown factor a normalised time may grow by before it counts as a regression.
@@ -112,32 +114,24 @@ pub const SCENARIO_FIELDS: [&str; 7] = [
 ];
 
 /// Reads a run folder for comparison; the error names the file and what is missing.
-pub fn read_folder(dir: &Path) -> Result<RunFolder, String> {
-    let records = read_runs(&dir.join("runs.csv")).map_err(|e| e.to_string())?;
-    let path = dir.join("manifest.json");
-    let text = std::fs::read_to_string(&path).map_err(|e| format!("{}: {e}", path.display()))?;
-    let m: serde_json::Value =
-        serde_json::from_str(&text).map_err(|e| format!("{}:{}: {e}", path.display(), e.line()))?;
-    let name = m["config"]["name"]
-        .as_str()
-        .ok_or_else(|| format!("{}: config.name: missing", path.display()))?;
-    let calibration_ns = m["calibration_ns"]
-        .as_f64()
-        .filter(|c| *c > 0.0)
-        .ok_or_else(|| {
-            format!(
-                "{}: calibration_ns: missing or not positive",
-                path.display()
-            )
-        })?;
+pub fn read_folder(dir: &Path) -> Result<RunFolder, ReportError> {
+    let records = read_runs(&dir.join("runs.csv"))?;
+    let m = <Manifest>::read(dir)?;
+    if m.calibration_ns == 0 {
+        return Err(ReportError::Parse {
+            file: manifest_file(dir).display().to_string(),
+            line: 0,
+            message: "calibration_ns: missing or not positive".into(),
+        });
+    }
     let settings = SCENARIO_FIELDS
         .iter()
-        .map(|f| (f.to_string(), m["config"][f].to_string()))
+        .map(|f| (f.to_string(), m.config.field(f).to_string()))
         .collect();
     Ok(RunFolder {
         records,
-        name: name.to_string(),
-        calibration_ns,
+        name: m.config.name,
+        calibration_ns: m.calibration_ns as f64,
         settings,
     })
 }
@@ -147,20 +141,20 @@ pub fn compare(
     base: &RunFolder,
     cur: &RunFolder,
     time_tolerance: f64,
-) -> Result<Comparison, String> {
+) -> Result<Comparison, ReportError> {
     if base.name != cur.name {
-        return Err(format!(
+        return Err(ReportError::Incomparable(format!(
             "the folders hold different presets (`{}` and `{}`)",
             base.name, cur.name
-        ));
+        )));
     }
     for (field, b) in &base.settings {
         let c = cur.settings.get(field).map_or("null", String::as_str);
         if b != c {
-            return Err(format!(
+            return Err(ReportError::Incomparable(format!(
                 "the folders were run with different `{field}` ({b} and {c}): their runs \
                  cannot be compared"
-            ));
+            )));
         }
     }
     let index = |rs: &[RunRecord]| {
@@ -462,6 +456,7 @@ mod tests {
         assert!(
             compare(&folder(vec![], 1.0), &other, 2.0)
                 .unwrap_err()
+                .to_string()
                 .contains("different presets")
         );
     }
@@ -495,7 +490,7 @@ mod tests {
         one.settings.insert("seed".into(), "1".into());
         let mut two = folder(vec![], 1.0);
         two.settings.insert("seed".into(), "2".into());
-        let err = compare(&one, &two, 2.0).unwrap_err();
+        let err = compare(&one, &two, 2.0).unwrap_err().to_string();
         assert!(err.contains("different `seed` (1 and 2)"), "{err}");
     }
 }

@@ -12,10 +12,12 @@ pub enum ReportError {
     #[error(transparent)]
     Records(#[from] RecordError),
     /// A file could not be read or written.
-    #[error("{file}: {source}")]
+    #[error("{file}: {action}: {source}")]
     Io {
         /// The file.
         file: String,
+        /// What was being done (`cannot read`, `cannot write`).
+        action: &'static str,
         /// The I/O error.
         source: std::io::Error,
     },
@@ -30,8 +32,8 @@ pub enum ReportError {
     /// A scenario file does not load (the error names file, line and field).
     #[error(transparent)]
     Scenario(#[from] scenarios::LoadError),
-    /// An input file (`paths.jsonl`) does not parse.
-    #[error("{file}:{line}: {message}")]
+    /// An input file (`paths.jsonl`, `manifest.json`) does not parse.
+    #[error("{file}{}: {message}", line_part(*.line))]
     Parse {
         /// The file.
         file: String,
@@ -40,13 +42,26 @@ pub enum ReportError {
         /// What is wrong.
         message: String,
     },
+    /// Two run folders that cannot be compared run by run (different presets or settings).
+    #[error("{0}")]
+    Incomparable(String),
+}
+
+/// `:LINE`, or nothing for line 0 (not known).
+fn line_part(line: usize) -> String {
+    if line == 0 {
+        String::new()
+    } else {
+        format!(":{line}")
+    }
 }
 
 impl ReportError {
-    /// An I/O error on `file`.
-    pub fn io(file: &Path, source: std::io::Error) -> Self {
+    /// An I/O error on `file` while doing `action` (`cannot read`, `cannot write`).
+    pub fn io(file: &Path, action: &'static str, source: std::io::Error) -> Self {
         ReportError::Io {
             file: file.display().to_string(),
+            action,
             source,
         }
     }

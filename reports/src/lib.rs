@@ -9,7 +9,10 @@
 //! - [`plots`]: every chart of a sweep, as SVG and PNG, text in an embedded font ([`font`]).
 //! - [`gallery`]: each map with its height map, obstacles and every planner's path.
 //! - [`html`]: `index.html`, one self-contained page; [`claims`] tests the paper's claims.
-//! - [`paths`]: `paths.jsonl`, the returned paths, read for the gallery.
+//! - [`paths`]: `paths.jsonl` ([`PathLine`]), the returned paths, written by the harness and
+//!   read for resume, merge and the gallery.
+//! - [`run_folder`]: `manifest.json` ([`Manifest`]) and where a scenario's file lies in a run
+//!   folder.
 //! - [`compare`]: baseline comparison, exact for deterministic results, time as ratios to a
 //!   calibration measured in the same run.
 //! - [`report_dir`]: re-creates summary, plots and page of a sweep folder from its files.
@@ -24,15 +27,18 @@ pub mod paths;
 pub mod plots;
 pub mod record;
 pub mod report;
+pub mod run_folder;
 pub mod stats;
 pub mod summary;
 pub mod summary_csv;
 
 pub use error::ReportError;
+pub use paths::PathLine;
 pub use record::{
     ADDED_COLUMNS, COLUMNS, OptimalStatus, RecordError, RunRecord, Status, read_runs,
 };
 pub use report::{report_dir, report_dir_with};
+pub use run_folder::{Manifest, RecordedConfig};
 
 #[cfg(test)]
 mod test_records;

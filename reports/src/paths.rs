@@ -1,16 +1,18 @@
-//! `paths.jsonl`: one JSON object a line, `{"scenario", "query", "planner", "status", "length",
-//! "path": [[x, y], ...]}`, as the harness writes it; read here for the gallery.
+//! `paths.jsonl`: one [`PathLine`] a line, `{"scenario", "query", "planner", "status",
+//! "length", "path": [[x, y], ...]}`. The harness writes it ([`PathLine::to_line`]), reads it
+//! back when it resumes, repairs or merges a folder ([`PathLine::parse`]), and the reports read
+//! it for the gallery ([`read_paths`]): one struct for all of them.
 
 use std::path::Path;
 
 use scenarios::Point;
-use serde::Deserialize;
+use serde::{Deserialize, Serialize};
 
 use crate::error::ReportError;
 use crate::record::Status;
 
-/// One line of `paths.jsonl`.
-#[derive(Debug, Clone, PartialEq)]
+/// One line of `paths.jsonl`: a run's key, outcome and returned waypoints.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PathLine {
     /// Scenario id.
     pub scenario: String,
@@ -22,19 +24,51 @@ pub struct PathLine {
     pub status: Status,
     /// Euclidean length, if a path was returned.
     pub length: Option<f64>,
-    /// The waypoints (empty without a path).
+    /// The waypoints (empty without a path); a coordinate that is not finite is written as
+    /// `null` (JSON has no NaN) and read back as NaN.
+    #[serde(default, with = "waypoints")]
     pub path: Vec<Point>,
 }
 
-#[derive(Deserialize)]
-struct Raw {
-    scenario: String,
-    query: usize,
-    planner: String,
-    status: Status,
-    length: Option<f64>,
-    #[serde(default)]
-    path: Vec<[f64; 2]>,
+/// The `(scenario, query, planner)` key of a run, as [`crate::RunRecord::key`] gives it.
+pub type RunKey = (String, usize, String);
+
+impl PathLine {
+    /// The line's run key.
+    pub fn key(&self) -> RunKey {
+        (self.scenario.clone(), self.query, self.planner.clone())
+    }
+
+    /// The JSON text of the line, newline included.
+    pub fn to_line(&self) -> String {
+        let mut text = serde_json::to_string(self).unwrap_or_default();
+        text.push('\n');
+        text
+    }
+
+    /// Parses one line's text (without its newline).
+    pub fn parse(line: &str) -> Result<PathLine, serde_json::Error> {
+        serde_json::from_str(line)
+    }
+}
+
+/// Waypoints as `[[x, y], ...]`, a non-finite coordinate as `null`.
+mod waypoints {
+    use scenarios::Point;
+    use serde::{Deserialize, Deserializer, Serializer};
+
+    pub fn serialize<S: Serializer>(path: &[Point], s: S) -> Result<S::Ok, S::Error> {
+        s.collect_seq(path.iter().map(|p| [p.x, p.y]))
+    }
+
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Vec<Point>, D::Error> {
+        let raw: Vec<[Option<f64>; 2]> = Vec::deserialize(d)?;
+        let coord = |c: Option<f64>| c.unwrap_or(f64::NAN);
+        Ok(raw
+            .into_iter()
+            .map(|[x, y]| Point::new(coord(x), coord(y)))
+            .collect())
+    }
 }
 
 /// Parses `text` (the contents of `file`); blank lines are skipped. A bad line is an error
@@ -45,26 +79,19 @@ pub fn parse_paths(text: &str, file: &str) -> Result<Vec<PathLine>, ReportError>
         if line.trim().is_empty() {
             continue;
         }
-        let raw: Raw = serde_json::from_str(line).map_err(|e| ReportError::Parse {
+        out.push(PathLine::parse(line).map_err(|e| ReportError::Parse {
             file: file.to_string(),
             line: k + 1,
             message: e.to_string(),
-        })?;
-        out.push(PathLine {
-            scenario: raw.scenario,
-            query: raw.query,
-            planner: raw.planner,
-            status: raw.status,
-            length: raw.length,
-            path: raw.path.iter().map(|p| Point::new(p[0], p[1])).collect(),
-        });
+        })?);
     }
     Ok(out)
 }
 
 /// Reads and parses `path`.
 pub fn read_paths(path: &Path) -> Result<Vec<PathLine>, ReportError> {
-    let text = std::fs::read_to_string(path).map_err(|e| ReportError::io(path, e))?;
+    let text =
+        std::fs::read_to_string(path).map_err(|e| ReportError::io(path, "cannot read", e))?;
     parse_paths(&text, &path.display().to_string())
 }
 
@@ -92,5 +119,41 @@ mod tests {
         let text = "{\"scenario\":\"a\",\"query\":0,\"planner\":\"p\",\"status\":\"ok\",\"length\":1}\n{oops\n";
         let err = parse_paths(text, "paths.jsonl").unwrap_err().to_string();
         assert!(err.starts_with("paths.jsonl:2:"), "{err}");
+    }
+
+    #[test]
+    fn a_line_round_trips() {
+        let line = PathLine {
+            scenario: "mixed-n10-s1".into(),
+            query: 3,
+            planner: "astar".into(),
+            status: Status::Ok,
+            length: Some(0.1 + 0.2),
+            path: vec![Point::new(0.5, 1.0 / 3.0), Point::new(9.0, 1e-300)],
+        };
+        let text = line.to_line();
+        assert!(text.ends_with("}\n") && text.lines().count() == 1, "{text}");
+        assert!(text.starts_with(r#"{"scenario":"mixed-n10-s1","query":3,"planner":"astar","#));
+        assert_eq!(PathLine::parse(text.trim_end()).unwrap(), line);
+        assert_eq!(
+            line.key(),
+            ("mixed-n10-s1".to_string(), 3, "astar".to_string())
+        );
+    }
+
+    #[test]
+    fn a_non_finite_waypoint_reads_back_as_nan() {
+        let line = PathLine {
+            scenario: "s".into(),
+            query: 0,
+            planner: "p".into(),
+            status: Status::Invalid,
+            length: None,
+            path: vec![Point::new(f64::NAN, 1.0)],
+        };
+        let text = line.to_line();
+        assert!(text.contains("[[null,1.0]]"), "{text}");
+        let back = PathLine::parse(text.trim_end()).unwrap();
+        assert!(back.path[0].x.is_nan() && back.path[0].y == 1.0);
     }
 }

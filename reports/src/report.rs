@@ -9,12 +9,13 @@
 //! Within a map the height-map planners' paths come first (drawn on top of the legend list).
 
 use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
 use crate::error::ReportError;
 use crate::gallery::{GalleryItem, draw_gallery};
 use crate::paths::{PathLine, read_paths};
 use crate::record::{RunRecord, read_runs};
+use crate::run_folder::{Manifest, manifest_file, scenario_file};
 use crate::{html, plots, summary};
 use scenarios::Scenario;
 
@@ -37,15 +38,15 @@ pub fn report_dir(dir: &Path) -> Result<(), ReportError> {
 /// height-map planner's model, which this crate does not know).
 pub fn report_dir_with(dir: &Path, shade: Shading<'_>) -> Result<(), ReportError> {
     let records = read_runs(&dir.join("runs.csv"))?;
-    let manifest_path = dir.join("manifest.json");
-    let manifest = if manifest_path.exists() {
-        std::fs::read_to_string(&manifest_path).map_err(|e| ReportError::io(&manifest_path, e))?
+    let manifest = if manifest_file(dir).exists() {
+        <Manifest>::read(dir)?.to_json()
     } else {
         String::new()
     };
     let rows = summary::summarise(&records);
     let summary_path = dir.join("summary.csv");
-    summary::write_summary(&rows, &summary_path).map_err(|e| ReportError::io(&summary_path, e))?;
+    summary::write_summary(&rows, &summary_path)
+        .map_err(|e| ReportError::io(&summary_path, "cannot write", e))?;
     let mut files = plots::draw_all(&records, dir)?;
     let paths_file = dir.join("paths.jsonl");
     if paths_file.exists() && dir.join("scenarios").is_dir() {
@@ -54,7 +55,8 @@ pub fn report_dir_with(dir: &Path, shade: Shading<'_>) -> Result<(), ReportError
         files.extend(draw_gallery(&items, dir)?);
     }
     let index = dir.join("index.html");
-    html::write_index(dir, &manifest, &rows, &files).map_err(|e| ReportError::io(&index, e))
+    html::write_index(dir, &manifest, &rows, &files)
+        .map_err(|e| ReportError::io(&index, "cannot write", e))
 }
 
 /// The gallery's map-query pairs (selected as the module says), each scenario read from
@@ -96,7 +98,11 @@ fn gallery_items(
     for key in chosen {
         let mut group = groups.remove(&key).unwrap_or_default();
         group.sort_by_key(|l| (planners::catalogue::order(&l.planner), l.planner.clone()));
-        let file = scenario_file(dir, &key.0);
+        let file = scenario_file(dir, &key.0).ok_or_else(|| ReportError::Parse {
+            file: dir.join("paths.jsonl").display().to_string(),
+            line: 0,
+            message: format!("scenario id {:?} names no file inside scenarios/", key.0),
+        })?;
         let scenario = scenarios::json::read_scenario(&file)?;
         items.push(GalleryItem {
             heights: shade(&scenario),
@@ -109,10 +115,4 @@ fn gallery_items(
         });
     }
     Ok(items)
-}
-
-/// `dir/scenarios/<id stem>.json`, the id mapped by [`scenarios::files::file_stem`].
-pub fn scenario_file(dir: &Path, id: &str) -> PathBuf {
-    dir.join("scenarios")
-        .join(format!("{}.json", scenarios::files::file_stem(id)))
 }

@@ -15,6 +15,7 @@ use planners::{Counters, Outcome, Planner, Precision, Prepared, QueryResult};
 use scenarios::{Point, World};
 use serde_json::{Value, json};
 
+use crate::Error;
 use child::ChildProcess;
 pub use child::{Fault, MAX_LINE_BYTES, kill_all};
 
@@ -35,11 +36,13 @@ pub struct ExternalSpec {
 
 impl ExternalSpec {
     /// Parses `NAME=COMMAND`: NAME is 1 to 64 characters of `[A-Za-z0-9_.+-]`, COMMAND a
-    /// non-empty shell word list.
-    pub fn parse(text: &str) -> Result<ExternalSpec, String> {
+    /// non-empty shell word list. The error names the field `external` (callers rename it to
+    /// the flag or the config entry).
+    pub fn parse(text: &str) -> Result<ExternalSpec, Error> {
+        let bad = |message: String| Error::config("external", message);
         let (name, command) = text
             .split_once('=')
-            .ok_or_else(|| format!("expected NAME=COMMAND, got `{text}`"))?;
+            .ok_or_else(|| bad(format!("expected NAME=COMMAND, got `{text}`")))?;
         let name = name.trim();
         let name_ok = !name.is_empty()
             && name.len() <= 64
@@ -47,13 +50,17 @@ impl ExternalSpec {
                 .chars()
                 .all(|c| c.is_ascii_alphanumeric() || "_.+-".contains(c));
         if !name_ok {
-            return Err(format!(
+            return Err(bad(format!(
                 "`{name}`: a planner name is 1 to 64 characters of letters, digits and _.+-"
-            ));
+            )));
         }
         let argv = shlex::split(command)
             .filter(|a| !a.is_empty())
-            .ok_or_else(|| format!("{name}: the command `{command}` is empty or badly quoted"))?;
+            .ok_or_else(|| {
+                bad(format!(
+                    "{name}: the command `{command}` is empty or badly quoted"
+                ))
+            })?;
         Ok(ExternalSpec {
             name: name.to_string(),
             argv,
@@ -82,16 +89,21 @@ impl ExternalPlanner {
     /// Starts the command once to check that it answers `hello` with protocol 1 within
     /// `reply_limit`, then lets it go. `reply_limit` also bounds every later reply: a child
     /// silent for longer is killed (the harness's own time limit should be shorter).
-    pub fn probe(spec: &ExternalSpec, reply_limit: Duration) -> Result<ExternalPlanner, String> {
-        let mut child = ChildProcess::spawn(&spec.argv)
-            .map_err(|e| format!("{}: cannot start `{}`: {e}", spec.name, spec.argv.join(" ")))?;
+    pub fn probe(spec: &ExternalSpec, reply_limit: Duration) -> Result<ExternalPlanner, Error> {
+        let mut child = ChildProcess::spawn(&spec.argv).map_err(|e| {
+            Error::usage(format!(
+                "{}: cannot start `{}`: {e}",
+                spec.name,
+                spec.argv.join(" ")
+            ))
+        })?;
         let hello = handshake(&mut child, reply_limit).map_err(|f| {
-            format!(
+            Error::usage(format!(
                 "{}: `{}` did not answer hello: {}",
                 spec.name,
                 spec.argv.join(" "),
                 describe(&f)
-            )
+            ))
         })?;
         Ok(ExternalPlanner {
             name: intern(&spec.name),

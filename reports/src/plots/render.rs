@@ -34,25 +34,51 @@ pub fn with_ext(stem: &Path, ext: &str) -> PathBuf {
 }
 
 /// Draws `chart` to `<stem>.svg` and `<stem>.png`, creating the folder; returns both paths.
+/// Each image is drawn in memory and written whole ([`scenarios::files::write_atomic`]), so a
+/// reader never sees half a chart.
 pub fn render(chart: &impl Chart, stem: &Path) -> Result<Vec<PathBuf>, ReportError> {
     if let Some(dir) = stem.parent() {
-        std::fs::create_dir_all(dir).map_err(|e| ReportError::io(dir, e))?;
+        std::fs::create_dir_all(dir)
+            .map_err(|e| ReportError::io(dir, "cannot create the folder", e))?;
     }
     let svg = with_ext(stem, "svg");
     let png = with_ext(stem, "png");
     if !font::ensure_registered() {
         return Err(ReportError::draw(&png, "the embedded font did not load"));
     }
-    let size = chart.size();
+    let (w, h) = chart.size();
+    let mut text = String::new();
     {
-        let root = SVGBackend::new(&svg, size).into_drawing_area();
+        let root = SVGBackend::with_string(&mut text, (w, h)).into_drawing_area();
         draw_on(chart, &root).map_err(|e| ReportError::draw(&svg, e))?;
     }
+    write_file(&svg, text.as_bytes())?;
+    let mut pixels = vec![0u8; w as usize * h as usize * 3];
     {
-        let root = BitMapBackend::new(&png, size).into_drawing_area();
+        let root = BitMapBackend::with_buffer(&mut pixels, (w, h)).into_drawing_area();
         draw_on(chart, &root).map_err(|e| ReportError::draw(&png, e))?;
     }
+    write_file(
+        &png,
+        &png_bytes(pixels, (w, h)).map_err(|e| ReportError::draw(&png, e))?,
+    )?;
     Ok(vec![svg, png])
+}
+
+/// The PNG file of an RGB pixel buffer `size` wide and high.
+fn png_bytes(pixels: Vec<u8>, (w, h): (u32, u32)) -> Result<Vec<u8>, String> {
+    let image = image::RgbImage::from_raw(w, h, pixels).ok_or("the pixel buffer is too small")?;
+    let mut bytes = std::io::Cursor::new(Vec::new());
+    image
+        .write_to(&mut bytes, image::ImageOutputFormat::Png)
+        .map_err(|e| e.to_string())?;
+    Ok(bytes.into_inner())
+}
+
+/// Writes a whole chart file atomically.
+fn write_file(path: &Path, bytes: &[u8]) -> Result<(), ReportError> {
+    scenarios::files::write_atomic(path, bytes)
+        .map_err(|e| ReportError::io(path, "cannot write", e))
 }
 
 fn draw_on<DB: DrawingBackend>(chart: &impl Chart, root: &DrawingArea<DB, Shift>) -> DrawResult
