@@ -115,3 +115,66 @@ pub fn planner_colour(planner: &str, index: usize) -> RGBColor {
 pub fn text(size: u32) -> TextStyle<'static> {
     (font::FAMILY, size).into_font().color(&BLACK)
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A chart that draws a little, then fails.
+    struct Failing;
+
+    impl Chart for Failing {
+        fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult
+        where
+            DB::ErrorType: 'static,
+        {
+            root.fill(&BLUE)?;
+            Err("the data ran out".into())
+        }
+    }
+
+    /// A chart that fills its area.
+    struct Filled;
+
+    impl Chart for Filled {
+        fn size(&self) -> (u32, u32) {
+            (40, 30)
+        }
+
+        fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult
+        where
+            DB::ErrorType: 'static,
+        {
+            root.fill(&BLUE)?;
+            Ok(())
+        }
+    }
+
+    #[test]
+    fn a_failed_drawing_leaves_the_old_files_whole() {
+        let dir = tempfile::tempdir().unwrap();
+        let stem = dir.path().join("chart");
+        std::fs::write(with_ext(&stem, "svg"), "old svg").unwrap();
+        std::fs::write(with_ext(&stem, "png"), "old png").unwrap();
+        let err = render(&Failing, &stem).unwrap_err().to_string();
+        assert!(err.contains("the data ran out"), "{err}");
+        let read = |ext| std::fs::read_to_string(with_ext(&stem, ext)).unwrap();
+        assert_eq!(
+            (read("svg"), read("png")),
+            ("old svg".into(), "old png".into())
+        );
+    }
+
+    #[test]
+    fn both_images_are_written_whole() {
+        let dir = tempfile::tempdir().unwrap();
+        let stem = dir.path().join("chart");
+        let files = render(&Filled, &stem).unwrap();
+        let svg = std::fs::read_to_string(&files[0]).unwrap();
+        assert!(svg.trim_end().ends_with("</svg>"), "{svg}");
+        let png = std::fs::read(&files[1]).unwrap();
+        assert!(png.starts_with(b"\x89PNG\r\n\x1a\n"));
+        let names: Vec<_> = std::fs::read_dir(dir.path()).unwrap().flatten().collect();
+        assert_eq!(names.len(), 2, "no temporary file is left: {names:?}");
+    }
+}
