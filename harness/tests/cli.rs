@@ -393,7 +393,7 @@ fn bad_input_is_a_one_line_error_with_exit_2() {
     std::fs::write(&cfg, "name = \"b\"\nfamilies = 5\n").unwrap();
     bad(
         &["sweep", "--config", cfg.to_str().unwrap(), "--out", &o],
-        "bad.toml:2",
+        "bad.toml:2: families: invalid type",
     );
     let scen = tmp.path().join("s.json");
     std::fs::write(&scen, "{\"id\": 1}").unwrap();
