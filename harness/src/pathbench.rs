@@ -28,8 +28,9 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use clap::Parser;
 use planners::Planner;
 
+use crate::Error;
 use crate::cli::{Cli, Command};
-use crate::{Failure, commands};
+use crate::commands::{self, report_where};
 
 /// The pathbench command line with the caller's planners added.
 #[derive(Default)]
@@ -83,14 +84,14 @@ impl Pathbench {
 }
 
 /// Runs one subcommand (`sweep` with its defaults when none is given).
-fn dispatch(command: Option<Command>, stop: Arc<AtomicBool>, line: String) -> Result<(), Failure> {
+fn dispatch(command: Option<Command>, stop: Arc<AtomicBool>, line: String) -> Result<(), Error> {
     let Some(command) = command else {
         // A bare `pathbench` explains itself rather than starting the default sweep.
         use clap::CommandFactory;
         let help = Cli::command().render_help().to_string();
         crate::stdout::print(&help)?;
-        return Err(Failure::Usage(
-            "no command given: try `pathbench sweep` (the fig14 preset)".into(),
+        return Err(Error::usage(
+            "no command given: try `pathbench sweep` (the fig14 preset)",
         ));
     };
     match command {
@@ -100,9 +101,7 @@ fn dispatch(command: Option<Command>, stop: Arc<AtomicBool>, line: String) -> Re
         Command::Gen(a) => commands::gen_scenario(&a),
         Command::Merge(a) => crate::merge::merge(&a.dirs, &a.out).and_then(report_where),
         Command::Compare(a) => commands::compare(&a),
-        Command::Report(a) => crate::report::draw_dir(&a.dir)
-            .map_err(Failure::Io)
-            .and_then(|_| report_where(a.dir)),
+        Command::Report(a) => crate::report::draw_dir(&a.dir).and_then(|_| report_where(a.dir)),
     }
 }
 
@@ -121,19 +120,6 @@ fn stop_on_ctrl_c() -> Arc<AtomicBool> {
         eprintln!("pathbench: warning: cannot install the Ctrl-C handler: {e}");
     }
     stop
-}
-
-/// Prints the per-planner table of the run folder `dir`, then where its records and report are.
-fn report_where(dir: std::path::PathBuf) -> Result<(), Failure> {
-    let records =
-        reports::read_runs(&dir.join("runs.csv")).map_err(|e| Failure::Io(e.to_string()))?;
-    let mut order = reports::plots::planner_names(&records);
-    order.sort_by_key(|p| (planners::catalogue::order(p), p.clone()));
-    crate::stdout::print(&reports::console::planner_table(&records, &order))?;
-    crate::stdout::println(&format!(
-        "pathbench: records in {0}/runs.csv, report at {0}/index.html",
-        dir.display()
-    ))
 }
 
 /// Planner panics are recorded as `panic` runs; keep their default message off the terminal.

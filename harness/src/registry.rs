@@ -14,6 +14,7 @@ use planners::params::split_spec;
 use planners::{Planner, Precision, Prepared, Settings};
 use scenarios::World;
 
+use crate::Error;
 use crate::config::ExternalEntry;
 use crate::external::ExternalPlanner;
 
@@ -158,7 +159,7 @@ pub fn planners(
     names: &[String],
     external: &[ExternalEntry],
     reply_limit: Duration,
-) -> Result<Vec<Arc<dyn Planner>>, String> {
+) -> Result<Vec<Arc<dyn Planner>>, Error> {
     names
         .iter()
         .map(|n| {
@@ -166,7 +167,9 @@ pub fn planners(
                 let planner = ExternalPlanner::probe(&entry.spec()?, reply_limit)?;
                 return Ok(Arc::new(planner) as Arc<dyn Planner>);
             }
-            resolve(n).unwrap_or_else(|| Err(crate::config::unknown_planner(n)))
+            resolve(n)
+                .unwrap_or_else(|| Err(crate::config::unknown_planner(n)))
+                .map_err(|why| Error::config("planners", why))
         })
         .collect()
 }
@@ -182,6 +185,7 @@ mod tests {
         }
         let err = planners(&["nope".to_string()], &[], Duration::from_secs(1))
             .err()
+            .map(|e| e.to_string())
             .unwrap_or_default();
         assert!(err.contains("unknown planner `nope`"), "{err}");
     }

@@ -171,14 +171,17 @@ fn counts_beyond_their_limits_name_the_flag() {
 
 /// Starts `args` with standard output a pipe whose reader is already gone.
 fn closed_pipe(args: &[&str]) -> (i32, String) {
+    // The reader is gone before the child starts, so its first write always meets a closed pipe
+    // (closing it after the spawn races with a child that writes fast).
+    let (reader, writer) = std::io::pipe().unwrap();
+    drop(reader);
     let guard = SPAWN.lock().unwrap_or_else(|p| p.into_inner());
-    let mut child = bin()
+    let child = bin()
         .args(args)
-        .stdout(Stdio::piped())
+        .stdout(writer)
         .stderr(Stdio::piped())
         .spawn()
         .unwrap();
-    drop(child.stdout.take());
     drop(guard);
     let out = child.wait_with_output().unwrap();
     (

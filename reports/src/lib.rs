@@ -11,7 +11,10 @@
 //! - [`html`]: `index.html`, one self-contained page; [`claims`] tests the paper's claims.
 //! - [`paired`]: the common-success set, paired planner comparisons (`paired.csv`) and the
 //!   performance profile.
-//! - [`paths`]: `paths.jsonl`, the returned paths, read for the gallery.
+//! - [`paths`]: `paths.jsonl` ([`PathLine`]), the returned paths, written by the harness and
+//!   read for resume, merge and the gallery.
+//! - [`run_folder`]: `manifest.json` ([`Manifest`]) and where a scenario's file lies in a run
+//!   folder.
 //! - [`console`]: the per-planner table the commands print at the end.
 //! - [`compare`]: baseline comparison, exact for deterministic results, time as ratios to a
 //!   calibration measured in the same run.
@@ -29,15 +32,18 @@ pub mod paths;
 pub mod plots;
 pub mod record;
 pub mod report;
+pub mod run_folder;
 pub mod stats;
 pub mod summary;
 pub mod summary_csv;
 
 pub use error::ReportError;
+pub use paths::PathLine;
 pub use record::{
     ADDED_COLUMNS, COLUMNS, OptimalStatus, RecordError, RunRecord, Status, read_runs,
 };
 pub use report::{report_dir, report_dir_with};
+pub use run_folder::{Manifest, RecordedConfig};
 
 #[cfg(test)]
 mod test_records;
