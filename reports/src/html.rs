@@ -9,7 +9,7 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use crate::claims::{PlannerClaims, claims};
+use crate::claims::{CLAIMS, PlannerClaims, claims};
 use crate::paired::{Headline, PairedRow};
 use crate::summary::SummaryRow;
 use crate::summary_csv::{num, reasons};
@@ -58,7 +58,8 @@ const STYLE: &str = "body{font-family:sans-serif;margin:1.5em;max-width:1600px}\
 table{border-collapse:collapse;font-size:13px}td,th{border:1px solid #ccc;padding:2px 6px;\
 text-align:right}th{background:#eee}td.l{text-align:left}pre{background:#f6f6f6;padding:8px;\
 overflow:auto;max-height:24em}figure{margin:1em 0}figure svg{max-width:100%;height:auto}\
-figure img{max-width:100%}figcaption{font-size:13px;color:#444}";
+figure img{max-width:100%}figcaption{font-size:13px;color:#444}b.holds{color:#1a7f37}\
+b.partly{color:#9a6700}b.refuted{color:#cf222e}b.untested{color:#666}";
 
 /// Writes `out_dir/index.html` atomically ([`scenarios::files::write_atomic`]). `manifest_json` is
 /// shown verbatim; `plots` are files under `out_dir` (SVG and/or PNG).
@@ -132,53 +133,73 @@ fn missing_optima(summary: &[SummaryRow]) -> String {
 }
 
 fn claims_table(c: &[PlannerClaims]) -> String {
-    let mut s = String::from("\n<h2>The paper's claims, tested</h2><table><tr><th>claim</th>");
+    let mut s = String::from(
+        "\n<h2>The paper's claims, tested</h2><p>Each claim gets a verdict per planner by the \
+         rule beside it; the figure and the sample it rests on are in the cell. Times are those \
+         of successful runs, so giving up fast does not count as fast.</p><table><tr>\
+         <th>claim</th><th>rule</th>",
+    );
     for p in c {
         let _ = write!(s, "<th>{}</th>", escape(&p.planner));
     }
     s += "</tr>";
-    let mut row = |claim: &str, cell: &dyn Fn(&PlannerClaims) -> String| {
-        let _ = write!(s, "<tr><td class=\"l\">{claim}</td>");
+    let f3 = |x: Option<f64>| x.map_or("n/a".into(), |v| format!("{v:.3}"));
+    for (k, claim) in CLAIMS.iter().enumerate() {
+        let _ = write!(
+            s,
+            "<tr><td class=\"l\">{}</td><td class=\"l\">{}</td>",
+            escape(claim.claim),
+            escape(claim.rule)
+        );
         for p in c {
-            let _ = write!(s, "<td>{}</td>", cell(p));
+            let figure = match k {
+                0 => {
+                    let rate = p.success.map_or("n/a".into(), |(r, (lo, hi))| {
+                        format!("{:.1}% [{:.1}, {:.1}]", 100.0 * r, 100.0 * lo, 100.0 * hi)
+                    });
+                    format!(
+                        "{rate}<br>n = {} solvable ({} solved, {} unsolvable excluded)",
+                        p.solvable, p.successes, p.unsolvable
+                    )
+                }
+                1 => format!(
+                    "mean {} / worst p95 {} / max {}<br>n = {} successes",
+                    f3(p.ratio_mean),
+                    f3(p.ratio_p95_worst),
+                    f3(p.ratio_max),
+                    p.ratio_count
+                ),
+                2 => {
+                    let worst = p.ok_time_by_count.iter().map(|x| x.1).fold(0.0, f64::max);
+                    format!(
+                        "worst per-count median {} ms<br>n = {} successes over {} counts",
+                        f3((!p.ok_time_by_count.is_empty()).then_some(worst)),
+                        p.ok_runs,
+                        p.ok_time_by_count.len()
+                    )
+                }
+                _ => {
+                    let span = match (p.ok_time_by_count.first(), p.ok_time_by_count.last()) {
+                        (Some(a), Some(b)) => format!("{} vs {} obstacles", b.0, a.0),
+                        _ => "n/a".into(),
+                    };
+                    format!(
+                        "{}x ({span}); slope {} ms per obstacle (all runs)<br>n = {} successes",
+                        p.ok_time_ratio()
+                            .map_or("n/a".into(), |r| format!("{r:.2}")),
+                        p.time_slope_ms.map_or("n/a".into(), |v| format!("{v:.4}")),
+                        p.ok_runs
+                    )
+                }
+            };
+            let verdict = p.verdicts()[k].name();
+            let _ = write!(
+                s,
+                "<td>{figure}<br><b class=\"{verdict}\">{verdict}</b></td>"
+            );
         }
         s += "</tr>";
-    };
-    row(
-        "always finds a path when one exists: success rate on solvable queries [Wilson 95%]",
-        &|p| {
-            let rate = p.success.map_or("n/a".into(), |(r, (lo, hi))| {
-                format!("{:.1}% [{:.1}, {:.1}]", 100.0 * r, 100.0 * lo, 100.0 * hi)
-            });
-            format!(
-                "{rate}<br>{} / {} ({} unsolvable excluded)",
-                p.successes, p.solvable, p.unsolvable
-            )
-        },
-    );
-    row(
-        "time insensitive to obstacle count: slope of median total time (ms per obstacle)",
-        &|p| p.time_slope_ms.map_or("n/a".into(), |v| format!("{v:.4}")),
-    );
-    row(
-        "time at the largest over the smallest obstacle count (median total)",
-        &|p| match (p.time_ratio, p.counts) {
-            (Some(r), Some((a, b))) => format!("{r:.2}x ({b} vs {a})"),
-            _ => "n/a".into(),
-        },
-    );
-    row(
-        "optimal or near-optimal: length ratio over successes, mean / worst p95 / max",
-        &|p| {
-            let f = |x: Option<f64>| x.map_or("n/a".into(), |v| format!("{v:.3}"));
-            format!(
-                "{} / {} / {}",
-                f(p.ratio_mean),
-                f(p.ratio_p95_worst),
-                f(p.ratio_max)
-            )
-        },
-    );
+    }
     s += "</table>\n";
     s
 }
