@@ -519,7 +519,7 @@ fn reference_timeout_zero_skips_the_reference_and_says_so() {
     );
     let summary = std::fs::read_to_string(out.join("summary.csv")).unwrap();
     assert!(
-        summary.lines().nth(1).unwrap().contains(",1,skipped=1,"),
+        summary.lines().nth(1).unwrap().contains(",1,0,0,0,0,1,"),
         "{summary}"
     );
     let html = std::fs::read_to_string(out.join("index.html")).unwrap();

@@ -6,6 +6,7 @@
 
 use std::sync::Arc;
 
+use crate::cancel::CANCELLED;
 use crate::params::{BadValue, Key, Settings};
 use crate::planner::{Planner, Precision};
 
@@ -60,6 +61,8 @@ pub struct Entry {
     pub default: bool,
     /// In the `peers` preset's comparison of ours against the peers.
     pub peer_comparison: bool,
+    /// The reasons its `Failed` outcomes give, each with what it means (the report's glossary).
+    pub reasons: &'static [(&'static str, &'static str)],
     /// The keys it takes (`NAME:key=value`), each with its default and meaning.
     pub keys: &'static [Key],
     /// Makes the planner from resolved settings of [`Entry::keys`]; `Err` names a key whose
@@ -90,6 +93,26 @@ impl Entry {
         self.planner().precision()
     }
 }
+
+/// What a query the harness cancelled at its time limit means (recorded as `timeout`).
+const CANCELLED_MEANING: &str = "the harness's time limit passed and the planner stopped";
+
+/// The grid baselines' failures.
+const GRID_REASONS: &[(&str, &str)] = &[
+    (
+        "start_cell_blocked",
+        "the start's grid cell is blocked on the conservative raster",
+    ),
+    (
+        "goal_cell_blocked",
+        "the goal's grid cell is blocked on the conservative raster",
+    ),
+    (
+        "grid_too_large",
+        "the grid has more cells than its indices can hold",
+    ),
+    (CANCELLED, CANCELLED_MEANING),
+];
 
 const HEIGHTMAP_COUNTERS: &[(&str, &str)] = &[
     (
@@ -122,6 +145,26 @@ const OURS: [Entry; 5] = [
         paper_method: true,
         default: true,
         peer_comparison: true,
+        reasons: &[
+            (
+                "no_inferior_corner",
+                "no corner point lies strictly on the inferior side of the line (Eq. 2)",
+            ),
+            (
+                "corner_in_region",
+                "the chosen corner point is a corner of no free cell (buried between blocked cells and the border)",
+            ),
+            (
+                "repeated_waypoint",
+                "the chosen corner point is already on the path being built: the method would loop or double back",
+            ),
+            ("depth_limit", "Case 3 nested more than 64 times"),
+            (
+                "leaves_grid",
+                "a segment meets only the outside of the grid",
+            ),
+            (CANCELLED, CANCELLED_MEANING),
+        ],
         keys: &[],
         build: |_| Ok(Arc::new(crate::HeightMapPlanner)),
     },
@@ -147,6 +190,22 @@ const OURS: [Entry; 5] = [
         paper_method: true,
         default: true,
         peer_comparison: true,
+        reasons: &[
+            (
+                "no_corner",
+                "every candidate corner point was spent or blocked: the search found no way on",
+            ),
+            (
+                "depth_limit",
+                "the search failed and some branch was cut at 256 waypoints deep",
+            ),
+            ("budget", "the query made more than 100000 segment checks"),
+            (
+                "leaves_grid",
+                "a segment meets only the outside of the grid",
+            ),
+            (CANCELLED, CANCELLED_MEANING),
+        ],
         keys: &[],
         build: |_| Ok(Arc::new(crate::HeightMapPlusPlanner)),
     },
@@ -170,6 +229,13 @@ const OURS: [Entry; 5] = [
         paper_method: false,
         default: true,
         peer_comparison: true,
+        reasons: &[
+            (
+                "endpoint_not_free",
+                "the start or goal is not a free point of the polygon world",
+            ),
+            (CANCELLED, CANCELLED_MEANING),
+        ],
         keys: &[],
         build: |_| Ok(Arc::new(crate::VisGraph)),
     },
@@ -189,6 +255,7 @@ const OURS: [Entry; 5] = [
         paper_method: false,
         default: true,
         peer_comparison: true,
+        reasons: GRID_REASONS,
         keys: &[],
         build: |_| Ok(Arc::new(crate::AStar)),
     },
@@ -205,6 +272,30 @@ const OURS: [Entry; 5] = [
         paper_method: false,
         default: true,
         peer_comparison: false,
+        reasons: &[
+            (
+                "local_minimum",
+                "every allowed neighbour is strictly higher: the descent is stuck",
+            ),
+            (
+                "oscillation",
+                "the chosen neighbour was visited before: the walk goes back and forth",
+            ),
+            ("step_limit", "the walk made more moves than its step limit"),
+            (
+                "start_cell_blocked",
+                "the start's grid cell is blocked on the conservative raster",
+            ),
+            (
+                "goal_cell_blocked",
+                "the goal's grid cell is blocked on the conservative raster",
+            ),
+            (
+                "grid_too_large",
+                "the grid has more cells than its indices can hold",
+            ),
+            (CANCELLED, CANCELLED_MEANING),
+        ],
         keys: crate::grid::potential::KEYS,
         build: crate::grid::potential::from_settings,
     },
@@ -225,6 +316,20 @@ const PEERS: [Entry; 2] = [
         paper_method: false,
         default: false,
         peer_comparison: true,
+        reasons: &[
+            (
+                "non_finite_endpoint",
+                "the start or goal has a coordinate that is not finite in f32",
+            ),
+            (
+                "start_off_mesh",
+                "the start lies on no polygon of the navigation mesh",
+            ),
+            (
+                "goal_off_mesh",
+                "the goal lies on no polygon of the navigation mesh",
+            ),
+        ],
         keys: &[],
         build: |_| Ok(Arc::new(crate::Polyanya)),
     },
@@ -244,6 +349,7 @@ const PEERS: [Entry; 2] = [
         paper_method: false,
         default: false,
         peer_comparison: true,
+        reasons: GRID_REASONS,
         keys: &[],
         build: |_| Ok(Arc::new(crate::PathfindingAStar)),
     },

@@ -68,6 +68,7 @@ pub fn write_index(
     manifest_json: &str,
     summary: &[SummaryRow],
     compared: &Compared,
+    failures: &str,
     plots: &[PathBuf],
 ) -> std::io::Result<()> {
     let mut page = String::new();
@@ -99,6 +100,7 @@ pub fn write_index(
     }
     page += &claims_table(&claims(summary));
     page += &compared_tables(compared);
+    page += failures;
     page += &summary_table(summary);
     page += &figures(out_dir, plots)?;
     page += "</body></html>\n";

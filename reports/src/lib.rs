@@ -16,6 +16,7 @@
 //! - [`run_folder`]: `manifest.json` ([`Manifest`]) and where a scenario's file lies in a run
 //!   folder.
 //! - [`console`]: the per-planner table the commands print at the end.
+//! - [`failures`]: reasons by kind (`reasons.csv`), their glossary and the failure table.
 //! - [`compare`]: baseline comparison, exact for deterministic results, time as ratios to a
 //!   calibration measured in the same run.
 //! - [`report_dir`]: re-creates summary, plots and page of a sweep folder from its files.
@@ -24,6 +25,7 @@ pub mod claims;
 pub mod compare;
 pub mod console;
 pub mod error;
+pub mod failures;
 pub mod font;
 pub mod gallery;
 pub mod html;

@@ -16,7 +16,7 @@ use crate::gallery::{GalleryItem, draw_gallery};
 use crate::paths::{PathLine, read_paths};
 use crate::record::{RunRecord, read_runs};
 use crate::run_folder::{Manifest, manifest_file, scenario_file};
-use crate::{html, paired, plots, summary};
+use crate::{failures, html, paired, plots, summary};
 use scenarios::Scenario;
 
 /// Up to this many map-query pairs, the gallery shows all of them.
@@ -63,8 +63,12 @@ pub fn report_dir_with(dir: &Path, shade: Shading<'_>) -> Result<(), ReportError
     let paired_path = dir.join("paired.csv");
     paired::write_paired(&compared.paired, &paired_path)
         .map_err(|e| ReportError::io(&paired_path, "cannot write", e))?;
+    let reasons_path = dir.join("reasons.csv");
+    failures::write_reasons(&failures::reason_counts(&records), &reasons_path)
+        .map_err(|e| ReportError::io(&reasons_path, "cannot write", e))?;
+    let failure_html = failures::failure_section(&records, dir);
     let index = dir.join("index.html");
-    html::write_index(dir, &manifest, &rows, &compared, &files)
+    html::write_index(dir, &manifest, &rows, &compared, &failure_html, &files)
         .map_err(|e| ReportError::io(&index, "cannot write", e))
 }
 

@@ -12,8 +12,9 @@
 //! - Length ratios exist only for successful runs, so their columns end in
 //!   `_over_successes` and `ratio_count` says how many there were (Planner Arena's warning: one
 //!   success in a hundred gives a beautiful mean).
-//! - Failure and invalid reasons are counted by their text up to the first `:` (so a reason like
-//!   `enters obstacle: at (3, 4)` groups with its kind), written `reason=count;...` in name order.
+//! - Failure and invalid reasons are counted by kind ([`crate::failures::reason_kind`]: the
+//!   text up to the first `:`, numbers and coordinates replaced), for the report's table;
+//!   `reasons.csv` holds the counts, not `summary.csv`.
 //! - Runs without an exact optimum (their `optimal_status` is recorded and neither `ok` nor
 //!   `unsolvable`: the reference timed out, failed, was invalid, panicked or was skipped) are
 //!   counted in `no_optimum`, by status in `no_optimum_by`; their ratio is empty.
@@ -207,8 +208,12 @@ fn ms(ns: u64) -> f64 {
 }
 
 fn reason_kind(reason: &str) -> String {
-    let kind = reason.split(':').next().unwrap_or_default().trim();
-    if kind.is_empty() { "unknown" } else { kind }.to_string()
+    let kind = crate::failures::reason_kind(reason.split(':').next().unwrap_or_default().trim());
+    if kind.is_empty() {
+        "unknown".into()
+    } else {
+        kind
+    }
 }
 
 fn row(family: String, obstacles: usize, planner: String, runs: &[&RunRecord]) -> SummaryRow {
@@ -382,6 +387,6 @@ mod tests {
         let f = crate::summary_csv::fields(r);
         assert_eq!(f.len(), HEADER.len());
         let at = HEADER.iter().position(|h| *h == "no_optimum").unwrap();
-        assert_eq!(&f[at..at + 2], ["2", "failed=1;timeout=1"]);
+        assert_eq!(&f[at..at + 6], ["2", "1", "1", "0", "0", "0"]);
     }
 }

@@ -3,11 +3,14 @@
 use crate::record::Status;
 use crate::summary::{SummaryRow, TimeStats};
 
-/// The `summary.csv` header. Times are milliseconds over all runs; the `_over_successes`
+/// The `summary.csv` header. `scope` is `family` for a row of one family and `pooled` for the
+/// rows of family `all` (every family merged), so a reader never sums across scopes; reasons
+/// are counted in `reasons.csv`. Times are milliseconds over all runs; the `_over_successes`
 /// columns are computed over successful runs only (`ratio_count` of them); `time_ok_*` over
 /// `ok` runs and `time_fail_*` over failed runs (prepare + query); `common_*` over the queries
 /// every planner solved (`common_n` runs of the group).
-pub const HEADER: [&str; 56] = [
+pub const HEADER: [&str; 59] = [
+    "scope",
     "family",
     "obstacles",
     "planner",
@@ -24,8 +27,6 @@ pub const HEADER: [&str; 56] = [
     "timeout",
     "panic",
     "unsolvable",
-    "failed_reasons",
-    "invalid_reasons",
     "prepare_median_ms",
     "prepare_q1_ms",
     "prepare_q3_ms",
@@ -49,7 +50,11 @@ pub const HEADER: [&str; 56] = [
     "obstacles_handled_mean",
     "excluded_unsolvable",
     "no_optimum",
-    "no_optimum_by",
+    "no_optimum_timeout",
+    "no_optimum_failed",
+    "no_optimum_invalid",
+    "no_optimum_panic",
+    "no_optimum_skipped",
     "time_ok_median_ms",
     "time_ok_q1_ms",
     "time_ok_q3_ms",
@@ -65,6 +70,9 @@ pub const HEADER: [&str; 56] = [
     "common_ratio_median",
     "common_time_median_ms",
 ];
+
+/// The reference's outcomes that leave a run without an exact optimum, one column each.
+const NO_OPTIMUM: [&str; 5] = ["timeout", "failed", "invalid", "panic", "skipped"];
 
 /// A number with enough digits to compare, or an empty cell.
 pub fn num(x: Option<f64>) -> String {
@@ -89,7 +97,13 @@ pub fn reasons(map: &std::collections::BTreeMap<String, u64>) -> String {
 
 /// The cells of one row, in [`HEADER`] order.
 pub fn fields(r: &SummaryRow) -> Vec<String> {
+    let scope = if r.family == "all" {
+        "pooled"
+    } else {
+        "family"
+    };
     let mut out = vec![
+        scope.to_string(),
         r.family.clone(),
         r.obstacles.to_string(),
         r.planner.clone(),
@@ -101,8 +115,6 @@ pub fn fields(r: &SummaryRow) -> Vec<String> {
         num(Some(r.success_ci.1)),
     ];
     out.extend(Status::ALL.iter().map(|s| r.count(*s).to_string()));
-    out.push(reasons(&r.failed_reasons));
-    out.push(reasons(&r.invalid_reasons));
     for t in [&r.prepare, &r.query, &r.total] {
         out.extend(times(t));
     }
@@ -111,7 +123,15 @@ pub fn fields(r: &SummaryRow) -> Vec<String> {
     out.push(num(r.handled_mean));
     out.push((r.runs - r.solvable).to_string());
     out.push(r.no_optimum.to_string());
-    out.push(reasons(&r.no_optimum_by));
+    for status in NO_OPTIMUM {
+        out.push(
+            r.no_optimum_by
+                .get(status)
+                .copied()
+                .unwrap_or(0)
+                .to_string(),
+        );
+    }
     for t in [&r.time_ok, &r.time_fail] {
         out.extend(times(t));
     }
@@ -150,7 +170,7 @@ mod tests {
         assert!(rd.headers().unwrap().iter().eq(HEADER.iter().copied()));
         let back: Vec<csv::StringRecord> = rd.records().map(|r| r.unwrap()).collect();
         assert_eq!(back.len(), 3);
-        assert_eq!(&back[2][0], "all");
+        assert_eq!((&back[2][0], &back[2][1]), ("pooled", "all"));
         assert!(!dir.join(".summary.csv.tmp").exists());
         std::fs::remove_dir_all(&dir).unwrap();
     }
