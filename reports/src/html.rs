@@ -11,6 +11,7 @@ use std::path::{Path, PathBuf};
 
 use crate::claims::{CLAIMS, PlannerClaims, claims};
 use crate::paired::{Headline, PairedRow};
+use crate::run_folder::Manifest;
 use crate::summary::SummaryRow;
 use crate::summary_csv::{num, reasons};
 
@@ -59,52 +60,137 @@ table{border-collapse:collapse;font-size:13px}td,th{border:1px solid #ccc;paddin
 text-align:right}th{background:#eee}td.l{text-align:left}pre{background:#f6f6f6;padding:8px;\
 overflow:auto;max-height:24em}figure{margin:1em 0}figure svg{max-width:100%;height:auto}\
 figure img{max-width:100%}figcaption{font-size:13px;color:#444}b.holds{color:#1a7f37}\
-b.partly{color:#9a6700}b.refuted{color:#cf222e}b.untested{color:#666}";
+b.partly{color:#9a6700}b.refuted{color:#cf222e}b.untested{color:#666}\
+p.warn{background:#fff4e5;border-left:4px solid #d97706;padding:6px 10px}";
 
-/// Writes `out_dir/index.html` atomically ([`scenarios::files::write_atomic`]). `manifest_json` is
-/// shown verbatim; `plots` are files under `out_dir` (SVG and/or PNG).
+/// Writes `out_dir/index.html` atomically ([`scenarios::files::write_atomic`]): the run's head
+/// (from `manifest`, shown in full at the end), a table of contents, the claims, the
+/// comparisons, `failures` (pre-rendered), the summary and `plots` (files under `out_dir`, SVG
+/// and/or PNG).
 pub fn write_index(
     out_dir: &Path,
-    manifest_json: &str,
+    manifest: Option<&Manifest>,
     summary: &[SummaryRow],
     compared: &Compared,
     failures: &str,
     plots: &[PathBuf],
 ) -> std::io::Result<()> {
+    let mut body = String::new();
+    body += &run_head(manifest);
+    body += "<h2>Files</h2><ul>";
+    for f in [
+        "runs.csv",
+        "summary.csv",
+        "paired.csv",
+        "reasons.csv",
+        "paths.jsonl",
+        "manifest.json",
+    ] {
+        if out_dir.join(f).exists() {
+            let _ = write!(body, "<li><a href=\"{f}\">{f}</a></li>");
+        }
+    }
+    body += "</ul>\n";
+    body += &missing_optima(summary);
+    body += &claims_table(&claims(summary));
+    body += &compared_tables(compared);
+    body += failures;
+    body += &summary_table(summary);
+    body += &figures(out_dir, plots)?;
+    body += "<h2>Manifest</h2>";
+    match manifest {
+        None => body += "<p>No manifest was recorded for this folder.</p>",
+        Some(m) => {
+            let _ = write!(body, "<pre>{}</pre>", escape(&m.to_json()));
+        }
+    }
     let mut page = String::new();
     page += "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\">";
     let _ = write!(
         page,
         "<title>pathbench report</title><style>{STYLE}</style></head><body>"
     );
-    page += "<h1>pathbench report</h1>\n<h2>Files</h2><ul>";
-    for f in [
-        "runs.csv",
-        "summary.csv",
-        "paired.csv",
-        "paths.jsonl",
-        "manifest.json",
-    ] {
-        if out_dir.join(f).exists() {
-            let _ = write!(page, "<li><a href=\"{f}\">{f}</a></li>");
-        }
-    }
-    page += "</ul>\n";
-    page += &missing_optima(summary);
-    page += "<h2>Manifest</h2>";
-    let manifest = manifest_json.trim();
-    if manifest.is_empty() || manifest == "{}" {
-        page += "<p>No manifest was recorded for this folder.</p>";
-    } else {
-        let _ = write!(page, "<pre>{}</pre>", escape(manifest));
-    }
-    page += &claims_table(&claims(summary));
-    page += &compared_tables(compared);
-    page += failures;
-    page += &summary_table(summary);
-    page += &figures(out_dir, plots)?;
+    page += "<h1>pathbench report</h1>\n";
+    page += &with_contents(&body);
     page += "</body></html>\n";
     scenarios::files::write_atomic(&out_dir.join("index.html"), page.as_bytes())
+}
+
+/// What run this is: preset, dates, revision, machine, threads and the command that reproduces
+/// it, with a warning when timings came from several threads at once.
+fn run_head(manifest: Option<&Manifest>) -> String {
+    let Some(m) = manifest else {
+        return "<h2>Run</h2><p>No manifest: the run's settings are unknown.</p>\n".into();
+    };
+    let mut s = String::from("<h2>Run</h2><table>");
+    let finished = m.finished.clone().unwrap_or_else(|| "not finished".into());
+    let state = if m.complete {
+        "complete"
+    } else if m.interrupted {
+        "interrupted (resume with --resume)"
+    } else {
+        "incomplete"
+    };
+    for (k, v) in [
+        ("preset", m.config.name.clone()),
+        ("started", m.started.clone()),
+        ("finished", format!("{finished} ({state})")),
+        ("git revision", m.git_revision.clone()),
+        ("pathbench", m.version.clone()),
+        ("rustc", m.rustc.clone()),
+        ("machine", format!("{} ({} logical cores)", m.cpu, m.cores)),
+        ("worker threads", m.threads.to_string()),
+        (
+            "shard",
+            m.shard
+                .clone()
+                .unwrap_or_else(|| "none (whole sweep)".into()),
+        ),
+        ("reproduce", m.command.clone()),
+    ] {
+        let _ = write!(
+            s,
+            "<tr><th class=\"l\">{k}</th><td class=\"l\"><code>{}</code></td></tr>",
+            escape(&v)
+        );
+    }
+    s += "</table>\n";
+    if m.threads > 1 {
+        let _ = writeln!(
+            s,
+            "<p class=\"warn\"><b>Timings came from {} worker threads running at once</b>: \
+             planners shared the machine's cores, caches and memory bandwidth. For timings to \
+             publish, rerun with <code>--threads 1</code>.</p>",
+            m.threads
+        );
+    }
+    if m.git_revision.ends_with("-dirty") {
+        s += "<p class=\"warn\">The binary was built from a working tree with uncommitted \
+              changes: the revision alone does not reproduce it.</p>\n";
+    }
+    s
+}
+
+/// `body` with an id on every `<h2>` and a table of contents of them before it.
+fn with_contents(body: &str) -> String {
+    let mut out = String::new();
+    let mut contents = String::from("<nav><b>Contents</b><ol>");
+    let mut rest = body;
+    let mut k = 0;
+    while let Some(at) = rest.find("<h2>") {
+        let Some(end) = rest[at..].find("</h2>") else {
+            break;
+        };
+        k += 1;
+        let title = &rest[at + 4..at + end];
+        let _ = write!(contents, "<li><a href=\"#s{k}\">{title}</a></li>");
+        out += &rest[..at];
+        let _ = write!(out, "<h2 id=\"s{k}\">{title}</h2>");
+        rest = &rest[at + end + 5..];
+    }
+    out += rest;
+    contents += "</ol></nav>\n";
+    contents + &out
 }
 
 /// A warning paragraph when runs lack an exact optimum (counted over the per-family rows,
@@ -379,6 +465,25 @@ fn figures(out_dir: &Path, plots: &[PathBuf]) -> std::io::Result<String> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_head_warns_of_several_threads_and_contents_link_every_section() {
+        let text = r#"{"version": "0.1.0", "git_revision": "abc-dirty", "rustc": "r",
+            "cpu": "c", "cores": 2, "threads": 2, "seed": 1, "command": "pathbench sweep",
+            "started": "s", "complete": true, "interrupted": false, "scenarios": [],
+            "config": {"name": "fig14"}}"#;
+        let m: Manifest = Manifest::parse(text, Path::new("m.json")).unwrap();
+        let head = run_head(Some(&m));
+        assert!(
+            head.contains("fig14") && head.contains("pathbench sweep"),
+            "{head}"
+        );
+        assert!(head.contains("2 worker threads running at once"), "{head}");
+        assert!(head.contains("uncommitted"), "{head}");
+        let page = with_contents("<h2>A</h2>x<h2>B</h2>y");
+        assert!(page.starts_with("<nav><b>Contents</b><ol><li><a href=\"#s1\">A</a></li>"));
+        assert!(page.contains("<h2 id=\"s2\">B</h2>y"), "{page}");
+    }
 
     #[test]
     fn base64_of_known_strings() {

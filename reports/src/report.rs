@@ -39,9 +39,9 @@ pub fn report_dir(dir: &Path) -> Result<(), ReportError> {
 pub fn report_dir_with(dir: &Path, shade: Shading<'_>) -> Result<(), ReportError> {
     let records = read_runs(&dir.join("runs.csv"))?;
     let manifest = if manifest_file(dir).exists() {
-        <Manifest>::read(dir)?.to_json()
+        Some(<Manifest>::read(dir)?)
     } else {
-        String::new()
+        None
     };
     let rows = summary::summarise(&records);
     let summary_path = dir.join("summary.csv");
@@ -68,8 +68,15 @@ pub fn report_dir_with(dir: &Path, shade: Shading<'_>) -> Result<(), ReportError
         .map_err(|e| ReportError::io(&reasons_path, "cannot write", e))?;
     let failure_html = failures::failure_section(&records, dir);
     let index = dir.join("index.html");
-    html::write_index(dir, &manifest, &rows, &compared, &failure_html, &files)
-        .map_err(|e| ReportError::io(&index, "cannot write", e))
+    html::write_index(
+        dir,
+        manifest.as_ref(),
+        &rows,
+        &compared,
+        &failure_html,
+        &files,
+    )
+    .map_err(|e| ReportError::io(&index, "cannot write", e))
 }
 
 /// The gallery's map-query pairs (selected as the module says), each scenario read from

@@ -261,15 +261,7 @@ fn every_plot_and_the_page_from_a_synthetic_sweep() {
 
     let rows = reports::summary::summarise(&records);
     reports::summary::write_summary(&rows, &dir.join("summary.csv")).unwrap();
-    reports::html::write_index(
-        &dir,
-        "{\"seed\": 1}",
-        &rows,
-        &Default::default(),
-        "",
-        &files,
-    )
-    .unwrap();
+    reports::html::write_index(&dir, None, &rows, &Default::default(), "", &files).unwrap();
     let page = std::fs::read_to_string(dir.join("index.html")).unwrap();
     for f in &files {
         let rel = f
