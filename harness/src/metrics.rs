@@ -1,4 +1,5 @@
-//! Path metrics recorded per run: Euclidean length, total turning angle, and timing statistics.
+//! Path metrics recorded per run: Euclidean length, total and sharpest turning angle, and timing
+//! statistics.
 
 use scenarios::Point;
 
@@ -7,8 +8,9 @@ pub fn path_length(path: &[Point]) -> f64 {
     path.windows(2).map(|w| (w[1] - w[0]).norm()).sum()
 }
 
-/// The total absolute turning angle (radians) along a polyline, skipping zero-length segments.
-pub fn turning(path: &[Point]) -> f64 {
+/// The absolute turning angle (radians) at each interior waypoint of a polyline, skipping
+/// zero-length segments.
+fn turns(path: &[Point]) -> Vec<f64> {
     let dirs: Vec<_> = path
         .windows(2)
         .map(|w| w[1] - w[0])
@@ -19,7 +21,18 @@ pub fn turning(path: &[Point]) -> f64 {
             let cross = d[0].x * d[1].y - d[0].y * d[1].x;
             cross.atan2(d[0].dot(&d[1])).abs()
         })
-        .sum()
+        .collect()
+}
+
+/// The total absolute turning angle (radians) along a polyline, skipping zero-length segments.
+pub fn turning(path: &[Point]) -> f64 {
+    // An empty float sum is -0.0; a straight path turns by 0.
+    turns(path).iter().sum::<f64>() + 0.0
+}
+
+/// The sharpest single turn (radians) along a polyline; 0 for a straight one.
+pub fn turning_max(path: &[Point]) -> f64 {
+    turns(path).into_iter().fold(0.0, f64::max)
 }
 
 /// `length / optimal`, 1 when both are zero, `None` without an optimum.

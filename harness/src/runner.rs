@@ -17,8 +17,8 @@ use reports::{OptimalStatus, RunRecord, Status};
 use scenarios::{Point, Query, Scenario};
 
 use crate::execute::{Event, Job, Timing, Wait};
-use crate::metrics::{path_length, ratio, turning};
-use crate::validate::{Checked, Validator, clearance};
+use crate::metrics::{path_length, ratio, turning, turning_max};
+use crate::validate::{Checked, Validator, clearance, mean_clearance};
 
 /// One scenario of a sweep with what its records need besides the scenario itself.
 #[derive(Debug, Clone)]
@@ -446,6 +446,10 @@ impl Context<'_> {
             optimal_status: Some(self.optimal_status(q)),
             max_penetration: None,
             planner_config: self.config.clone(),
+            clearance_min: None,
+            clearance_mean: None,
+            turn_total_rad: None,
+            turn_max_rad: None,
         };
         RunOutput { record, path: None }
     }
@@ -498,9 +502,14 @@ impl Context<'_> {
             rec.ratio = ratio(length, rec.optimal);
             rec.waypoints = p.len();
             rec.turning = Some(turning(p));
+            rec.turn_total_rad = rec.turning;
+            rec.turn_max_rad = Some(turning_max(p));
             match self.validator.within_budget(p) {
                 Ok(()) => {
-                    rec.clearance = clearance(&self.item.scenario.world, self.validator, p);
+                    let world = &self.item.scenario.world;
+                    rec.clearance = clearance(world, self.validator, p);
+                    rec.clearance_min = rec.clearance;
+                    rec.clearance_mean = mean_clearance(world, self.validator, p);
                     rec.max_penetration = Some(self.validator.penetration(p));
                 }
                 Err(_) => rec.clearance = None,

@@ -536,6 +536,56 @@ pub fn clearance(world: &World, validator: &Validator<'_>, path: &[Point]) -> Op
     Some(best)
 }
 
+/// The points along one path its mean clearance is sampled at.
+pub const CLEARANCE_SAMPLES: usize = 256;
+
+/// The mean distance from `path` to the obstacles and the workspace border: the clearance at
+/// the midpoints of [`CLEARANCE_SAMPLES`] pieces of equal length, so it weighs every part of the
+/// path by its length. `None` for an empty path. Obstacles whose bounding box is farther than
+/// the best distance so far are skipped (their outline cannot be nearer).
+pub fn mean_clearance(world: &World, validator: &Validator<'_>, path: &[Point]) -> Option<f64> {
+    let first = *path.first()?;
+    let total = crate::metrics::path_length(path);
+    if total == 0.0 {
+        return Some(point_clearance(world, validator, first));
+    }
+    let mut sum = 0.0;
+    let (mut seg, mut start) = (0, 0.0);
+    for k in 0..CLEARANCE_SAMPLES {
+        let at = (k as f64 + 0.5) / CLEARANCE_SAMPLES as f64 * total;
+        loop {
+            let len = (path[seg + 1] - path[seg]).norm();
+            if start + len >= at || seg + 2 == path.len() {
+                let t = if len > 0.0 {
+                    ((at - start) / len).clamp(0.0, 1.0)
+                } else {
+                    0.0
+                };
+                let p = path[seg] + (path[seg + 1] - path[seg]) * t;
+                sum += point_clearance(world, validator, p);
+                break;
+            }
+            start += len;
+            seg += 1;
+        }
+    }
+    Some(sum / CLEARANCE_SAMPLES as f64)
+}
+
+/// The distance from `p` to the nearest obstacle outline or the workspace border.
+fn point_clearance(world: &World, validator: &Validator<'_>, p: Point) -> f64 {
+    let mut best = border_distance(world, p);
+    for (outline, (lo, hi)) in validator.outlines.iter().zip(&validator.boxes) {
+        let dx = (lo.x - p.x).max(p.x - hi.x).max(0.0);
+        let dy = (lo.y - p.y).max(p.y - hi.y).max(0.0);
+        if dx.hypot(dy) >= best {
+            continue;
+        }
+        best = best.min(outline.distance_to_local_point(Vector::new(p.x, p.y), false));
+    }
+    best
+}
+
 fn border_distance(world: &World, p: Point) -> f64 {
     p.x.min(p.y)
         .min(world.width() - p.x)
@@ -674,6 +724,24 @@ mod tests {
         let v = Validator::new(&w);
         let c = clearance(&w, &v, &[p(2., 3.), p(8., 3.)]).unwrap();
         assert!((c - 1.0).abs() < 1e-12, "{c}");
+    }
+
+    #[test]
+    fn mean_clearance_weighs_the_path_by_length() {
+        // 10 x 10 world, no obstacle: along y = 5 the border is 5 away in the middle and
+        // nearer at the ends (distance min(x, 10 - x)), mean over x in [1, 9] = 3.
+        let w = world(vec![]);
+        let v = Validator::new(&w);
+        let m = mean_clearance(&w, &v, &[p(1., 5.), p(9., 5.)]).unwrap();
+        assert!((m - 3.0).abs() < 1e-3, "{m}");
+        // Under a square: 1 below it for x in [4, 6], farther elsewhere.
+        let w = world(vec![rect(4., 4., 6., 6.)]);
+        let v = Validator::new(&w);
+        let path = [p(2., 3.), p(5., 3.), p(8., 3.)];
+        let m = mean_clearance(&w, &v, &path).unwrap();
+        let c = clearance(&w, &v, &path).unwrap();
+        assert!(m > c && m < 3.0, "{m} {c}");
+        assert_eq!(mean_clearance(&w, &v, &[p(1., 1.)]), Some(1.0));
     }
 
     #[test]

@@ -184,6 +184,19 @@ pub struct RunRecord {
     /// spec it was named by (`potential:k_rep=2`), so each configuration has its own rows.
     #[serde(default)]
     pub planner_config: String,
+    /// The least distance from the path to an obstacle or the border (the same as `clearance`,
+    /// under its path-quality name); empty without a checked path and in older files.
+    #[serde(default)]
+    pub clearance_min: Option<f64>,
+    /// The path's mean distance to the obstacles and the border, weighted by length.
+    #[serde(default)]
+    pub clearance_mean: Option<f64>,
+    /// The total absolute turning (radians; the same as `turning`, under its quality name).
+    #[serde(default)]
+    pub turn_total_rad: Option<f64>,
+    /// The sharpest single turn (radians).
+    #[serde(default)]
+    pub turn_max_rad: Option<f64>,
 }
 
 impl RunRecord {
@@ -194,7 +207,7 @@ impl RunRecord {
 }
 
 /// The `runs.csv` column names, in order.
-pub const COLUMNS: [&str; 33] = [
+pub const COLUMNS: [&str; 37] = [
     "scenario",
     "family",
     "obstacles",
@@ -228,6 +241,10 @@ pub const COLUMNS: [&str; 33] = [
     "optimal_status",
     "max_penetration",
     "planner_config",
+    "clearance_min",
+    "clearance_mean",
+    "turn_total_rad",
+    "turn_max_rad",
 ];
 
 /// Columns that a `runs.csv` written by an earlier version may lack: each is a trailing field
@@ -238,6 +255,10 @@ pub const ADDED_COLUMNS: &[&str] = &[
     "optimal_status",
     "max_penetration",
     "planner_config",
+    "clearance_min",
+    "clearance_mean",
+    "turn_total_rad",
+    "turn_max_rad",
 ];
 
 /// True when `header` is [`COLUMNS`] in order, with at most the [`ADDED_COLUMNS`] left out.
@@ -427,6 +448,10 @@ mod tests {
             optimal_status: Some(OptimalStatus::Ok),
             max_penetration: Some(0.0),
             planner_config: "k=1".into(),
+            clearance_min: Some(0.5),
+            clearance_mean: Some(1.5),
+            turn_total_rad: Some(0.25),
+            turn_max_rad: Some(0.25),
         }
     }
 
@@ -476,7 +501,7 @@ mod tests {
         std::fs::create_dir_all(&dir).unwrap();
         let path = dir.join("runs.csv");
         let mut text = COLUMNS.join(",") + "\n";
-        text += "s,f,5,1,1,0,astar,flying,,1,1,1,2,0,0,1,1,1,1,1,0,0,0,0,0,0,,0,,,ok,,\n";
+        text += "s,f,5,1,1,0,astar,flying,,1,1,1,2,0,0,1,1,1,1,1,0,0,0,0,0,0,,0,,,ok,,,,,,\n";
         std::fs::write(&path, text).unwrap();
         let err = read_runs(&path).unwrap_err().to_string();
         assert!(err.contains("runs.csv:2: status:"), "{err}");

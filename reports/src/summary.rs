@@ -122,6 +122,45 @@ pub struct SummaryRow {
     pub common_ratio_median: Option<f64>,
     /// Prepare + query time over the common-success set, ms.
     pub common_time: TimeStats,
+    /// Path quality of the successful runs, medians.
+    pub quality: Quality,
+}
+
+/// Medians of the path-quality columns over a group's successful runs.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct Quality {
+    /// Median least distance to the obstacles and the border.
+    pub clearance_min: Option<f64>,
+    /// Median of the paths' mean distance to the obstacles and the border.
+    pub clearance_mean: Option<f64>,
+    /// Median total turning, radians.
+    pub turn_total_rad: Option<f64>,
+    /// Median sharpest turn, radians.
+    pub turn_max_rad: Option<f64>,
+    /// Median waypoint count.
+    pub waypoints: Option<f64>,
+}
+
+impl Quality {
+    /// The medians over the `ok` runs of `runs`.
+    fn of(runs: &[&RunRecord]) -> Quality {
+        let ok: Vec<&&RunRecord> = runs.iter().filter(|r| r.status == Status::Ok).collect();
+        let median = |f: &dyn Fn(&RunRecord) -> Option<f64>| {
+            let v: Vec<f64> = ok
+                .iter()
+                .filter_map(|r| f(r))
+                .filter(|x| x.is_finite())
+                .collect();
+            stats::median(&v)
+        };
+        Quality {
+            clearance_min: median(&|r| r.clearance_min.or(r.clearance)),
+            clearance_mean: median(&|r| r.clearance_mean),
+            turn_total_rad: median(&|r| r.turn_total_rad.or(r.turning)),
+            turn_max_rad: median(&|r| r.turn_max_rad),
+            waypoints: median(&|r| Some(r.waypoints as f64)),
+        }
+    }
 }
 
 impl SummaryRow {
@@ -201,6 +240,7 @@ fn add_split_and_common(row: &mut SummaryRow, runs: &[&RunRecord], common: &BTre
     row.common_ratio_mean = stats::mean(&ratios);
     row.common_ratio_median = stats::median(&ratios);
     row.common_time = TimeStats::of(&times);
+    row.quality = Quality::of(runs);
 }
 
 fn ms(ns: u64) -> f64 {
@@ -278,6 +318,7 @@ fn row(family: String, obstacles: usize, planner: String, runs: &[&RunRecord]) -
         common_ratio_mean: None,
         common_ratio_median: None,
         common_time: TimeStats::default(),
+        quality: Quality::default(),
     }
 }
 

@@ -8,8 +8,9 @@ use crate::summary::{SummaryRow, TimeStats};
 /// are counted in `reasons.csv`. Times are milliseconds over all runs; the `_over_successes`
 /// columns are computed over successful runs only (`ratio_count` of them); `time_ok_*` over
 /// `ok` runs and `time_fail_*` over failed runs (prepare + query); `common_*` over the queries
-/// every planner solved (`common_n` runs of the group).
-pub const HEADER: [&str; 59] = [
+/// every planner solved (`common_n` runs of the group); the path-quality medians
+/// (`clearance_*`, `turn_*`, `waypoints_median`) over successful runs.
+pub const HEADER: [&str; 64] = [
     "scope",
     "family",
     "obstacles",
@@ -69,6 +70,11 @@ pub const HEADER: [&str; 59] = [
     "common_ratio_mean",
     "common_ratio_median",
     "common_time_median_ms",
+    "clearance_min_median",
+    "clearance_mean_median",
+    "turn_total_rad_median",
+    "turn_max_rad_median",
+    "waypoints_median",
 ];
 
 /// The reference's outcomes that leave a run without an exact optimum, one column each.
@@ -141,6 +147,17 @@ pub fn fields(r: &SummaryRow) -> Vec<String> {
             r.common_ratio_mean,
             r.common_ratio_median,
             r.common_time.median,
+        ]
+        .map(num),
+    );
+    let q = &r.quality;
+    out.extend(
+        [
+            q.clearance_min,
+            q.clearance_mean,
+            q.turn_total_rad,
+            q.turn_max_rad,
+            q.waypoints,
         ]
         .map(num),
     );

@@ -50,5 +50,9 @@ pub fn record(
         optimal_status: None,
         max_penetration: None,
         planner_config: String::new(),
+        clearance_min: None,
+        clearance_mean: None,
+        turn_total_rad: None,
+        turn_max_rad: None,
     }
 }

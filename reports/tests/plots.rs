@@ -55,6 +55,10 @@ fn record(scenario: &str, family: &str, n: usize, seed: u64, planner: &str) -> R
         optimal_status: None,
         max_penetration: None,
         planner_config: String::new(),
+        clearance_min: None,
+        clearance_mean: None,
+        turn_total_rad: None,
+        turn_max_rad: None,
     }
 }
 
@@ -245,6 +249,7 @@ fn every_plot_and_the_page_from_a_synthetic_sweep() {
         "success",
         "handled",
         "profile",
+        "quality",
         "query_box",
     ] {
         for ext in ["svg", "png"] {
@@ -255,7 +260,7 @@ fn every_plot_and_the_page_from_a_synthetic_sweep() {
     files.extend(draw_gallery(&[gallery_item()], &dir).unwrap());
     let gallery_png = dir.join("plots/gallery/typical-two%2Erects-q0.png");
     assert!(files.contains(&gallery_png));
-    assert_eq!(files.len(), 14);
+    assert_eq!(files.len(), 16);
     check_all(&files);
     assert_eq!(check_png(&dir.join("plots/fig14_runtime.png")), (1500, 620));
 
@@ -275,7 +280,7 @@ fn every_plot_and_the_page_from_a_synthetic_sweep() {
             "{rel} not on the page"
         );
     }
-    assert_eq!(page.matches("<svg").count(), 7, "each chart embedded once");
+    assert_eq!(page.matches("<svg").count(), 8, "each chart embedded once");
     assert!(!page.contains("http"), "the page names a URL");
     assert!(!page.contains("<script src"));
     assert!(page.contains("The paper's claims"));
@@ -340,7 +345,7 @@ fn report_dir_names_the_bad_file() {
 fn an_empty_sweep_still_draws_every_chart() {
     let dir = fresh_dir("empty");
     let files = reports::plots::draw_all(&[], &dir).unwrap();
-    assert_eq!(files.len(), 10);
+    assert_eq!(files.len(), 12);
     for f in files
         .iter()
         .filter(|f| f.extension().is_some_and(|e| e == "png"))

@@ -6,6 +6,8 @@
 //! - `success`: success rate on solvable queries with its Wilson 95% band;
 //! - `handled`: obstacle regions dealt with against obstacles in the map (the Fig. 15 claim),
 //!   with the diagonal "every obstacle" for reference;
+//! - `quality`: median mean clearance and median total turning of successful paths;
+//! - `profile`: the performance profile (share of decided queries within tau of the optimum);
 //! - `query_box`: box plot of query time per planner over all runs (log y).
 //!
 //! Decisions: curves pool every family ([`crate::summary::pooled`]); times are medians over all
@@ -13,6 +15,7 @@
 
 pub mod boxplot;
 pub mod lines;
+mod quality;
 pub mod render;
 
 use std::path::{Path, PathBuf};
@@ -80,6 +83,10 @@ pub fn draw_all(records: &[RunRecord], out_dir: &Path) -> Result<Vec<PathBuf>, R
         &Single(handled_panel(&rows, &planners)),
         &dir.join("handled"),
     )?);
+    files.extend(render(
+        &quality::quality_chart(&rows, &planners),
+        &dir.join("quality"),
+    )?);
     if let Some(panel) = profile_panel(records, &planners) {
         files.extend(render(&Single(panel), &dir.join("profile"))?);
     }
@@ -97,7 +104,7 @@ pub fn planner_names(records: &[RunRecord]) -> Vec<String> {
 }
 
 /// One series per planner from `rows`: `value` gives the point, `band` the band.
-fn series_of(
+pub(super) fn series_of(
     rows: &[SummaryRow],
     planners: &[String],
     label: &str,
