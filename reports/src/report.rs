@@ -4,8 +4,10 @@
 //! Decisions: the gallery is drawn when both `paths.jsonl` and `scenarios/` are present; no
 //! height map is stored in a sweep folder, so [`report_dir`] draws it without shading (the legend
 //! says so) and [`report_dir_with`] takes the height field from its caller.
-//! With at most [`GALLERY_ALL`] map-query pairs every one is drawn (the `typical` preset);
-//! otherwise the first [`GALLERY_PER_COUNT`] of each obstacle count, in scenario-id order.
+//! With at most [`GALLERY_ALL`] map-query pairs every one is drawn (the `typical` preset),
+//! ordered by family and obstacle count; otherwise one pair per family and obstacle count (the
+//! hardest: the longest optimum), the worst-ratio pairs and some failed ones
+//! ([`select_gallery`]).
 //! Within a map the height-map planners' paths come first (drawn on top of the legend list).
 
 use std::collections::BTreeMap;
@@ -21,8 +23,10 @@ use scenarios::Scenario;
 
 /// Up to this many map-query pairs, the gallery shows all of them.
 pub const GALLERY_ALL: usize = 24;
-/// Above [`GALLERY_ALL`], this many pairs per obstacle count.
-pub const GALLERY_PER_COUNT: usize = 3;
+/// Above [`GALLERY_ALL`], this many pairs with the worst length ratios join the gallery.
+pub const GALLERY_WORST: usize = 4;
+/// Above [`GALLERY_ALL`], this many pairs that some planner failed join the gallery.
+pub const GALLERY_FAILED: usize = 4;
 
 /// The height field drawn under a gallery map: `(cols, rows, heights row-major)`, or `None`.
 pub type Shading<'a> = &'a dyn Fn(&Scenario) -> Option<(usize, usize, Vec<u32>)>;
@@ -79,7 +83,74 @@ pub fn report_dir_with(dir: &Path, shade: Shading<'_>) -> Result<(), ReportError
     .map_err(|e| ReportError::io(&index, "cannot write", e))
 }
 
-/// The gallery's map-query pairs (selected as the module says), each scenario read from
+/// A map-query pair: scenario id and query index.
+type PairKey = (String, usize);
+/// A family and obstacle count.
+type Stratum = (String, usize);
+
+/// What the gallery knows of one drawn map-query pair.
+#[derive(Debug, Clone, Default)]
+struct PairFacts {
+    family: String,
+    obstacles: usize,
+    optimal: f64,
+    worst_ratio: f64,
+    failed: bool,
+}
+
+/// The gallery's map-query pairs among those with paths (`groups`): all of them when there are
+/// at most [`GALLERY_ALL`]; otherwise, per family and obstacle count in numeric order, the
+/// pair with the longest optimum (the hardest query of the stratum, which for a MovingAI map is
+/// its hardest `.scen` row), then the [`GALLERY_WORST`] pairs with the worst length ratio and
+/// the [`GALLERY_FAILED`] first pairs some planner failed, each drawn once.
+fn select_gallery(
+    records: &[RunRecord],
+    groups: &BTreeMap<(String, usize), Vec<PathLine>>,
+) -> Vec<(String, usize)> {
+    let mut facts: BTreeMap<(String, usize), PairFacts> = BTreeMap::new();
+    for r in records {
+        let f = facts.entry((r.scenario.clone(), r.query)).or_default();
+        f.family.clone_from(&r.family);
+        f.obstacles = r.obstacles;
+        f.optimal = f.optimal.max(r.optimal.unwrap_or(0.0));
+        if r.status == crate::record::Status::Ok {
+            f.worst_ratio = f.worst_ratio.max(r.ratio.unwrap_or(0.0));
+        } else if r.status != crate::record::Status::Unsolvable {
+            f.failed = true;
+        }
+    }
+    let drawn: Vec<(&(String, usize), PairFacts)> = groups
+        .keys()
+        .map(|k| (k, facts.get(k).cloned().unwrap_or_default()))
+        .collect();
+    let stratum = |f: &PairFacts| (f.family.clone(), f.obstacles);
+    let mut ordered = drawn.clone();
+    ordered.sort_by(|a, b| stratum(&a.1).cmp(&stratum(&b.1)).then(a.0.cmp(b.0)));
+    if ordered.len() <= GALLERY_ALL {
+        return ordered.into_iter().map(|(k, _)| k.clone()).collect();
+    }
+    let mut chosen: Vec<(String, usize)> = Vec::new();
+    let mut best: BTreeMap<Stratum, (&PairKey, f64)> = BTreeMap::new();
+    for (k, f) in &ordered {
+        let e = best.entry(stratum(f)).or_insert((k, f.optimal));
+        if f.optimal > e.1 {
+            *e = (k, f.optimal);
+        }
+    }
+    chosen.extend(best.into_values().map(|(k, _)| k.clone()));
+    let mut worst = ordered.clone();
+    worst.sort_by(|a, b| b.1.worst_ratio.total_cmp(&a.1.worst_ratio).then(a.0.cmp(b.0)));
+    let extra = worst.iter().filter(|(_, f)| f.worst_ratio > 1.0 + 1e-9).take(GALLERY_WORST);
+    let failed = ordered.iter().filter(|(_, f)| f.failed).take(GALLERY_FAILED);
+    for (k, _) in extra.chain(failed) {
+        if !chosen.contains(k) {
+            chosen.push((*k).clone());
+        }
+    }
+    chosen
+}
+
+/// The gallery's map-query pairs (selected as [`select_gallery`] says), each scenario read from
 /// `dir/scenarios/<id stem>.json`.
 fn gallery_items(
     dir: &Path,
@@ -94,26 +165,7 @@ fn gallery_items(
             .or_default()
             .push(l);
     }
-    let obstacles: BTreeMap<&str, usize> = records
-        .iter()
-        .map(|r| (r.scenario.as_str(), r.obstacles))
-        .collect();
-    let chosen: Vec<(String, usize)> = if groups.len() <= GALLERY_ALL {
-        groups.keys().cloned().collect()
-    } else {
-        let mut per_count: BTreeMap<usize, usize> = BTreeMap::new();
-        groups
-            .keys()
-            .filter(|(s, _)| {
-                let n = per_count
-                    .entry(*obstacles.get(s.as_str()).unwrap_or(&0))
-                    .or_default();
-                *n += 1;
-                *n <= GALLERY_PER_COUNT
-            })
-            .cloned()
-            .collect()
-    };
+    let chosen = select_gallery(records, &groups);
     let mut items = Vec::new();
     for key in chosen {
         let mut group = groups.remove(&key).unwrap_or_default();
