@@ -139,9 +139,19 @@ fn select_gallery(
     }
     chosen.extend(best.into_values().map(|(k, _)| k.clone()));
     let mut worst = ordered.clone();
-    worst.sort_by(|a, b| b.1.worst_ratio.total_cmp(&a.1.worst_ratio).then(a.0.cmp(b.0)));
-    let extra = worst.iter().filter(|(_, f)| f.worst_ratio > 1.0 + 1e-9).take(GALLERY_WORST);
-    let failed = ordered.iter().filter(|(_, f)| f.failed).take(GALLERY_FAILED);
+    worst.sort_by(|a, b| {
+        b.1.worst_ratio
+            .total_cmp(&a.1.worst_ratio)
+            .then(a.0.cmp(b.0))
+    });
+    let extra = worst
+        .iter()
+        .filter(|(_, f)| f.worst_ratio > 1.0 + 1e-9)
+        .take(GALLERY_WORST);
+    let failed = ordered
+        .iter()
+        .filter(|(_, f)| f.failed)
+        .take(GALLERY_FAILED);
     for (k, _) in extra.chain(failed) {
         if !chosen.contains(k) {
             chosen.push((*k).clone());
