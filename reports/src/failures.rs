@@ -173,17 +173,19 @@ pub fn write_reasons(rows: &[ReasonCount], path: &Path) -> std::io::Result<()> {
 pub const TABLE_ROWS: usize = 200;
 
 /// The report's failure table and glossary: each run that did not succeed (the first
-/// [`TABLE_ROWS`]) with its explanation, its scenario file, its gallery image when one was
+/// [`TABLE_ROWS`], planners in catalogue order, so the paper's come first) with its explanation, its scenario file, its gallery image when one was
 /// drawn, and the command that reproduces it; then every reason kind seen, explained.
 pub fn failure_section(records: &[RunRecord], dir: &Path) -> String {
-    let failures: Vec<&RunRecord> = records.iter().filter(|r| failed(r)).collect();
+    let mut failures: Vec<&RunRecord> = records.iter().filter(|r| failed(r)).collect();
+    // The paper's planners first (catalogue order), so a long table starts with them.
+    failures.sort_by_key(|r| (planners::catalogue::order(&r.planner), r.planner.clone()));
     if failures.is_empty() {
         return "<h2>Failures</h2><p>Every run succeeded or was proven unsolvable.</p>\n".into();
     }
     let mut s = format!(
         "<h2>Failures</h2><p>{} runs did not succeed{}; counts by reason in \
-         <a href=\"reasons.csv\">reasons.csv</a>. Each command reruns the scenario with that \
-         planner.</p><table><tr><th>scenario</th><th>query</th><th>planner</th><th>status</th>\
+         <a href=\"reasons.csv\">reasons.csv</a>. Each command, run in this folder, reruns the \
+         scenario with that planner.</p><table><tr><th>scenario</th><th>query</th><th>planner</th><th>status</th>\
          <th>reason</th><th>explanation</th><th>reproduce</th></tr>",
         failures.len(),
         if failures.len() > TABLE_ROWS {
