@@ -30,6 +30,48 @@ pub enum Command {
     Report(ReportArgs),
     /// Compare a run folder with a baseline of the same preset; exit 1 on a regression.
     Compare(CompareArgs),
+    /// Run a sweep on a Slurm cluster as a job array of shards and a merge job.
+    #[command(subcommand)]
+    Slurm(SlurmCommand),
+}
+
+/// `pathbench slurm`.
+#[derive(Debug, Subcommand)]
+pub enum SlurmCommand {
+    /// Write DIR/slurm/shards.sbatch (a job array, one shard per task) and
+    /// DIR/slurm/merge.sbatch (run once every shard succeeded), and submit both with sbatch.
+    Submit(Box<SlurmSubmitArgs>),
+    /// Show which shards of a submission are done, running, pending, failed or missing.
+    Status(SlurmStatusArgs),
+}
+
+/// `pathbench slurm submit`.
+#[derive(Debug, Args)]
+pub struct SlurmSubmitArgs {
+    /// The sweep's flags; --out (the submission folder) is required, --shard and --resume are
+    /// set by the job script.
+    #[command(flatten)]
+    pub sweep: SweepArgs,
+    /// Number of shards (array tasks), 1 to 10000.
+    #[arg(long, default_value_t = 4)]
+    pub array_size: usize,
+    /// Slurm partition (sbatch --partition) [default: the cluster's].
+    #[arg(long)]
+    pub partition: Option<String>,
+    /// Time limit of each task and of the merge job, in sbatch's --time format (e.g. 2:00:00)
+    /// [default: the partition's].
+    #[arg(long)]
+    pub time: Option<String>,
+    /// Print the two job scripts and the sbatch commands; write and submit nothing.
+    #[arg(long)]
+    pub dry_run: bool,
+}
+
+/// `pathbench slurm status`.
+#[derive(Debug, Args)]
+pub struct SlurmStatusArgs {
+    /// The submission folder (`slurm submit --out`).
+    pub dir: PathBuf,
 }
 
 /// `pathbench sweep`.
@@ -80,9 +122,16 @@ pub struct SweepArgs {
     /// Output folder [default: results/<preset>-<UTC time>].
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// Run only shard K of N (1-based), e.g. 2/4, for job arrays; join with `merge`.
+    /// Run only shard K of N (1-based), e.g. 2/4, for job arrays; join with `merge`. `auto`
+    /// takes K and N from the job array: Slurm's SLURM_ARRAY_TASK_ID, SLURM_ARRAY_TASK_COUNT
+    /// and SLURM_ARRAY_TASK_MIN, or a Kubernetes Indexed Job's JOB_COMPLETION_INDEX with
+    /// --shard-count.
     #[arg(long)]
     pub shard: Option<String>,
+    /// With --shard auto: the number of shards N (a Kubernetes Indexed Job's completions; with
+    /// Slurm it must equal SLURM_ARRAY_TASK_COUNT).
+    #[arg(long, value_name = "N")]
+    pub shard_count: Option<usize>,
     /// Complete an interrupted run in --out: skip recorded runs, append the rest.
     #[arg(long)]
     pub resume: bool,
@@ -211,6 +260,10 @@ pub struct MergeArgs {
     /// The merged folder (must not hold runs.csv yet).
     #[arg(long)]
     pub out: PathBuf,
+    /// Merge the shards given even when some are missing or did not complete; the manifest
+    /// then says "complete": false and lists them (missing_shards, incomplete_shards).
+    #[arg(long)]
+    pub allow_partial: bool,
 }
 
 /// `pathbench report`.

@@ -18,6 +18,36 @@ use crate::sweep::{Shard, SweepOptions, build_items, movingai_item, run_sweep};
 
 /// `pathbench sweep`: the preset or config, overridden by flags, validated, then run.
 pub fn sweep(args: &SweepArgs, stop: Arc<AtomicBool>, command: String) -> Result<PathBuf, Failure> {
+    let cfg = sweep_config(args)?;
+    crate::limits::check_threads("--threads", args.threads).map_err(Failure::Usage)?;
+    let base = args.config.as_deref().map_or_else(preset_base, config_base);
+    if args.shard_count.is_some() && args.shard.is_none() {
+        return Err(Failure::Usage(
+            "--shard-count: only with --shard auto".into(),
+        ));
+    }
+    let shard = args
+        .shard
+        .as_deref()
+        .map(|spec| Shard::resolve(spec, args.shard_count, |name| std::env::var(name).ok()))
+        .transpose()
+        .map_err(Failure::Usage)?;
+    let out = args.out.clone().unwrap_or_else(|| default_out(&cfg.name));
+    let items = build_items(&cfg, &base).map_err(Failure::Usage)?;
+    let opts = SweepOptions {
+        out: out.clone(),
+        resume: args.resume,
+        shard,
+        threads: args.threads,
+        command,
+    };
+    run_sweep(&cfg, items, &opts, stop)?;
+    Ok(out)
+}
+
+/// The config a sweep's flags ask for: the preset or config file, overridden by flags, with
+/// the external planners added, validated.
+pub fn sweep_config(args: &SweepArgs) -> Result<SweepConfig, Failure> {
     let mut cfg = match (&args.preset, &args.config) {
         (_, Some(path)) => SweepConfig::from_file(path).map_err(Failure::Usage)?,
         (Some(name), None) => SweepConfig::preset(name.trim()).ok_or_else(|| {
@@ -38,25 +68,7 @@ pub fn sweep(args: &SweepArgs, stop: Arc<AtomicBool>, command: String) -> Result
         Some(path) => Failure::Usage(format!("{}: {e}", path.display())),
         None => Failure::Usage(e),
     })?;
-    crate::limits::check_threads("--threads", args.threads).map_err(Failure::Usage)?;
-    let base = args.config.as_deref().map_or_else(preset_base, config_base);
-    let shard = args
-        .shard
-        .as_deref()
-        .map(Shard::parse)
-        .transpose()
-        .map_err(Failure::Usage)?;
-    let out = args.out.clone().unwrap_or_else(|| default_out(&cfg.name));
-    let items = build_items(&cfg, &base).map_err(Failure::Usage)?;
-    let opts = SweepOptions {
-        out: out.clone(),
-        resume: args.resume,
-        shard,
-        threads: args.threads,
-        command,
-    };
-    run_sweep(&cfg, items, &opts, stop)?;
-    Ok(out)
+    Ok(cfg)
 }
 
 fn apply_overrides(cfg: &mut SweepConfig, a: &SweepArgs) {

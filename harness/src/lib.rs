@@ -16,6 +16,7 @@
 //! - [`output`]: streaming `runs.csv` / `paths.jsonl`, resume, atomic whole-file writes.
 //! - [`manifest`]: the run manifest (`manifest.json`).
 //! - [`merge`]: joining shard folders.
+//! - [`slurm`]: `slurm submit` (job-array and merge scripts for sbatch) and `slurm status`.
 //! - [`report`]: summary, plots, gallery and `index.html` of a run folder.
 //! - [`registry`]: planner names.
 //! - [`limits`]: the largest counts and time limits accepted, and their checks.
@@ -41,6 +42,7 @@ pub mod pathbench;
 pub mod registry;
 pub mod report;
 pub mod runner;
+pub mod slurm;
 pub mod stdout;
 pub mod suggest;
 pub mod sweep;

@@ -50,6 +50,12 @@ pub struct Manifest {
     /// manifests written before planners took keys.
     #[serde(default)]
     pub planner_configs: std::collections::BTreeMap<String, String>,
+    /// Of a merge with `--allow-partial`: the shards (`K/N`) that were not given.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub missing_shards: Vec<String>,
+    /// Of a merge with `--allow-partial`: the shards given whose own run had not completed.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub incomplete_shards: Vec<String>,
 }
 
 impl Manifest {
@@ -79,6 +85,8 @@ impl Manifest {
             scenarios,
             config: cfg.clone(),
             planner_configs: Default::default(),
+            missing_shards: Vec::new(),
+            incomplete_shards: Vec::new(),
         }
     }
 

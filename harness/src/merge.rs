@@ -11,24 +11,27 @@ use crate::Failure;
 use crate::manifest::Manifest;
 use crate::output::{committed_lines, path_key, prepare_dir, read_path_lines, write_atomic};
 use crate::runner::DoneSet;
+use crate::sweep::Shard;
 
-/// Merges `dirs` into `out` and draws its reports.
-pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<PathBuf, Failure> {
+/// Merges `dirs` into `out` and draws its reports. The folders must be every shard of one
+/// sweep (same config and git revision, each shard once, each complete), or one folder alone;
+/// `allow_partial` merges an incomplete set anyway and records in the manifest what is missing.
+pub fn merge(dirs: &[PathBuf], out: &Path, allow_partial: bool) -> Result<PathBuf, Failure> {
     let manifests = dirs
         .iter()
         .map(|d| Manifest::read(d))
         .collect::<Result<Vec<_>, _>>()
         .map_err(Failure::Usage)?;
-    let first = &manifests[0];
-    for (m, d) in manifests.iter().zip(dirs).skip(1) {
-        if m.config != first.config {
-            return Err(Failure::Usage(format!(
-                "{}: its config differs from {}'s; only shards of one sweep can be merged",
-                d.display(),
-                dirs[0].display()
-            )));
+    check_same_sweep(dirs, &manifests)?;
+    let gaps = check_shard_set(dirs, &manifests)?;
+    if !gaps.is_empty() {
+        if !allow_partial {
+            return Err(Failure::Usage(gaps.refusal()));
         }
+        eprintln!("pathbench: warning: partial merge: {}", gaps.describe());
     }
+    check_disjoint_scenarios(dirs, &manifests)?;
+    let first = &manifests[0];
     let order: HashMap<&str, usize> = first
         .config
         .planners
@@ -37,8 +40,17 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<PathBuf, Failure> {
         .map(|(k, p)| (p.as_str(), k))
         .collect();
     let mut records: BTreeMap<(String, usize, usize, String), RunRecord> = BTreeMap::new();
-    for d in dirs {
+    for (d, m) in dirs.iter().zip(&manifests) {
         for r in read_runs(&d.join("runs.csv")).map_err(|e| Failure::Usage(e.to_string()))? {
+            if !m.scenarios.contains(&r.scenario) {
+                return Err(Failure::Usage(format!(
+                    "{}: run ({}, query {}, {}) is of a scenario its manifest.json does not list",
+                    d.join("runs.csv").display(),
+                    r.scenario,
+                    r.query,
+                    r.planner
+                )));
+            }
             let key = (
                 r.scenario.clone(),
                 r.query,
@@ -69,7 +81,9 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<PathBuf, Failure> {
         .flat_map(|m| m.scenarios.iter().cloned())
         .collect();
     manifest.scenarios.sort();
-    manifest.complete = manifests.iter().all(|m| m.complete);
+    manifest.complete = gaps.is_empty() && manifests.iter().all(|m| m.complete);
+    manifest.missing_shards = gaps.missing;
+    manifest.incomplete_shards = gaps.incomplete;
     manifest.interrupted = manifests.iter().any(|m| m.interrupted);
     manifest.command = format!("merge of {} shards", dirs.len());
     manifest
@@ -77,6 +91,142 @@ pub fn merge(dirs: &[PathBuf], out: &Path) -> Result<PathBuf, Failure> {
         .map_err(|e| Failure::Io(e.to_string()))?;
     crate::report::draw_dir(out).map_err(Failure::Io)?;
     Ok(out.to_path_buf())
+}
+
+/// Refuses folders whose config or git revision differs from the first folder's.
+fn check_same_sweep(dirs: &[PathBuf], manifests: &[Manifest]) -> Result<(), Failure> {
+    let first = &manifests[0];
+    for (m, d) in manifests.iter().zip(dirs).skip(1) {
+        if m.config != first.config {
+            return Err(Failure::Usage(format!(
+                "{}: its config differs from {}'s; only shards of one sweep can be merged",
+                d.display(),
+                dirs[0].display()
+            )));
+        }
+        if m.git_revision != first.git_revision {
+            return Err(Failure::Usage(format!(
+                "{}: git revision {} differs from {}'s {}; only shards run by one build can be \
+                 merged",
+                d.display(),
+                m.git_revision,
+                dirs[0].display(),
+                first.git_revision
+            )));
+        }
+    }
+    Ok(())
+}
+
+/// What a set of shard folders lacks: shards not given, and shards given whose run did not
+/// complete (both as `K/N`).
+#[derive(Debug, Default)]
+struct Gaps {
+    missing: Vec<String>,
+    incomplete: Vec<String>,
+}
+
+impl Gaps {
+    fn is_empty(&self) -> bool {
+        self.missing.is_empty() && self.incomplete.is_empty()
+    }
+
+    /// `missing shards 3/3; shards that did not complete: 2/3`.
+    fn describe(&self) -> String {
+        let mut parts = Vec::new();
+        if !self.missing.is_empty() {
+            parts.push(format!("missing shards {}", self.missing.join(", ")));
+        }
+        if !self.incomplete.is_empty() {
+            parts.push(format!(
+                "shards that did not complete (interrupted, failed or still running): {}",
+                self.incomplete.join(", ")
+            ));
+        }
+        parts.join("; ")
+    }
+
+    /// The error of a merge without `--allow-partial`.
+    fn refusal(&self) -> String {
+        format!(
+            "{}; give every shard folder of the sweep, each complete (rerun a shard with `sweep \
+             ... --shard K/N --resume --out ITS_FOLDER`), or pass --allow-partial to merge these \
+             anyway (the manifest then says \"complete\": false)",
+            self.describe()
+        )
+    }
+}
+
+/// Checks that `manifests` are distinct shards `K/N` of one count, or a single unsharded run,
+/// and returns the shards missing or incomplete.
+fn check_shard_set(dirs: &[PathBuf], manifests: &[Manifest]) -> Result<Gaps, Failure> {
+    let mut gaps = Gaps::default();
+    let mut seen: BTreeMap<usize, &Path> = BTreeMap::new();
+    let mut count = None;
+    for (m, d) in manifests.iter().zip(dirs) {
+        let Some(text) = &m.shard else {
+            if dirs.len() > 1 {
+                return Err(Failure::Usage(format!(
+                    "{}: not a shard (its manifest.json has no shard); only the shard folders \
+                     of one sweep (--shard K/N) can be merged",
+                    d.display()
+                )));
+            }
+            if !m.complete {
+                gaps.incomplete.push(d.display().to_string());
+            }
+            return Ok(gaps);
+        };
+        let shard = Shard::parse(text).map_err(|_| {
+            Failure::Usage(format!(
+                "{}: shard: `{text}` is not K/N",
+                d.join("manifest.json").display()
+            ))
+        })?;
+        let (n, from) = *count.get_or_insert((shard.count, d));
+        if shard.count != n {
+            return Err(Failure::Usage(format!(
+                "{}: shard {text} is of {} shards but {} is of {n}; only the shards of one \
+                 sweep can be merged",
+                d.display(),
+                shard.count,
+                from.display()
+            )));
+        }
+        if let Some(other) = seen.insert(shard.index, d) {
+            return Err(Failure::Usage(format!(
+                "shard {text} is given twice: {} and {}",
+                other.display(),
+                d.display()
+            )));
+        }
+        if !m.complete {
+            gaps.incomplete.push(text.clone());
+        }
+    }
+    let n = count.map_or(0, |(n, _)| n);
+    gaps.missing = (1..=n)
+        .filter(|k| !seen.contains_key(k))
+        .map(|k| format!("{k}/{n}"))
+        .collect();
+    Ok(gaps)
+}
+
+/// Refuses a scenario listed by two folders' manifests.
+fn check_disjoint_scenarios(dirs: &[PathBuf], manifests: &[Manifest]) -> Result<(), Failure> {
+    let mut owner: HashMap<&str, &Path> = HashMap::new();
+    for (m, d) in manifests.iter().zip(dirs) {
+        for id in &m.scenarios {
+            if let Some(other) = owner.insert(id, d) {
+                return Err(Failure::Usage(format!(
+                    "scenario {id} is in both {} and {}: the shards overlap",
+                    other.display(),
+                    d.display()
+                )));
+            }
+        }
+    }
+    Ok(())
 }
 
 /// Writes records as a whole `runs.csv`, atomically.

@@ -89,8 +89,11 @@ fn dispatch(command: Option<Command>, stop: Arc<AtomicBool>, line: String) -> Re
         Command::Run(a) => commands::run(&a, stop, line).and_then(report_where),
         Command::Movingai(a) => commands::movingai(&a, stop, line).and_then(report_where),
         Command::Gen(a) => commands::gen_scenario(&a),
-        Command::Merge(a) => crate::merge::merge(&a.dirs, &a.out).and_then(report_where),
+        Command::Merge(a) => {
+            crate::merge::merge(&a.dirs, &a.out, a.allow_partial).and_then(report_where)
+        }
         Command::Compare(a) => commands::compare(&a),
+        Command::Slurm(c) => crate::slurm::run(&c),
         Command::Report(a) => crate::report::draw_dir(&a.dir)
             .map_err(Failure::Io)
             .and_then(|_| report_where(a.dir)),

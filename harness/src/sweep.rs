@@ -44,10 +44,90 @@ impl Shard {
         Ok(Shard { index, count })
     }
 
+    /// Resolves the `--shard` text: `K/N`, or `auto` for the job array this process runs in.
+    /// `auto` reads Slurm's `SLURM_ARRAY_TASK_ID` and `SLURM_ARRAY_TASK_COUNT`, counting from
+    /// `SLURM_ARRAY_TASK_MIN` (0 when unset), or else a Kubernetes Indexed Job's 0-based
+    /// `JOB_COMPLETION_INDEX` with `count` (`--shard-count`) shards. `count` is refused
+    /// without `auto`, and with Slurm when it differs from the array's task count. `env` looks
+    /// a variable up (`std::env::var` outside tests).
+    pub fn resolve(
+        spec: &str,
+        count: Option<usize>,
+        env: impl Fn(&str) -> Option<String>,
+    ) -> Result<Shard, String> {
+        if spec.trim() != "auto" {
+            if count.is_some() {
+                return Err("--shard-count: only with --shard auto".into());
+            }
+            return Shard::parse(spec);
+        }
+        if let Some(id) = env("SLURM_ARRAY_TASK_ID") {
+            return Shard::from_slurm(&id, count, &env);
+        }
+        if let Some(index) = env("JOB_COMPLETION_INDEX") {
+            let index = env_number("JOB_COMPLETION_INDEX", &index)?;
+            let count = count.ok_or(
+                "--shard auto: JOB_COMPLETION_INDEX is set but --shard-count is not; pass \
+                 --shard-count with the Indexed Job's completions",
+            )?;
+            return Shard::checked(index + 1, count, "JOB_COMPLETION_INDEX");
+        }
+        Err(
+            "--shard auto: no job array found: none of SLURM_ARRAY_TASK_ID (Slurm, with \
+             SLURM_ARRAY_TASK_COUNT and SLURM_ARRAY_TASK_MIN) or JOB_COMPLETION_INDEX \
+             (Kubernetes Indexed Job, with --shard-count) is set"
+                .into(),
+        )
+    }
+
+    /// Shard `id - SLURM_ARRAY_TASK_MIN + 1` of `SLURM_ARRAY_TASK_COUNT`.
+    fn from_slurm(
+        id: &str,
+        count: Option<usize>,
+        env: &impl Fn(&str) -> Option<String>,
+    ) -> Result<Shard, String> {
+        let id = env_number("SLURM_ARRAY_TASK_ID", id)?;
+        let tasks = env("SLURM_ARRAY_TASK_COUNT")
+            .ok_or("--shard auto: SLURM_ARRAY_TASK_ID is set but SLURM_ARRAY_TASK_COUNT is not")?;
+        let tasks = env_number("SLURM_ARRAY_TASK_COUNT", &tasks)?;
+        let min = match env("SLURM_ARRAY_TASK_MIN") {
+            Some(v) => env_number("SLURM_ARRAY_TASK_MIN", &v)?,
+            None => 0,
+        };
+        if let Some(n) = count.filter(|n| *n != tasks) {
+            return Err(format!(
+                "--shard-count: {n} differs from SLURM_ARRAY_TASK_COUNT={tasks}"
+            ));
+        }
+        let index = id.checked_sub(min).ok_or_else(|| {
+            format!("--shard auto: SLURM_ARRAY_TASK_ID={id} is below SLURM_ARRAY_TASK_MIN={min}")
+        })?;
+        Shard::checked(index + 1, tasks, "SLURM_ARRAY_TASK_ID")
+    }
+
+    /// Shard `index` of `count`, refused (naming the variable `from`) unless `1 <= index <=
+    /// count`.
+    fn checked(index: usize, count: usize, from: &str) -> Result<Shard, String> {
+        if index == 0 || count == 0 || index > count {
+            return Err(format!(
+                "--shard auto: {from} gives shard {index} of {count}, outside 1..={count}"
+            ));
+        }
+        Ok(Shard { index, count })
+    }
+
     /// True when scenario number `k` (in sweep order) belongs to this shard.
     pub fn owns(&self, k: usize) -> bool {
         k % self.count == self.index - 1
     }
+}
+
+/// The value of environment variable `name` as a count; an error names the variable and value.
+fn env_number(name: &str, value: &str) -> Result<usize, String> {
+    value
+        .trim()
+        .parse()
+        .map_err(|_| format!("--shard auto: {name}=`{value}` is not a whole number at least 0"))
 }
 
 /// The seed of map `map` of `family` at `count` obstacles: the base seed mixed with the three
@@ -382,6 +462,67 @@ mod tests {
         for bad in ["0/2", "3/2", "x/2", "2", "1/0"] {
             assert!(Shard::parse(bad).is_err(), "{bad}");
         }
+    }
+
+    /// `Shard::resolve` with the variables of `vars` set and no others.
+    fn resolve(spec: &str, count: Option<usize>, vars: &[(&str, &str)]) -> Result<Shard, String> {
+        Shard::resolve(spec, count, |name| {
+            vars.iter()
+                .find(|(k, _)| *k == name)
+                .map(|(_, v)| v.to_string())
+        })
+    }
+
+    #[test]
+    fn auto_shards_read_slurm_arrays() {
+        let slurm = |id, min| {
+            [
+                ("SLURM_ARRAY_TASK_ID", id),
+                ("SLURM_ARRAY_TASK_COUNT", "4"),
+                ("SLURM_ARRAY_TASK_MIN", min),
+            ]
+        };
+        let two_of_four = Shard { index: 2, count: 4 };
+        assert_eq!(resolve("auto", None, &slurm("1", "0")), Ok(two_of_four));
+        assert_eq!(resolve(" auto", None, &slurm("2", "1")), Ok(two_of_four));
+        assert_eq!(
+            resolve("auto", Some(4), &slurm("11", "10")),
+            Ok(two_of_four)
+        );
+        let no_min = &slurm("3", "0")[..2];
+        assert_eq!(resolve("auto", None, no_min).unwrap().index, 4);
+        for (vars, needle) in [
+            (&slurm("4", "0")[..], "shard 5 of 4"),
+            (&slurm("0", "1")[..], "below SLURM_ARRAY_TASK_MIN=1"),
+            (&slurm("x", "0")[..], "SLURM_ARRAY_TASK_ID=`x`"),
+            (&slurm("1", "0")[..1], "SLURM_ARRAY_TASK_COUNT is not"),
+        ] {
+            let err = resolve("auto", None, vars).unwrap_err();
+            assert!(err.contains(needle), "{err}");
+        }
+        let err = resolve("auto", Some(3), &slurm("1", "0")).unwrap_err();
+        assert!(err.contains("--shard-count: 3 differs"), "{err}");
+    }
+
+    #[test]
+    fn auto_shards_read_indexed_jobs() {
+        let vars = [("JOB_COMPLETION_INDEX", "2")];
+        let three_of_five = Shard { index: 3, count: 5 };
+        assert_eq!(resolve("auto", Some(5), &vars), Ok(three_of_five));
+        let err = resolve("auto", None, &vars).unwrap_err();
+        assert!(err.contains("--shard-count is not"), "{err}");
+        let err = resolve("auto", Some(2), &vars).unwrap_err();
+        assert!(err.contains("shard 3 of 2"), "{err}");
+        let err = resolve("auto", Some(5), &[]).unwrap_err();
+        for name in ["SLURM_ARRAY_TASK_ID", "JOB_COMPLETION_INDEX"] {
+            assert!(err.contains(name), "{err}");
+        }
+        let err = resolve("1/2", Some(2), &[]).unwrap_err();
+        assert!(err.contains("only with --shard auto"), "{err}");
+        assert_eq!(
+            resolve("1/2", None, &vars),
+            Ok(Shard { index: 1, count: 2 })
+        );
     }
 
     #[test]
