@@ -310,7 +310,7 @@ fn shards_merge_to_the_unsharded_records() {
     assert!(Path::new(&merged).join("index.html").is_file());
     let (code, err) = stderr_of(&["merge", &a, &a, "--out", &p("twice")]);
     assert_eq!(code, 2);
-    assert!(err.contains("recorded twice"), "{err}");
+    assert!(err.contains("is given twice"), "{err}");
 }
 
 fn bad(args: &[&str], needle: &str) {
