@@ -40,6 +40,11 @@ pub enum Command {
 pub enum SlurmCommand {
     /// Write DIR/slurm/shards.sbatch (a job array, one shard per task) and
     /// DIR/slurm/merge.sbatch (run once every shard succeeded), and submit both with sbatch.
+    #[command(
+        after_help = "--out DIR is required: the submission folder (shards in \
+                            DIR/shards/K, the merged run in DIR/merged). --shard, --shard-count \
+                            and --resume are refused: the job script sets them."
+    )]
     Submit(Box<SlurmSubmitArgs>),
     /// Show which shards of a submission are done, running, pending, failed or missing.
     Status(SlurmStatusArgs),
