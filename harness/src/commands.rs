@@ -18,6 +18,33 @@ use crate::sweep::{Shard, SweepOptions, build_items, movingai_item, run_sweep};
 
 /// `pathbench sweep`: the preset or config, overridden by flags, validated, then run.
 pub fn sweep(args: &SweepArgs, stop: Arc<AtomicBool>, command: String) -> Result<PathBuf, Error> {
+    let cfg = sweep_config(args)?;
+    crate::limits::check_threads("--threads", args.threads)?;
+    let base = args.config.as_deref().map_or_else(preset_base, config_base);
+    if args.shard_count.is_some() && args.shard.is_none() {
+        return Err(Error::usage("--shard-count: only with --shard auto"));
+    }
+    let shard = args
+        .shard
+        .as_deref()
+        .map(|spec| Shard::resolve(spec, args.shard_count, |name| std::env::var(name).ok()))
+        .transpose()?;
+    let out = args.out.clone().unwrap_or_else(|| default_out(&cfg.name));
+    let items = build_items(&cfg, &base)?;
+    let opts = SweepOptions {
+        out: out.clone(),
+        resume: args.resume,
+        shard,
+        threads: args.threads,
+        command,
+    };
+    run_sweep(&cfg, items, &opts, stop)?;
+    Ok(out)
+}
+
+/// The config a sweep's flags ask for: the preset or config file, overridden by flags, with
+/// the external planners added, validated.
+pub fn sweep_config(args: &SweepArgs) -> Result<SweepConfig, Error> {
     let mut cfg = match (&args.preset, &args.config) {
         (_, Some(path)) => SweepConfig::from_file(path)?,
         (Some(name), None) => SweepConfig::preset(name.trim()).ok_or_else(|| {
@@ -40,20 +67,7 @@ pub fn sweep(args: &SweepArgs, stop: Arc<AtomicBool>, command: String) -> Result
         Some(path) => e.in_file(path, |_| None),
         None => e,
     })?;
-    crate::limits::check_threads("--threads", args.threads)?;
-    let base = args.config.as_deref().map_or_else(preset_base, config_base);
-    let shard = args.shard.as_deref().map(Shard::parse).transpose()?;
-    let out = args.out.clone().unwrap_or_else(|| default_out(&cfg.name));
-    let items = build_items(&cfg, &base)?;
-    let opts = SweepOptions {
-        out: out.clone(),
-        resume: args.resume,
-        shard,
-        threads: args.threads,
-        command,
-    };
-    run_sweep(&cfg, items, &opts, stop)?;
-    Ok(out)
+    Ok(cfg)
 }
 
 fn apply_overrides(cfg: &mut SweepConfig, a: &SweepArgs) {

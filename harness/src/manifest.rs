@@ -39,6 +39,8 @@ pub fn start(
         scenarios,
         config: cfg.clone(),
         planner_configs: Default::default(),
+        missing_shards: Vec::new(),
+        incomplete_shards: Vec::new(),
     }
 }
 

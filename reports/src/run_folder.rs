@@ -53,6 +53,12 @@ pub struct Manifest<C = RecordedConfig> {
     /// manifests written before planners took keys.
     #[serde(default)]
     pub planner_configs: std::collections::BTreeMap<String, String>,
+    /// Of a merge with `--allow-partial`: the shards (`K/N`) that were not given.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub missing_shards: Vec<String>,
+    /// Of a merge with `--allow-partial`: the shards given whose own run had not completed.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub incomplete_shards: Vec<String>,
 }
 
 /// A manifest's config as the reports read it: its `name` (the preset), and every field
