@@ -349,3 +349,187 @@ fn an_empty_sweep_still_draws_every_chart() {
     }
     std::fs::remove_dir_all(&dir).unwrap();
 }
+
+/// The SVG of chart `name` drawn from `records` into `dir`.
+fn chart_svg(records: &[RunRecord], dir: &Path, name: &str) -> String {
+    reports::plots::draw_all(records, dir).unwrap();
+    std::fs::read_to_string(dir.join("plots").join(format!("{name}.svg"))).unwrap()
+}
+
+/// The numeric labels of `svg` whose `text-anchor` is `anchor` (`middle`: x ticks, `end`: y
+/// ticks), as written.
+fn tick_labels(svg: &str, anchor: &str) -> Vec<String> {
+    let mut out = Vec::new();
+    for element in svg.split("<text").skip(1) {
+        let Some((head, rest)) = element.split_once('>') else {
+            continue;
+        };
+        let body = rest.split("</text>").next().unwrap_or_default().trim();
+        let anchored = head.contains(&format!("text-anchor=\"{anchor}\""));
+        if anchored && body.parse::<f64>().is_ok() {
+            out.push(body.to_string());
+        }
+    }
+    out
+}
+
+/// The records of one scenario of the synthetic sweep: every point rests on one run.
+fn one_scenario() -> Vec<RunRecord> {
+    let records = synthetic_records();
+    let id = "rectangles-n20-s1";
+    records.into_iter().filter(|r| r.scenario == id).collect()
+}
+
+#[test]
+fn every_point_carries_its_n_as_an_svg_title() {
+    let dir = fresh_dir("titles");
+    let records = synthetic_records();
+    let rows = reports::summary::pooled(&records);
+    let row = |planner: &str, n: usize| {
+        let found = rows
+            .iter()
+            .find(|r| r.planner == planner && r.obstacles == n);
+        found.unwrap().clone()
+    };
+    let success = chart_svg(&records, &dir, "success");
+    assert_eq!(success.matches("<g class=\"point\"><title>").count(), 4 * 5);
+    let r = row("heightmap", 50);
+    let want = "<title>heightmap, 50 obstacles: success rate ";
+    let at = success
+        .find(want)
+        .expect("the heightmap point at 50 has a title");
+    let title = &success[at..at + success[at..].find("</title>").unwrap()];
+    assert!(title.ends_with(&format!(", n = {}", r.solvable)), "{title}");
+    let runtime = std::fs::read_to_string(dir.join("plots/fig14_runtime.svg")).unwrap();
+    let want = format!(
+        "visgraph, 100 obstacles: median total time {:.0} ms, n = {}",
+        row("visgraph", 100).total.median.unwrap(),
+        row("visgraph", 100).runs
+    );
+    assert!(runtime.contains(&want), "no `{want}`");
+    let ratios = std::fs::read_to_string(dir.join("plots/optimality.svg")).unwrap();
+    let r = row("potential", 100);
+    assert!(ratios.contains("potential median, 100 obstacles: median length ratio "));
+    assert!(ratios.contains(&format!(", n = {}</title>", r.ratio_count)));
+    let boxes = std::fs::read_to_string(dir.join("plots/query_box.svg")).unwrap();
+    assert!(
+        boxes.contains("<title>astar: median query time "),
+        "{boxes}"
+    );
+    for f in std::fs::read_dir(dir.join("plots")).unwrap().flatten() {
+        if f.path().extension().is_some_and(|e| e == "svg") {
+            let text = std::fs::read_to_string(f.path()).unwrap();
+            assert!(!text.contains("@@pathbench"), "{}", f.path().display());
+        }
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn points_on_fewer_than_ten_runs_are_hollow_and_the_legend_says_so() {
+    let dir = fresh_dir("hollow");
+    let svg = chart_svg(&one_scenario(), &dir, "success");
+    assert!(svg.contains("hollow marker: n &lt; 10 runs"), "{svg}");
+    assert!(svg.contains("fill=\"#FFFFFF\" points="), "no hollow marker");
+    let many: Vec<RunRecord> = synthetic_records()
+        .into_iter()
+        .filter(|r| r.planner == "visgraph")
+        .collect();
+    let svg = chart_svg(&many, &dir, "fig14_runtime");
+    assert!(!svg.contains("hollow marker"), "12 runs a point are enough");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_one_scenario_run_has_integer_obstacle_ticks() {
+    let dir = fresh_dir("integer-ticks");
+    let records = one_scenario();
+    for chart in ["success", "fig14_runtime", "optimality", "handled"] {
+        let svg = chart_svg(&records, &dir, chart);
+        let labels = tick_labels(&svg, "middle");
+        assert!(labels.contains(&"20".to_string()), "{chart}: {labels:?}");
+        for l in &labels {
+            assert!(
+                !l.contains('.'),
+                "{chart}: fractional tick {l} in {labels:?}"
+            );
+        }
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn log_axes_label_below_the_smallest_time_in_one_notation() {
+    let dir = fresh_dir("log-ticks");
+    let mut records = synthetic_records();
+    for r in records.iter_mut().filter(|r| r.planner == "heightmap") {
+        r.query_ns = 30_000 + r.query_ns % 1000;
+    }
+    let fastest = records.iter().map(|r| r.query_ns).min().unwrap() as f64 / 1e6;
+    reports::plots::draw_all(&records, &dir).unwrap();
+    for chart in ["fig14_runtime", "query_box"] {
+        let svg = std::fs::read_to_string(dir.join(format!("plots/{chart}.svg"))).unwrap();
+        let labels = tick_labels(&svg, "end");
+        let values: Vec<f64> = labels.iter().map(|l| l.parse().unwrap()).collect();
+        let lowest = values.iter().copied().fold(f64::INFINITY, f64::min);
+        assert!(
+            lowest <= fastest,
+            "{chart}: lowest label {lowest} above {fastest}"
+        );
+        assert!(values.len() >= 4, "{chart}: {labels:?}");
+        let scientific = labels.iter().filter(|l| l.contains('e')).count();
+        let panels = if chart == "fig14_runtime" { 2 } else { 1 };
+        assert!(
+            scientific == 0 || scientific == labels.len() || panels == 2,
+            "{chart} mixes notations: {labels:?}"
+        );
+    }
+    let one = chart_svg(&records, &dir, "query_box");
+    let labels = tick_labels(&one, "end");
+    let scientific = labels.iter().filter(|l| l.contains('e')).count();
+    assert!(scientific == 0 || scientific == labels.len(), "{labels:?}");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn identical_success_lines_are_drawn_apart() {
+    let dir = fresh_dir("dodge");
+    let records: Vec<RunRecord> = synthetic_records()
+        .into_iter()
+        .filter(|r| r.planner == "visgraph" || r.planner == "astar")
+        .collect();
+    let svg = chart_svg(&records, &dir, "success");
+    let lines: Vec<&str> = svg
+        .split("<polyline")
+        .skip(1)
+        .filter_map(|l| l.split("points=\"").nth(1)?.split('"').next())
+        .filter(|l| {
+            // A data line: one vertex per obstacle count, not a closed marker outline.
+            let v: Vec<&str> = l.split_whitespace().collect();
+            v.len() == 5 && v[0] != v[4]
+        })
+        .collect();
+    assert_eq!(lines.len(), 2, "{lines:?}");
+    assert_ne!(lines[0], lines[1], "the two lines of 100% coincide");
+    assert!(svg.contains("equal values drawn 4 px apart"));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn every_planner_has_its_own_colour() {
+    let mut names: Vec<String> = planners::catalogue::entries()
+        .map(|e| e.name.to_string())
+        .collect();
+    names.extend(["potential:k_rep=2", "heightmap:s=3", "external"].map(String::from));
+    names.sort();
+    let colours: Vec<_> = names
+        .iter()
+        .enumerate()
+        .map(|(k, p)| reports::plots::planner_colour(p, k))
+        .collect();
+    for (a, ca) in names.iter().zip(&colours) {
+        for (b, cb) in names.iter().zip(&colours) {
+            assert!(a == b || ca != cb, "{a} and {b} share {ca:?}");
+        }
+    }
+}

@@ -12,8 +12,11 @@
 //! runs of a count (failures included); ratios are over successful runs only.
 
 pub mod boxplot;
+pub mod hover;
 pub mod lines;
+pub mod markers;
 pub mod render;
+pub mod ticks;
 
 use std::path::{Path, PathBuf};
 
@@ -34,7 +37,18 @@ impl Chart for Single {
     where
         DB::ErrorType: 'static,
     {
-        self.0.draw(root)
+        self.draw_hover(root, false)
+    }
+
+    fn draw_hover<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+        hover: bool,
+    ) -> DrawResult
+    where
+        DB::ErrorType: 'static,
+    {
+        self.0.draw(root, hover)
     }
 }
 
@@ -50,9 +64,20 @@ impl Chart for Pair {
     where
         DB::ErrorType: 'static,
     {
+        self.draw_hover(root, false)
+    }
+
+    fn draw_hover<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+        hover: bool,
+    ) -> DrawResult
+    where
+        DB::ErrorType: 'static,
+    {
         let halves = root.split_evenly((1, 2));
-        self.0.draw(&halves[0])?;
-        self.1.draw(&halves[1])
+        self.0.draw(&halves[0], hover)?;
+        self.1.draw(&halves[1], hover)
     }
 }
 
@@ -96,38 +121,50 @@ pub fn planner_names(records: &[RunRecord]) -> Vec<String> {
     names
 }
 
-/// One series per planner from `rows`: `value` gives the point, `band` the band.
+/// What a series of [`series_of`] plots: the legend suffix after the planner, the statistic and
+/// unit of its hover text, and whether it is drawn dashed.
+struct Stat<'a> {
+    label: &'a str,
+    what: &'a str,
+    unit: &'a str,
+    dashed: bool,
+}
+
+/// One series per planner from `rows`: `value` gives the point, `n` the runs it rests on,
+/// `band` the band.
 fn series_of(
     rows: &[SummaryRow],
     planners: &[String],
-    label: &str,
-    dashed: bool,
+    stat: Stat,
     value: impl Fn(&SummaryRow) -> Option<f64>,
+    n: impl Fn(&SummaryRow) -> u64,
     band: impl Fn(&SummaryRow) -> Option<(f64, f64)>,
 ) -> Vec<Series> {
     let mut out = Vec::new();
     for (k, p) in planners.iter().enumerate() {
         let mine: Vec<&SummaryRow> = rows.iter().filter(|r| &r.planner == p).collect();
-        let points: Vec<(f64, f64)> = mine
+        let (points, samples): (Vec<(f64, f64)>, Vec<u64>) = mine
             .iter()
-            .filter_map(|r| Some((r.obstacles as f64, value(r)?)))
-            .collect();
+            .filter_map(|r| Some(((r.obstacles as f64, value(r)?), n(r))))
+            .unzip();
         let band: Vec<(f64, f64, f64)> = mine
             .iter()
             .filter_map(|r| band(r).map(|(lo, hi)| (r.obstacles as f64, lo, hi)))
             .collect();
-        let name = if label.is_empty() {
+        let name = if stat.label.is_empty() {
             p.clone()
         } else {
-            format!("{p} {label}")
+            format!("{p} {}", stat.label)
         };
-        let colour = planner_colour(p, k);
         out.push(Series {
             name,
-            colour,
+            colour: planner_colour(p, k),
             points,
+            samples,
+            what: stat.what.into(),
+            unit: stat.unit.into(),
             band,
-            dashed,
+            dashed: stat.dashed,
             marker: Some(planner_marker(p)),
         });
     }
@@ -141,38 +178,45 @@ fn iqr_band(t: &TimeStats) -> Option<(f64, f64)> {
 const X_LABEL: &str = "number of obstacles";
 
 fn runtime_chart(rows: &[SummaryRow], planners: &[String]) -> Pair {
+    let stat = |label, what, dashed| Stat {
+        label,
+        what,
+        unit: " ms",
+        dashed,
+    };
     let total = series_of(
         rows,
         planners,
-        "",
-        false,
+        stat("", "median total time", false),
         |r| r.total.median,
+        |r| r.runs,
         |r| iqr_band(&r.total),
     );
     let mut parts = series_of(
         rows,
         planners,
-        "prepare",
-        false,
+        stat("prepare", "median prepare time", false),
         |r| r.prepare.median,
+        |r| r.runs,
         |_| None,
     );
     parts.extend(series_of(
         rows,
         planners,
-        "query",
-        true,
+        stat("query", "median query time", true),
         |r| r.query.median,
+        |r| r.runs,
         |_| None,
     ));
     let panel = |title: &str, series| Panel {
         title: title.to_string(),
         x_label: X_LABEL.into(),
         y_label: "time (ms, log scale)".into(),
+        count_x: true,
         log_y: true,
         y_range: None,
+        dodge: false,
         series,
-        legend: SeriesLabelPosition::UpperLeft,
     };
     Pair(
         panel("Total time (median, IQR band)", total),
@@ -181,30 +225,37 @@ fn runtime_chart(rows: &[SummaryRow], planners: &[String]) -> Pair {
 }
 
 fn optimality_panel(rows: &[SummaryRow], planners: &[String]) -> Panel {
+    let stat = |label, what, dashed| Stat {
+        label,
+        what,
+        unit: "",
+        dashed,
+    };
     let mut series = series_of(
         rows,
         planners,
-        "median",
-        false,
+        stat("median", "median length ratio", false),
         |r| r.ratio_median,
+        |r| r.ratio_count,
         |_| None,
     );
     series.extend(series_of(
         rows,
         planners,
-        "p95",
-        true,
+        stat("p95", "95th percentile length ratio", true),
         |r| r.ratio_p95,
+        |r| r.ratio_count,
         |_| None,
     ));
     Panel {
         title: "Length ratio to the exact optimum (successful runs)".into(),
         x_label: X_LABEL.into(),
         y_label: "path length / optimal length".into(),
+        count_x: true,
         log_y: false,
         y_range: None,
+        dodge: true,
         series,
-        legend: SeriesLabelPosition::UpperLeft,
     }
 }
 
@@ -231,6 +282,9 @@ fn profile_panel(records: &[RunRecord], planners: &[String]) -> Option<Panel> {
             name: p.clone(),
             colour: planner_colour(p, k),
             points,
+            samples: Vec::new(),
+            what: String::new(),
+            unit: String::new(),
             band: Vec::new(),
             dashed: false,
             marker: None,
@@ -240,40 +294,60 @@ fn profile_panel(records: &[RunRecord], planners: &[String]) -> Option<Panel> {
         title: "Performance profile: share of decided queries within tau of the optimum".into(),
         x_label: "tau (path length / exact optimum)".into(),
         y_label: "share of queries (failures never within)".into(),
+        count_x: false,
         log_y: false,
         y_range: Some((0.0, 1.05)),
+        dodge: false,
         series,
-        legend: SeriesLabelPosition::LowerRight,
     })
 }
 
 fn success_panel(rows: &[SummaryRow], planners: &[String]) -> Panel {
+    let stat = Stat {
+        label: "",
+        what: "success rate",
+        unit: "",
+        dashed: false,
+    };
     let series = series_of(
         rows,
         planners,
-        "",
-        false,
+        stat,
         |r| r.success_rate,
+        |r| r.solvable,
         |r| r.success_rate.map(|_| r.success_ci),
     );
     Panel {
         title: "Success rate on solvable queries (Wilson 95% band)".into(),
         x_label: X_LABEL.into(),
         y_label: "success rate".into(),
+        count_x: true,
         log_y: false,
         y_range: Some((0.0, 1.05)),
+        dodge: true,
         series,
-        legend: SeriesLabelPosition::LowerLeft,
     }
 }
 
 fn handled_panel(rows: &[SummaryRow], planners: &[String]) -> Panel {
+    let stat = Stat {
+        label: "",
+        what: "mean regions handled",
+        unit: "",
+        dashed: false,
+    };
     // Planners that never count regions (all zero) would only clutter the baseline.
-    let mut series: Vec<Series> =
-        series_of(rows, planners, "", false, |r| r.handled_mean, |_| None)
-            .into_iter()
-            .filter(|s| s.points.iter().any(|p| p.1 > 0.0))
-            .collect();
+    let mut series: Vec<Series> = series_of(
+        rows,
+        planners,
+        stat,
+        |r| r.handled_mean,
+        |r| r.runs,
+        |_| None,
+    )
+    .into_iter()
+    .filter(|s| s.points.iter().any(|p| p.1 > 0.0))
+    .collect();
     let mut counts: Vec<f64> = rows.iter().map(|r| r.obstacles as f64).collect();
     counts.sort_by(f64::total_cmp);
     counts.dedup();
@@ -281,6 +355,9 @@ fn handled_panel(rows: &[SummaryRow], planners: &[String]) -> Panel {
         name: "every obstacle (y = x)".into(),
         colour: RGBColor(150, 150, 150),
         points: counts.iter().map(|c| (*c, *c)).collect(),
+        samples: Vec::new(),
+        what: String::new(),
+        unit: String::new(),
         band: Vec::new(),
         dashed: true,
         marker: None,
@@ -289,9 +366,10 @@ fn handled_panel(rows: &[SummaryRow], planners: &[String]) -> Panel {
         title: "Obstacle regions dealt with (mean over runs; paper Fig. 15)".into(),
         x_label: "obstacles in the map".into(),
         y_label: "obstacle regions handled".into(),
+        count_x: true,
         log_y: false,
         y_range: None,
+        dodge: false,
         series,
-        legend: SeriesLabelPosition::UpperLeft,
     }
 }

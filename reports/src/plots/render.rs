@@ -23,6 +23,21 @@ pub trait Chart {
     fn draw<DB: DrawingBackend>(&self, root: &DrawingArea<DB, Shift>) -> DrawResult
     where
         DB::ErrorType: 'static;
+
+    /// Draws the chart like [`Chart::draw`]; with `hover`, brackets each data point with the
+    /// placeholders of [`super::hover`] that [`render`] turns into SVG tooltips. Charts without
+    /// hover text keep this default.
+    fn draw_hover<DB: DrawingBackend>(
+        &self,
+        root: &DrawingArea<DB, Shift>,
+        hover: bool,
+    ) -> DrawResult
+    where
+        DB::ErrorType: 'static,
+    {
+        let _ = hover;
+        self.draw(root)
+    }
 }
 
 /// `stem` with `.ext` appended (not replacing: scenario ids may contain dots).
@@ -33,7 +48,8 @@ pub fn with_ext(stem: &Path, ext: &str) -> PathBuf {
     PathBuf::from(s)
 }
 
-/// Draws `chart` to `<stem>.svg` and `<stem>.png`, creating the folder; returns both paths.
+/// Draws `chart` to `<stem>.svg` and `<stem>.png`, creating the folder; returns both paths. The
+/// SVG gets the chart's hover text as `<title>`s.
 /// Each image is drawn in memory and written whole ([`scenarios::files::write_atomic`]), so a
 /// reader never sees half a chart.
 pub fn render(chart: &impl Chart, stem: &Path) -> Result<Vec<PathBuf>, ReportError> {
@@ -50,13 +66,13 @@ pub fn render(chart: &impl Chart, stem: &Path) -> Result<Vec<PathBuf>, ReportErr
     let mut text = String::new();
     {
         let root = SVGBackend::with_string(&mut text, (w, h)).into_drawing_area();
-        draw_on(chart, &root).map_err(|e| ReportError::draw(&svg, e))?;
+        draw_on(chart, &root, true).map_err(|e| ReportError::draw(&svg, e))?;
     }
-    write_file(&svg, text.as_bytes())?;
+    write_file(&svg, super::hover::finish(&text).as_bytes())?;
     let mut pixels = vec![0u8; w as usize * h as usize * 3];
     {
         let root = BitMapBackend::with_buffer(&mut pixels, (w, h)).into_drawing_area();
-        draw_on(chart, &root).map_err(|e| ReportError::draw(&png, e))?;
+        draw_on(chart, &root, false).map_err(|e| ReportError::draw(&png, e))?;
     }
     write_file(
         &png,
@@ -81,36 +97,41 @@ fn write_file(path: &Path, bytes: &[u8]) -> Result<(), ReportError> {
         .map_err(|e| ReportError::io(path, "cannot write", e))
 }
 
-fn draw_on<DB: DrawingBackend>(chart: &impl Chart, root: &DrawingArea<DB, Shift>) -> DrawResult
+fn draw_on<DB: DrawingBackend>(
+    chart: &impl Chart,
+    root: &DrawingArea<DB, Shift>,
+    hover: bool,
+) -> DrawResult
 where
     DB::ErrorType: 'static,
 {
     root.fill(&WHITE)?;
-    chart.draw(root)?;
+    chart.draw_hover(root, hover)?;
     root.present()?;
     Ok(())
 }
 
 /// The colour of `planner`: a built-in planner's from [`planners::catalogue`], so charts and
-/// gallery agree; a palette for the rest (external and added planners, and configurations of a
-/// built-in such as `potential:k_rep=2`, which must not share their planner's colour) by their
-/// position `index` in the sorted list of planners.
+/// gallery agree; a colour of [`PALETTE`] (none of which a built-in planner has) for the rest
+/// (external and added planners, and configurations of a built-in such as `potential:k_rep=2`,
+/// which must not share their planner's colour) by their position `index` in the sorted list of
+/// planners.
 pub fn planner_colour(planner: &str, index: usize) -> RGBColor {
     match planners::catalogue::find(planner) {
         Some(e) => RGBColor(e.colour.0, e.colour.1, e.colour.2),
-        None => {
-            const PALETTE: [RGBColor; 6] = [
-                RGBColor(255, 127, 14),
-                RGBColor(148, 103, 189),
-                RGBColor(140, 86, 75),
-                RGBColor(227, 119, 194),
-                RGBColor(188, 189, 34),
-                RGBColor(23, 190, 207),
-            ];
-            PALETTE[index % PALETTE.len()]
-        }
+        None => PALETTE[index % PALETTE.len()],
     }
 }
+
+/// The colours of planners outside the catalogue: distinct from every catalogue colour.
+pub const PALETTE: [RGBColor; 6] = [
+    RGBColor(227, 119, 194),
+    RGBColor(188, 189, 34),
+    RGBColor(23, 190, 207),
+    RGBColor(127, 127, 127),
+    RGBColor(0, 128, 128),
+    RGBColor(219, 161, 58),
+];
 
 /// The marker of `planner`'s points: its catalogue entry's (a configuration such as
 /// `potential:k_rep=2` keeps its planner's shape), a circle for planners not in the catalogue.
