@@ -31,44 +31,40 @@ where
     CT::From: Clone,
 {
     let line = colour.stroke_width(2);
-    let outline = |c: &[(i32, i32)]| {
-        let mut closed = c.to_vec();
-        closed.push(c[0]);
-        PathElement::new(closed, line)
-    };
     let fill = if hollow {
         WHITE.filled()
     } else {
         colour.filled()
     };
-    let shape_of = |shape| match shape {
-        Marker::Circle => circle(),
-        Marker::Square => vec![(-4, -4), (4, -4), (4, 4), (-4, 4)],
-        Marker::Triangle => vec![(0, -6), (6, 4), (-6, 4)],
-        Marker::Diamond => vec![(0, -6), (6, 0), (0, 6), (-6, 0)],
-        Marker::Cross => cross(),
-    };
-    if shape == Marker::Cross && !hollow {
-        area.draw(&(EmptyElement::at(at) + Cross::new((0, 0), 5, colour.stroke_width(3))))?;
-        return Ok(());
+    match shape {
+        Marker::Circle => {
+            area.draw(&(EmptyElement::at(at.clone()) + Circle::new((0, 0), 5, fill)))?;
+            area.draw(&(EmptyElement::at(at) + Circle::new((0, 0), 5, line)))?;
+        }
+        Marker::Cross if !hollow => {
+            let cross = Cross::new((0, 0), 5, colour.stroke_width(3));
+            area.draw(&(EmptyElement::at(at) + cross))?;
+        }
+        _ => {
+            let corners = corners(shape);
+            let mut closed = corners.clone();
+            closed.push(corners[0]);
+            area.draw(&(EmptyElement::at(at.clone()) + Polygon::new(corners, fill)))?;
+            area.draw(&(EmptyElement::at(at) + PathElement::new(closed, line)))?;
+        }
     }
-    let corners = shape_of(shape);
-    area.draw(&(EmptyElement::at(at.clone()) + Polygon::new(corners.clone(), fill)))?;
-    area.draw(&(EmptyElement::at(at) + outline(&corners)))?;
     Ok(())
 }
 
-/// The outline of a circle of radius 4.5 pixels, as a polygon.
-fn circle() -> Vec<(i32, i32)> {
-    (0..16)
-        .map(|k| {
-            let a = k as f64 * std::f64::consts::TAU / 16.0;
-            (
-                (4.5 * a.cos()).round() as i32,
-                (4.5 * a.sin()).round() as i32,
-            )
-        })
-        .collect()
+/// The corners of a polygon marker, in pixels around its point (a circle has none: it is drawn
+/// as a circle).
+fn corners(shape: Marker) -> Vec<(i32, i32)> {
+    match shape {
+        Marker::Square => vec![(-4, -4), (4, -4), (4, 4), (-4, 4)],
+        Marker::Triangle => vec![(0, -6), (6, 4), (-6, 4)],
+        Marker::Diamond => vec![(0, -6), (6, 0), (0, 6), (-6, 0)],
+        Marker::Cross | Marker::Circle => cross(),
+    }
 }
 
 /// The outline of an X with arms 7 pixels long and 4 wide.
