@@ -359,11 +359,11 @@ fn compared_tables(c: &Compared) -> String {
 
 fn summary_table(rows: &[SummaryRow]) -> String {
     let mut s = String::from(
-        "<h2>Summary</h2><p>Times in ms over all runs (median [IQR]); length ratios over \
-         successful runs only. All columns: <a href=\"summary.csv\">summary.csv</a>.</p><table>\
+        "<h2>Summary</h2><p>Times in ms over all runs (median [IQR], and the median's seeded \
+         bootstrap 95% interval); length ratios over successful runs only. All columns: <a href=\"summary.csv\">summary.csv</a>.</p><table>\
          <tr><th>family</th><th>obstacles</th><th>planner</th><th>runs</th><th>solvable</th>\
          <th>success [Wilson 95%]</th><th>failed by reason</th><th>invalid</th>\
-         <th>total ms</th><th>prepare ms</th><th>query ms</th><th>ratio mean / median / p95 / \
+         <th>total ms</th><th>its median's 95% CI</th><th>prepare ms</th><th>query ms</th><th>ratio mean / median / p95 / \
          max over successes (n)</th><th>handled mean</th></tr>",
     );
     let t = |m: Option<f64>, i: Option<f64>| format!("{} [{}]", num3(m), num3(i));
@@ -375,7 +375,7 @@ fn summary_table(rows: &[SummaryRow]) -> String {
         let _ = write!(
             s,
             "<tr><td class=\"l\">{}</td><td>{}</td><td class=\"l\">{}</td><td>{}</td><td>{}</td>\
-             <td>{success}</td><td class=\"l\">{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>\
+             <td>{success}</td><td class=\"l\">{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td><td>{}</td>\
              <td>{} ({})</td><td>{}</td></tr>",
             escape(&r.family),
             r.obstacles,
@@ -385,6 +385,11 @@ fn summary_table(rows: &[SummaryRow]) -> String {
             escape(&reasons(&r.failed_reasons)),
             r.count(crate::record::Status::Invalid),
             t(r.total.median, r.total.iqr()),
+            r.median_ci.total.map_or("-".into(), |(lo, hi)| format!(
+                "[{}, {}]",
+                num3(Some(lo)),
+                num3(Some(hi))
+            )),
             t(r.prepare.median, r.prepare.iqr()),
             t(r.query.median, r.query.iqr()),
             ratios.join(" / "),

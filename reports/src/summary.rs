@@ -124,6 +124,41 @@ pub struct SummaryRow {
     pub common_time: TimeStats,
     /// Path quality of the successful runs, medians.
     pub quality: Quality,
+    /// Seeded bootstrap 95% intervals of the group's medians.
+    pub median_ci: MedianCi,
+}
+
+/// Seeded percentile-bootstrap 95% intervals ([`stats::bootstrap_median_ci`], the resamples and
+/// seed of [`crate::paired`]) of a group's medians: how far a median could move on another
+/// sample of the same size.
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct MedianCi {
+    /// Of the median prepare + query time over all runs, ms.
+    pub total: Option<(f64, f64)>,
+    /// Of the median prepare + query time of the `ok` runs, ms.
+    pub time_ok: Option<(f64, f64)>,
+    /// Of the median length ratio over the successes.
+    pub ratio: Option<(f64, f64)>,
+}
+
+impl MedianCi {
+    /// The intervals of `runs`, whose `ok` runs took `ok_ms`.
+    fn of(runs: &[&RunRecord], ok_ms: &[f64]) -> MedianCi {
+        use crate::paired::{BOOTSTRAP_RESAMPLES, BOOTSTRAP_SEED};
+        let ci = |v: &[f64]| stats::bootstrap_median_ci(v, BOOTSTRAP_RESAMPLES, BOOTSTRAP_SEED);
+        let all: Vec<f64> = runs.iter().map(|r| ms(r.model_ns + r.query_ns)).collect();
+        let ratios: Vec<f64> = runs
+            .iter()
+            .filter(|r| r.status == Status::Ok)
+            .filter_map(|r| r.ratio)
+            .filter(|x| x.is_finite())
+            .collect();
+        MedianCi {
+            total: ci(&all),
+            time_ok: ci(ok_ms),
+            ratio: ci(&ratios),
+        }
+    }
 }
 
 /// Medians of the path-quality columns over a group's successful runs.
@@ -241,6 +276,7 @@ fn add_split_and_common(row: &mut SummaryRow, runs: &[&RunRecord], common: &BTre
     row.common_ratio_median = stats::median(&ratios);
     row.common_time = TimeStats::of(&times);
     row.quality = Quality::of(runs);
+    row.median_ci = MedianCi::of(runs, &ok);
 }
 
 fn ms(ns: u64) -> f64 {
@@ -319,6 +355,7 @@ fn row(family: String, obstacles: usize, planner: String, runs: &[&RunRecord]) -
         common_ratio_median: None,
         common_time: TimeStats::default(),
         quality: Quality::default(),
+        median_ci: MedianCi::default(),
     }
 }
 
@@ -342,6 +379,30 @@ mod tests {
     use super::*;
     use crate::summary_csv::HEADER;
     use crate::test_records::record;
+
+    #[test]
+    fn medians_get_seeded_bootstrap_intervals() {
+        let recs: Vec<RunRecord> = (1..=20)
+            .map(|k| {
+                let ratio = 1.0 + f64::from(k) / 100.0;
+                record(
+                    "mixed",
+                    5,
+                    "astar",
+                    Status::Ok,
+                    Some(ratio),
+                    1_000_000 * k as u64,
+                )
+            })
+            .collect();
+        let r = &summarise(&recs)[0];
+        let (lo, hi) = r.median_ci.ratio.unwrap();
+        let median = r.ratio_median.unwrap();
+        assert!(lo < median && median < hi, "{lo} {median} {hi}");
+        let (lo, hi) = r.median_ci.total.unwrap();
+        assert!(lo < r.total.median.unwrap() && r.total.median.unwrap() < hi);
+        assert_eq!(summarise(&recs)[0].median_ci, r.median_ci);
+    }
 
     #[test]
     fn one_success_in_a_hundred_is_named_over_successes() {

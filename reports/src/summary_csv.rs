@@ -9,8 +9,9 @@ use crate::summary::{SummaryRow, TimeStats};
 /// columns are computed over successful runs only (`ratio_count` of them); `time_ok_*` over
 /// `ok` runs and `time_fail_*` over failed runs (prepare + query); `common_*` over the queries
 /// every planner solved (`common_n` runs of the group); the path-quality medians
-/// (`clearance_*`, `turn_*`, `waypoints_median`) over successful runs.
-pub const HEADER: [&str; 64] = [
+/// (`clearance_*`, `turn_*`, `waypoints_median`) over successful runs; `*_median_ci_*` the
+/// seeded bootstrap 95% intervals of the total-time, success-time and ratio medians.
+pub const HEADER: [&str; 70] = [
     "scope",
     "family",
     "obstacles",
@@ -75,6 +76,12 @@ pub const HEADER: [&str; 64] = [
     "turn_total_rad_median",
     "turn_max_rad_median",
     "waypoints_median",
+    "total_median_ci_lo_ms",
+    "total_median_ci_hi_ms",
+    "time_ok_median_ci_lo_ms",
+    "time_ok_median_ci_hi_ms",
+    "ratio_median_ci_lo_over_successes",
+    "ratio_median_ci_hi_over_successes",
 ];
 
 /// The reference's outcomes that leave a run without an exact optimum, one column each.
@@ -161,6 +168,11 @@ pub fn fields(r: &SummaryRow) -> Vec<String> {
         ]
         .map(num),
     );
+    let c = &r.median_ci;
+    for interval in [c.total, c.time_ok, c.ratio] {
+        out.push(num(interval.map(|i| i.0)));
+        out.push(num(interval.map(|i| i.1)));
+    }
     out
 }
 
