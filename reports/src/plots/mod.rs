@@ -268,7 +268,8 @@ fn optimality_panel(rows: &[SummaryRow], planners: &[String]) -> Panel {
 
 /// The performance profile ([`crate::paired::profile`]): per planner, the share of decided
 /// queries solved within ratio tau of the optimum, tau from 1 to the largest ratio seen (at most
-/// 3); failures are never within, so a curve ends below 1 by its failure share.
+/// 3); failures are never within, so a curve ends below 1 by its failure share. Each legend
+/// entry gives the queries its curve rests on.
 fn profile_panel(records: &[RunRecord], planners: &[String]) -> Option<Panel> {
     let worst = records
         .iter()
@@ -285,8 +286,12 @@ fn profile_panel(records: &[RunRecord], planners: &[String]) -> Option<Panel> {
         let Some(points) = crate::paired::profile(records, p, &taus) else {
             continue;
         };
+        let decided = records
+            .iter()
+            .filter(|r| &r.planner == p && r.optimal.is_some_and(|o| o > 0.0))
+            .count();
         series.push(Series {
-            name: p.clone(),
+            name: format!("{p} (n = {decided})"),
             colour: planner_colour(p, k),
             points,
             samples: Vec::new(),
