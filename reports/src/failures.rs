@@ -170,7 +170,7 @@ pub fn write_reasons(rows: &[ReasonCount], path: &Path) -> std::io::Result<()> {
 }
 
 /// The most failure rows the report lists; `reasons.csv` and `runs.csv` hold them all.
-pub const TABLE_ROWS: usize = 200;
+pub const TABLE_ROWS: usize = 100;
 
 /// The report's failure table and glossary: each run that did not succeed (the first
 /// [`TABLE_ROWS`], planners in catalogue order, so the paper's come first) with its explanation, its scenario file, its gallery image when one was

@@ -65,8 +65,8 @@ p.warn{background:#fff4e5;border-left:4px solid #d97706;padding:6px 10px}";
 
 /// Writes `out_dir/index.html` atomically ([`scenarios::files::write_atomic`]): the run's head
 /// (from `manifest`, shown in full at the end), a table of contents, the claims, the
-/// comparisons, `failures` (pre-rendered), the summary and `plots` (files under `out_dir`, SVG
-/// and/or PNG).
+/// comparisons, the summary, `plots` (files under `out_dir`, SVG and/or PNG) and `failures`
+/// (pre-rendered).
 pub fn write_index(
     out_dir: &Path,
     manifest: Option<&Manifest>,
@@ -94,9 +94,10 @@ pub fn write_index(
     body += &missing_optima(summary);
     body += &claims_table(&claims(summary));
     body += &compared_tables(compared);
-    body += failures;
     body += &summary_table(summary);
     body += &figures(out_dir, plots)?;
+    // Last before the manifest: a long failure table must not push the charts out of sight.
+    body += failures;
     body += "<h2>Manifest</h2>";
     match manifest {
         None => body += "<p>No manifest was recorded for this folder.</p>",
