@@ -142,21 +142,14 @@ pub struct MedianCi {
 }
 
 impl MedianCi {
-    /// The intervals of `runs`, whose `ok` runs took `ok_ms`.
-    fn of(runs: &[&RunRecord], ok_ms: &[f64]) -> MedianCi {
+    /// The intervals of a group's `total`, `ok` (times of `ok` runs) and `ratios` samples.
+    fn of(total: &[f64], ok: &[f64], ratios: &[f64]) -> MedianCi {
         use crate::paired::{BOOTSTRAP_RESAMPLES, BOOTSTRAP_SEED};
         let ci = |v: &[f64]| stats::bootstrap_median_ci(v, BOOTSTRAP_RESAMPLES, BOOTSTRAP_SEED);
-        let all: Vec<f64> = runs.iter().map(|r| ms(r.model_ns + r.query_ns)).collect();
-        let ratios: Vec<f64> = runs
-            .iter()
-            .filter(|r| r.status == Status::Ok)
-            .filter_map(|r| r.ratio)
-            .filter(|x| x.is_finite())
-            .collect();
         MedianCi {
-            total: ci(&all),
-            time_ok: ci(ok_ms),
-            ratio: ci(&ratios),
+            total: ci(total),
+            time_ok: ci(ok),
+            ratio: ci(ratios),
         }
     }
 }
@@ -237,27 +230,14 @@ fn group_rows(
         .into_iter()
         .map(|((family, obstacles, planner), runs)| {
             let mut row = row(family, obstacles, planner, &runs);
-            add_split_and_common(&mut row, &runs, common);
+            add_common(&mut row, &runs, common);
             row
         })
         .collect()
 }
 
-/// The outcome-split times and the common-success statistics of one group's `runs`.
-fn add_split_and_common(row: &mut SummaryRow, runs: &[&RunRecord], common: &BTreeSet<QueryKey>) {
-    let total = |r: &&&RunRecord| ms(r.model_ns + r.query_ns);
-    let ok: Vec<f64> = runs
-        .iter()
-        .filter(|r| r.status == Status::Ok)
-        .map(|r| total(&r))
-        .collect();
-    let fail: Vec<f64> = runs
-        .iter()
-        .filter(|r| !matches!(r.status, Status::Ok | Status::Unsolvable))
-        .map(|r| total(&r))
-        .collect();
-    row.time_ok = TimeStats::of(&ok);
-    row.time_fail = TimeStats::of(&fail);
+/// The common-success statistics of one group's `runs`.
+fn add_common(row: &mut SummaryRow, runs: &[&RunRecord], common: &BTreeSet<QueryKey>) {
     let on_common: Vec<&&RunRecord> = runs
         .iter()
         .filter(|r| common.contains(&(r.scenario.clone(), r.query)))
@@ -275,8 +255,6 @@ fn add_split_and_common(row: &mut SummaryRow, runs: &[&RunRecord], common: &BTre
     row.common_ratio_mean = stats::mean(&ratios);
     row.common_ratio_median = stats::median(&ratios);
     row.common_time = TimeStats::of(&times);
-    row.quality = Quality::of(runs);
-    row.median_ci = MedianCi::of(runs, &ok);
 }
 
 fn ms(ns: u64) -> f64 {
@@ -325,6 +303,15 @@ fn row(family: String, obstacles: usize, planner: String, runs: &[&RunRecord]) -
         .filter(|x| x.is_finite())
         .collect();
     let handled: Vec<f64> = runs.iter().map(|r| r.obstacles_handled as f64).collect();
+    let outcome_times = |keep: fn(Status) -> bool| -> Vec<f64> {
+        runs.iter()
+            .zip(&total)
+            .filter(|(r, _)| keep(r.status))
+            .map(|(_, t)| *t)
+            .collect()
+    };
+    let ok = outcome_times(|s| s == Status::Ok);
+    let fail = outcome_times(|s| !matches!(s, Status::Ok | Status::Unsolvable));
     SummaryRow {
         family,
         obstacles,
@@ -348,14 +335,14 @@ fn row(family: String, obstacles: usize, planner: String, runs: &[&RunRecord]) -
         handled_mean: stats::mean(&handled),
         no_optimum: no_optimum_by.values().sum(),
         no_optimum_by,
-        time_ok: TimeStats::default(),
-        time_fail: TimeStats::default(),
+        time_ok: TimeStats::of(&ok),
+        time_fail: TimeStats::of(&fail),
         common_n: 0,
         common_ratio_mean: None,
         common_ratio_median: None,
         common_time: TimeStats::default(),
-        quality: Quality::default(),
-        median_ci: MedianCi::default(),
+        quality: Quality::of(runs),
+        median_ci: MedianCi::of(&total, &ok, &ratios),
     }
 }
 
