@@ -450,6 +450,7 @@ impl Context<'_> {
             clearance_mean: None,
             turn_total_rad: None,
             turn_max_rad: None,
+            fallbacks: 0,
         };
         RunOutput { record, path: None }
     }
@@ -576,6 +577,7 @@ fn set_counters(rec: &mut RunRecord, c: Counters) {
     rec.obstacles_handled = c.obstacles_handled;
     rec.corner_points = c.corner_points;
     rec.cells_walked = c.cells_walked;
+    rec.fallbacks = c.fallbacks;
 }
 
 #[cfg(test)]

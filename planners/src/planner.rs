@@ -17,6 +17,8 @@ pub struct Counters {
     pub corner_points: u64,
     /// Grid cells walked by segment checks (paper Table II, Operation 1).
     pub cells_walked: u64,
+    /// Times the planner fell back to a slower complete search (`heightmap+`'s grid search).
+    pub fallbacks: u64,
 }
 
 /// What a query ends with.

@@ -240,6 +240,7 @@ fn run_changes(b: &RunRecord, c: &RunRecord, out: &mut Vec<Change>) {
         ),
         ("corner_points", b.corner_points, c.corner_points),
         ("cells_walked", b.cells_walked, c.cells_walked),
+        ("fallbacks", b.fallbacks, c.fallbacks),
     ];
     for (name, vb, vc) in counters {
         if vb != vc {

@@ -197,6 +197,10 @@ pub struct RunRecord {
     /// The sharpest single turn (radians).
     #[serde(default)]
     pub turn_max_rad: Option<f64>,
+    /// Times the planner fell back to a slower complete search (`heightmap+`'s grid search);
+    /// 0 for the others and in files written before the column existed.
+    #[serde(default)]
+    pub fallbacks: u64,
 }
 
 impl RunRecord {
@@ -207,7 +211,7 @@ impl RunRecord {
 }
 
 /// The `runs.csv` column names, in order.
-pub const COLUMNS: [&str; 37] = [
+pub const COLUMNS: [&str; 38] = [
     "scenario",
     "family",
     "obstacles",
@@ -245,6 +249,7 @@ pub const COLUMNS: [&str; 37] = [
     "clearance_mean",
     "turn_total_rad",
     "turn_max_rad",
+    "fallbacks",
 ];
 
 /// Columns that a `runs.csv` written by an earlier version may lack: each is a trailing field
@@ -259,6 +264,7 @@ pub const ADDED_COLUMNS: &[&str] = &[
     "clearance_mean",
     "turn_total_rad",
     "turn_max_rad",
+    "fallbacks",
 ];
 
 /// True when `header` is [`COLUMNS`] in order, with at most the [`ADDED_COLUMNS`] left out.

@@ -353,6 +353,7 @@ fn counters(reply: &Value) -> Result<Counters, Fault> {
             "obstacles_handled" => &mut c.obstacles_handled,
             "corner_points" => &mut c.corner_points,
             "cells_walked" => &mut c.cells_walked,
+            "fallbacks" => &mut c.fallbacks,
             _ => continue,
         };
         *slot = value.as_u64().ok_or_else(|| {

@@ -1,0 +1,281 @@
+//! The corner search of `heightmap+`: best-first on `g + h` over the start, the goal and the
+//! convex boundary corners of the regions met, generated lazily (see the module doc of
+//! [`crate::heightmap::plus`]).
+
+use std::cmp::Ordering;
+use std::collections::{BinaryHeap, HashSet};
+
+use crate::cancel;
+use crate::heightmap::model::{Marks, Model, Scan};
+use crate::heightmap::supercover::Occupancy;
+use crate::planner::Counters;
+use scenarios::{Point, Vector};
+
+use super::CHECK_BUDGET;
+
+/// Node index of the start; the goal is [`GOAL`]; corner `n` is node `n + 2`.
+const START: u32 = 0;
+/// Node index of the goal.
+const GOAL: u32 = 1;
+/// No parent.
+const NONE: u32 = u32::MAX;
+
+/// What the search sees of the prepared model.
+pub struct Context<'a> {
+    /// The model whose segment check decides visibility.
+    pub model: &'a Model,
+    /// Convex boundary corners, world units, grouped by region.
+    pub corners: &'a [Point],
+    /// Each region's index range in `corners`.
+    pub ranges: &'a [(u32, u32)],
+}
+
+/// How a search ended.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Found {
+    /// The shortest path over the corners generated, start to goal.
+    Path(Vec<Point>),
+    /// No candidate left, or the budget spent: the caller falls back.
+    Nothing,
+    /// The harness's cancellation flag was set.
+    Cancelled,
+}
+
+/// A queue entry: the node reached from `parent` at cost `g`, with `f = g + h`.
+#[derive(Debug, Clone, Copy)]
+struct Entry {
+    f: f64,
+    g: f64,
+    node: u32,
+    parent: u32,
+}
+
+impl PartialEq for Entry {
+    fn eq(&self, other: &Self) -> bool {
+        self.cmp(other) == Ordering::Equal
+    }
+}
+
+impl Eq for Entry {}
+
+impl PartialOrd for Entry {
+    fn partial_cmp(&self, other: &Self) -> Option<Ordering> {
+        Some(self.cmp(other))
+    }
+}
+
+impl Ord for Entry {
+    /// Smallest `f` first, then largest `g`, then lowest node and parent (a max-heap order).
+    fn cmp(&self, o: &Self) -> Ordering {
+        o.f.total_cmp(&self.f)
+            .then(self.g.total_cmp(&o.g))
+            .then(o.node.cmp(&self.node))
+            .then(o.parent.cmp(&self.parent))
+    }
+}
+
+/// The search's reusable per-query state.
+#[derive(Debug, Clone, Default)]
+pub struct Search {
+    heap: BinaryHeap<Entry>,
+    /// Per node: the query stamp it was last touched in, and once closed its parent and cost.
+    stamp: Vec<u32>,
+    g: Vec<f64>,
+    parent: Vec<u32>,
+    closed: Vec<bool>,
+    now: u32,
+    /// `(node, region)` pairs whose corners were generated from that node.
+    generated: HashSet<(u32, u32)>,
+    start: Point,
+    goal: Point,
+}
+
+impl Search {
+    /// Runs the corner search from `start` to `goal` on `ctx`, checking segments with `scan`
+    /// and marking in `handled` the regions whose corners it generates; counts its work in `k`.
+    pub fn run(
+        &mut self,
+        ctx: &Context,
+        scan: &mut Scan,
+        handled: &mut Marks,
+        start: Point,
+        goal: Point,
+        k: &mut Counters,
+    ) -> Found {
+        self.reset(ctx.corners.len() + 2, start, goal);
+        let budget = k.segment_checks + CHECK_BUDGET;
+        self.push(START, start, NONE, 0.0);
+        while let Some(e) = self.heap.pop() {
+            if cancel::requested() {
+                return Found::Cancelled;
+            }
+            if self.is_closed(e.node) {
+                continue;
+            }
+            if e.parent != NONE {
+                if k.segment_checks >= budget {
+                    return Found::Nothing;
+                }
+                let (a, b) = (self.point(ctx, e.parent), self.point(ctx, e.node));
+                // The segment to the goal lists every region it meets; one to a corner stops
+                // at the first.
+                if !scan.check(ctx.model, a, b, e.node == GOAL, k) {
+                    for n in 0..scan.met.len() {
+                        self.generate(ctx, handled, e.parent, scan.met[n], k);
+                    }
+                    continue;
+                }
+            }
+            self.close(e.node, e.parent, e.g);
+            k.expansions += 1;
+            if e.node == GOAL {
+                return Found::Path(self.path(ctx));
+            }
+            let p = self.point(ctx, e.node);
+            self.push(GOAL, goal, e.node, e.g + (goal - p).norm());
+        }
+        Found::Nothing
+    }
+
+    fn reset(&mut self, nodes: usize, start: Point, goal: Point) {
+        if self.stamp.len() != nodes || self.now == u32::MAX {
+            self.stamp = vec![0; nodes];
+            self.g = vec![0.0; nodes];
+            self.parent = vec![NONE; nodes];
+            self.closed = vec![false; nodes];
+            self.now = 0;
+        }
+        self.now += 1;
+        self.heap.clear();
+        self.generated.clear();
+        self.start = start;
+        self.goal = goal;
+    }
+
+    /// Brings node `n`'s state into this query.
+    fn touch(&mut self, n: u32) {
+        let n = n as usize;
+        if self.stamp[n] != self.now {
+            self.stamp[n] = self.now;
+            self.parent[n] = NONE;
+            self.closed[n] = false;
+        }
+    }
+
+    fn is_closed(&mut self, n: u32) -> bool {
+        self.touch(n);
+        self.closed[n as usize]
+    }
+
+    fn close(&mut self, n: u32, parent: u32, g: f64) {
+        self.touch(n);
+        self.closed[n as usize] = true;
+        self.parent[n as usize] = parent;
+        self.g[n as usize] = g;
+    }
+
+    fn point(&self, ctx: &Context, n: u32) -> Point {
+        match n {
+            START => self.start,
+            GOAL => self.goal,
+            _ => ctx.corners[n as usize - 2],
+        }
+    }
+
+    /// Queues node `n` (at point `p`) reached from `parent` at cost `g`, unless it is closed.
+    /// Edges are checked only when taken, so a cheaper queued entry is no bound: its edge may
+    /// still be refused.
+    fn push(&mut self, n: u32, p: Point, parent: u32, g: f64) {
+        self.touch(n);
+        if self.closed[n as usize] {
+            return;
+        }
+        self.heap.push(Entry {
+            f: g + (self.goal - p).norm(),
+            g,
+            node: n,
+            parent,
+        });
+    }
+
+    /// Queues, from node `u`, the corner points of region `r` where a shortest path could bend,
+    /// once per `(u, r)`.
+    fn generate(&mut self, ctx: &Context, handled: &mut Marks, u: u32, r: u32, k: &mut Counters) {
+        if !self.generated.insert((u, r)) {
+            return;
+        }
+        handled.mark(r as usize);
+        let from = self.point(ctx, u);
+        let turn = self.turn_rule(ctx, u);
+        let g = self.g[u as usize];
+        let (lo, hi) = ctx.ranges[r as usize];
+        for n in lo..hi {
+            let c = ctx.corners[n as usize];
+            k.corner_points += 1;
+            let d = c - from;
+            if d.x == 0.0 && d.y == 0.0 {
+                continue;
+            }
+            let q = quadrant(ctx.model, c);
+            if d.x * q.0 > 0.0 && d.y * q.1 > 0.0 {
+                continue; // the line runs on into the corner's blocked cell: no bend there
+            }
+            if let Some((dir, side)) = turn
+                && cross(dir, d) * side < 0.0
+            {
+                continue; // turns away from the cell `u` bends round
+            }
+            self.push(n + 2, c, u, g + d.norm());
+        }
+    }
+
+    /// For a corner node `u` reached along `dir`: `dir` and the side (sign of the cross
+    /// product) its blocked cell lies on, which is the way a taut path must turn at `u`.
+    fn turn_rule(&self, ctx: &Context, u: u32) -> Option<(Vector, f64)> {
+        if u < 2 {
+            return None;
+        }
+        let p = self.parent[u as usize];
+        let c = self.point(ctx, u);
+        let dir = c - self.point(ctx, p);
+        let q = quadrant(ctx.model, c);
+        let side = cross(dir, Vector::new(q.0, q.1));
+        (side != 0.0).then_some((dir, side.signum()))
+    }
+
+    /// The path from start to goal through the closed nodes' parents.
+    fn path(&self, ctx: &Context) -> Vec<Point> {
+        let mut out = Vec::new();
+        let mut n = GOAL;
+        while n != NONE {
+            out.push(self.point(ctx, n));
+            n = if n == START {
+                NONE
+            } else {
+                self.parent[n as usize]
+            };
+        }
+        out.reverse();
+        out
+    }
+}
+
+/// The direction `(sx, sy)` (each +-1) from a convex corner `c` to the centre of its one
+/// blocked cell (cells outside the grid count as blocked).
+fn quadrant(m: &Model, c: Point) -> (f64, f64) {
+    let s = m.hm.cell_size();
+    let (i, j) = ((c.x / s).round() as i64, (c.y / s).round() as i64);
+    for (di, dj) in [(-1, -1), (0, -1), (-1, 0), (0, 0)] {
+        if m.hm.blocked(i + di, j + dj) {
+            return (
+                if di < 0 { -1.0 } else { 1.0 },
+                if dj < 0 { -1.0 } else { 1.0 },
+            );
+        }
+    }
+    (0.0, 0.0)
+}
+
+fn cross(a: Vector, b: Vector) -> f64 {
+    a.x * b.y - a.y * b.x
+}
