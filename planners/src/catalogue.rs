@@ -358,6 +358,28 @@ const PEERS: [Entry; 2] = [
 #[cfg(not(feature = "peers"))]
 const PEERS: [Entry; 0] = [];
 
+/// What a variant of the paper's method changes about the paper's claims, by planner name:
+/// the claims table prints it beside the verdicts, so a variant's verdicts are not read as the
+/// paper's.
+const CLAIM_CHANGES: &[(&str, &str)] = &[(
+    "heightmap+",
+    "our variant, not the paper's method: it keeps the paper's model (raster, regions, segment \
+     check) but replaces the greedy inferior-corner choice by a best-first search over the \
+     regions' convex corners, string pulling and a counted grid-search fallback. So \"always \
+     finds a path\" holds by construction on every grid-connected query (a query the \
+     conservative raster disconnects is still NoPath); its lengths are the shortest over the \
+     corners it generates, so what is left of the ratio is the conservative raster's (inflated \
+     obstacles, gaps closed), which no path on that raster escapes; its times are not the \
+     paper's method's: the search makes many more segment checks, more where obstacles merge \
+     into large regions.",
+)];
+
+/// What the variant `record_name` changes about the paper's claims, if it is one.
+pub fn claim_changes(record_name: &str) -> Option<&'static str> {
+    let base = entry_of(record_name)?.name;
+    CLAIM_CHANGES.iter().find(|c| c.0 == base).map(|c| c.1)
+}
+
 /// Every built-in planner, ours first, in record order.
 pub fn entries() -> impl Iterator<Item = &'static Entry> {
     static ALL: ([Entry; 5], [Entry; PEERS.len()]) = (OURS, PEERS);

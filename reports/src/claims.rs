@@ -197,6 +197,16 @@ pub fn claims(rows: &[SummaryRow]) -> Vec<PlannerClaims> {
         .collect()
 }
 
+/// For each planner of `c` that is a variant of the paper's method, its name and what it
+/// changes about the paper's claims (from the catalogue), in the order of `c`.
+pub fn changes(c: &[PlannerClaims]) -> Vec<(&str, &'static str)> {
+    c.iter()
+        .filter_map(|p| {
+            planners::catalogue::claim_changes(&p.planner).map(|t| (p.planner.as_str(), t))
+        })
+        .collect()
+}
+
 fn planner_claims(planner: String, rows: &[&SummaryRow]) -> PlannerClaims {
     let successes: u64 = rows.iter().map(|r| r.successes).sum();
     let solvable: u64 = rows.iter().map(|r| r.solvable).sum();
@@ -269,6 +279,20 @@ mod tests {
     use crate::record::Status;
     use crate::summary::summarise;
     use crate::test_records::record;
+
+    #[test]
+    fn the_variant_states_what_it_changes_about_the_claims() {
+        let recs = vec![
+            record("rectangles", 10, "heightmap", Status::Ok, Some(1.0), 1_000),
+            record("rectangles", 10, "heightmap+", Status::Ok, Some(1.0), 1_000),
+            record("rectangles", 10, "astar", Status::Ok, Some(1.1), 1_000),
+        ];
+        let c = claims(&summarise(&recs));
+        let notes = changes(&c);
+        assert_eq!(notes.len(), 1, "{notes:?}");
+        assert_eq!(notes[0].0, "heightmap+");
+        assert!(notes[0].1.contains("not the paper's method"));
+    }
 
     #[test]
     fn heightmap_comes_first_and_figures_pool_counts() {

@@ -9,7 +9,7 @@
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 
-use crate::claims::{CLAIMS, PlannerClaims, claims};
+use crate::claims::{CLAIMS, PlannerClaims, changes, claims};
 use crate::paired::{Headline, PairedRow};
 use crate::run_folder::Manifest;
 use crate::summary::SummaryRow;
@@ -290,6 +290,9 @@ fn claims_table(c: &[PlannerClaims]) -> String {
         s += "</tr>";
     }
     s += "</table>\n";
+    for (planner, text) in changes(c) {
+        let _ = writeln!(s, "<p><b>{}</b>: {}</p>", escape(planner), escape(text));
+    }
     s
 }
 

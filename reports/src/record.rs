@@ -198,9 +198,18 @@ pub struct RunRecord {
     #[serde(default)]
     pub turn_max_rad: Option<f64>,
     /// Times the planner fell back to a slower complete search (`heightmap+`'s grid search);
-    /// 0 for the others and in files written before the column existed.
-    #[serde(default)]
+    /// 0 for the others, and when empty or missing (files written before the column existed).
+    #[serde(default, deserialize_with = "empty_is_zero")]
     pub fallbacks: u64,
+}
+
+/// Reads a counter that may be left empty: empty is 0.
+fn empty_is_zero<'de, D: serde::Deserializer<'de>>(d: D) -> Result<u64, D::Error> {
+    let text: String = serde::Deserialize::deserialize(d)?;
+    if text.is_empty() {
+        return Ok(0);
+    }
+    text.parse().map_err(serde::de::Error::custom)
 }
 
 impl RunRecord {
@@ -458,6 +467,7 @@ mod tests {
             clearance_mean: Some(1.5),
             turn_total_rad: Some(0.25),
             turn_max_rad: Some(0.25),
+            fallbacks: 0,
         }
     }
 
@@ -507,7 +517,7 @@ mod tests {
         std::fs::create_dir_all(&dir).unwrap();
         let path = dir.join("runs.csv");
         let mut text = COLUMNS.join(",") + "\n";
-        text += "s,f,5,1,1,0,astar,flying,,1,1,1,2,0,0,1,1,1,1,1,0,0,0,0,0,0,,0,,,ok,,,,,,\n";
+        text += "s,f,5,1,1,0,astar,flying,,1,1,1,2,0,0,1,1,1,1,1,0,0,0,0,0,0,,0,,,ok,,,,,,,0\n";
         std::fs::write(&path, text).unwrap();
         let err = read_runs(&path).unwrap_err().to_string();
         assert!(err.contains("runs.csv:2: status:"), "{err}");

@@ -87,7 +87,7 @@ impl GridSearch {
                 continue;
             }
             polls = polls.wrapping_add(1);
-            if polls % 1024 == 0 && cancel::requested() {
+            if polls.is_multiple_of(1024) && cancel::requested() {
                 return None;
             }
             self.closed[n] = true;
