@@ -170,7 +170,7 @@ const OURS: [Entry; 5] = [
     },
     Entry {
         name: "heightmap+",
-        description: "our variant: the faithful method, then a search over more corner points",
+        description: "our variant: best-first search over the regions' convex corners, pulled tight",
         origin: Origin::Ours,
         colour: (148, 103, 189),
         marker: Marker::Diamond,
@@ -178,34 +178,29 @@ const OURS: [Entry; 5] = [
         counters: &[
             (
                 "segment_checks",
-                "segment walks, visibility tests and shortening included",
+                "segment checks: the search's, string pulling's and sliding's",
             ),
-            ("cells_walked", "cells read by those walks"),
-            ("obstacles_handled", "distinct regions dealt with"),
-            ("corner_points", "corner points tested"),
-            ("expansions", "corner points visited"),
+            ("cells_walked", "cells read by those checks"),
+            (
+                "obstacles_handled",
+                "distinct regions whose corner points were generated",
+            ),
+            ("corner_points", "corner points generated"),
+            (
+                "expansions",
+                "corner points closed by the search, plus cells closed by the grid fallback",
+            ),
+            (
+                "fallbacks",
+                "1 when the corner search found nothing and the grid search gave the path",
+            ),
         ],
         reference: false,
         scen_checked: false,
         paper_method: true,
         default: true,
         peer_comparison: true,
-        reasons: &[
-            (
-                "no_corner",
-                "every candidate corner point was spent or blocked: the search found no way on",
-            ),
-            (
-                "depth_limit",
-                "the search failed and some branch was cut at 256 waypoints deep",
-            ),
-            ("budget", "the query made more than 100000 segment checks"),
-            (
-                "leaves_grid",
-                "a segment meets only the outside of the grid",
-            ),
-            (CANCELLED, CANCELLED_MEANING),
-        ],
+        reasons: &[(CANCELLED, CANCELLED_MEANING)],
         keys: &[],
         build: |_| Ok(Arc::new(crate::HeightMapPlusPlanner)),
     },

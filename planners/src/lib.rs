@@ -17,8 +17,8 @@
 //!   dev-only crate `visgraph-reference` (`planners/reference/`).
 //! - [`heightmap`]: the paper's method. [`heightmap::faithful`] is its planner on the
 //!   three-dimensional-like map, kept faithful ([`HeightMapPlanner`]); [`heightmap::plus`] is
-//!   `heightmap+`, the same method with backtracking over more corner points and path
-//!   shortening ([`HeightMapPlusPlanner`]); [`heightmap::map`] is the map itself (regions,
+//!   `heightmap+`, our variant: a best-first search over the regions' convex corners on the
+//!   same model, pulled tight, with a counted grid-search fallback ([`HeightMapPlusPlanner`]); [`heightmap::map`] is the map itself (regions,
 //!   types, heights, highest points, corner points, [`heightmap::HeightMap`]); the shared
 //!   model and segment check, the regions' hull corners, run-based component labelling and
 //!   the supercover walk are crate-private beside them.

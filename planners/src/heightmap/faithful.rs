@@ -27,9 +27,11 @@
 //! - `corner_in_region`: the chosen corner is a corner of no free cell. Regions are 8-connected,
 //!   so another region can never share a corner; this is a corner buried in blocked cells and
 //!   the grid border.
-//! - `repeated_waypoint`: the chosen corner is already on the path being built (or is S or G):
-//!   the method would loop. Every corner is used at most once per query, which also bounds the
-//!   work (at most one pass per corner point of the map).
+//! - `repeated_waypoint`: the chosen corner is already on the path being built (or is S or G).
+//!   Going on would, in most such cases, make the method loop; in the others it would end in a
+//!   path that doubles back on itself. Every corner
+//!   is used at most once per query, which also bounds the work (at most one pass per corner
+//!   point of the map).
 //! - `depth_limit`: Case 3 nested more than [`DEPTH_LIMIT`] times.
 //! - `leaves_grid`: a segment meets only the outside of the grid (cannot happen for valid
 //!   queries; kept so the planner never loops on bad input).

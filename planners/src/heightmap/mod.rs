@@ -2,8 +2,9 @@
 //!
 //! - [`faithful`]: `heightmap`, the paper's planner on the three-dimensional-like map, kept
 //!   faithful ([`HeightMapPlanner`](crate::HeightMapPlanner)).
-//! - [`plus`]: `heightmap+`, the same method with backtracking over more corner points and
-//!   path shortening ([`HeightMapPlusPlanner`](crate::HeightMapPlusPlanner)).
+//! - [`plus`]: `heightmap+`, our variant: a best-first search over the regions' convex corners
+//!   on the same model, string pulling, and a counted grid-search fallback
+//!   ([`HeightMapPlusPlanner`](crate::HeightMapPlusPlanner)).
 //! - [`map`]: the three-dimensional-like map (regions, types, heights, highest points, corner
 //!   points, [`HeightMap`]); `region_hull`: the regions' convex hull corners; `runs`: run-based
 //!   union-find labelling of grid components; `model`: what both planners share (model,

@@ -34,8 +34,8 @@
 //!
 //! Counters: `segment_checks` (segment checks: search, string pulling, sliding),
 //! `cells_walked` (cells read by them), `obstacles_handled` (distinct regions whose corner
-//! points were generated), `corner_points` (corner points generated), `expansions` (nodes
-//! closed by the corner search, plus cells closed by the fallback), `fallbacks` (1 when the
+//! points were generated), `corner_points` (corner points generated), `expansions` (corner
+//! points closed by the corner search, plus cells closed by the fallback), `fallbacks` (1 when the
 //! grid search gave the path, else 0).
 
 mod grid_search;

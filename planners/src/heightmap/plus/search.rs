@@ -127,7 +127,7 @@ impl Search {
                 }
             }
             self.close(e.node, e.parent, e.g);
-            k.expansions += 1;
+            k.expansions += u64::from(e.node > GOAL);
             if e.node == GOAL {
                 return Found::Path(self.path(ctx));
             }
