@@ -1,8 +1,12 @@
 //! `astar` throughput: one corner-to-corner search on seeded random grids (20% blocked) of
 //! 100 x 100, 500 x 500 and 1000 x 1000 cells, and every scenario of each MovingAI `.scen`
-//! file, plus the planner's prepare (rasterise and lattice) on random worlds. Throughput is
-//! counted in expansions, so criterion's "elem/s" is expansions per second. Every fixture's
-//! answer is checked once before it is timed: MovingAI costs against the `.scen` optimum.
+//! file, plus the planner's prepare (rasterise and lattice) on random worlds. `astar/large768`
+//! times 16 far-apart queries per iteration on two 768 x 768 maps, the size of the large
+//! MovingAI game maps (the fixtures hold none that large): a seeded random grid with 20% of the
+//! cells blocked, and the raster of a seeded `rectangles` world of 60 open-room obstacles.
+//! Throughput is counted in expansions, so criterion's "elem/s" is expansions per second and
+//! 1e9 / that is the time per expansion in ns. Every fixture's answer is checked once before
+//! it is timed: MovingAI costs against the `.scen` optimum.
 
 use std::hint::black_box;
 use std::path::Path;
@@ -125,6 +129,63 @@ fn movingai(c: &mut Criterion) {
     group.finish();
 }
 
+/// Up to 16 far-apart free cell pairs of `grid` joined by a path, from a seeded walk over its
+/// cells (start in the left third, goal in the right third).
+fn far_pairs(lattice: &Lattice, grid: &Grid, seed: u64) -> Vec<((usize, usize), (usize, usize))> {
+    let (n, m) = (grid.cols(), grid.rows());
+    let mut state = seed.max(1);
+    let mut next = |bound: usize| {
+        state ^= state >> 12;
+        state ^= state << 25;
+        state ^= state >> 27;
+        (state.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 33) as usize % bound
+    };
+    let mut buffers = SearchBuffers::new();
+    let mut pairs = Vec::new();
+    for _ in 0..256 {
+        let s = (next(n / 3), next(m));
+        let g = (n - 1 - next(n / 3), next(m));
+        let free = lattice.free_index(s).is_some() && lattice.free_index(g).is_some();
+        if free && grid_search(lattice, s, g, &mut buffers).is_some() {
+            pairs.push((s, g));
+        }
+        if pairs.len() == 16 {
+            break;
+        }
+    }
+    pairs
+}
+
+fn large768(c: &mut Criterion) {
+    use scenarios::generators::{Family, GenParams, generate};
+    let mut group = c.benchmark_group("astar/large768");
+    group.sample_size(10);
+    let mut params = GenParams::new(Family::Rectangles, 60, 3);
+    (params.width, params.height) = (768.0, 768.0);
+    let rooms = scenarios::rasterise(&generate(&params).expect("rectangles").world);
+    for (name, grid) in [("random20", random_grid(768, 0.2, 5)), ("rooms60", rooms)] {
+        let lattice = Lattice::new(&grid).expect("768 x 768 fits");
+        let pairs = far_pairs(&lattice, &grid, 11);
+        assert_eq!(pairs.len(), 16, "{name}: 16 connected far pairs");
+        let mut buffers = SearchBuffers::new();
+        let run = |buffers: &mut SearchBuffers| {
+            let mut expansions = 0;
+            for &(s, g) in &pairs {
+                let (cost, cells) = grid_search(&lattice, s, g, buffers).expect("connected");
+                debug_assert!((path_cost(&cells) - cost).abs() < 1e-6);
+                black_box(cost);
+                expansions += buffers.expansions();
+            }
+            expansions
+        };
+        let expansions = run(&mut buffers);
+        eprintln!("astar/large768/{name}: {expansions} expansions per iteration");
+        group.throughput(Throughput::Elements(expansions));
+        group.bench_function(name, |b| b.iter(|| run(&mut buffers)));
+    }
+    group.finish();
+}
+
 fn prepare(c: &mut Criterion) {
     use planners::{AStar, Planner};
     use scenarios::generators::{Family, GenParams, generate};
@@ -147,5 +208,5 @@ fn prepare(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, random_grids, movingai, prepare);
+criterion_group!(benches, random_grids, movingai, large768, prepare);
 criterion_main!(benches);

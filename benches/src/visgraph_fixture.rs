@@ -49,3 +49,47 @@ pub fn fixture(count: usize, seed: u64) -> (World, Vec<(Point, Point)>) {
     let queries = (0..32).map(|_| (free(), free())).collect();
     (world, queries)
 }
+
+/// A warehouse-like world of 801 overlapping rectangles on 321 x 123 (the size of the MovingAI
+/// `warehouse-20-40-10-2-2` map): 10 x 20 shelf blocks, each 4 rectangles of 6 x 2 overlapping
+/// their neighbour by 1 unit (a 21 x 2 block), 31 units apart in x and 6 in y, plus one wall of
+/// 3 x 60 overlapping the shelves of column 5; and 32 free queries (`seed`).
+pub fn warehouse(seed: u64) -> (World, Vec<(Point, Point)>) {
+    let mut obstacles = Vec::with_capacity(801);
+    for row in 0..20 {
+        for col in 0..10 {
+            let (x0, y0) = (5.0 + 31.0 * col as f64, 2.0 + 6.0 * row as f64);
+            for k in 0..4 {
+                let x = x0 + 5.0 * k as f64;
+                obstacles.push(Obstacle::rectangle(x, y0, x + 6.0, y0 + 2.0).expect("valid"));
+            }
+        }
+    }
+    obstacles.push(Obstacle::rectangle(158.0, 3.0, 161.0, 63.0).expect("valid"));
+    let world = World::new(321.0, 123.0, 1.0, obstacles).expect("valid world");
+    let queries = free_queries(&world, &mut SplitMix(seed));
+    (world, queries)
+}
+
+/// The fig14 preset's densest world: 100 `mixed` obstacles (overlapping rectangles, convex
+/// polygons and circles) on 100 x 100, and 32 free queries (`seed`).
+pub fn fig14(seed: u64) -> (World, Vec<(Point, Point)>) {
+    use scenarios::generators::{Family, GenParams, generate};
+    let world = generate(&GenParams::new(Family::Mixed, 100, seed))
+        .expect("100 mixed obstacles on 100 x 100")
+        .world;
+    let queries = free_queries(&world, &mut SplitMix(seed));
+    (world, queries)
+}
+
+/// 32 uniform free start/goal pairs of `world`.
+fn free_queries(world: &World, rng: &mut SplitMix) -> Vec<(Point, Point)> {
+    let (w, h) = (world.width(), world.height());
+    let mut free = || loop {
+        let p = Point::new(rng.range(0.0, w), rng.range(0.0, h));
+        if world.is_free(p) {
+            return p;
+        }
+    };
+    (0..32).map(|_| (free(), free())).collect()
+}
