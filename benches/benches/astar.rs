@@ -4,13 +4,15 @@
 //! times 16 far-apart queries per iteration on two 768 x 768 maps, the size of the large
 //! MovingAI game maps (the fixtures hold none that large): a seeded random grid with 20% of the
 //! cells blocked, and the raster of a seeded `rectangles` world of 60 open-room obstacles.
-//! Throughput is counted in expansions, so criterion's "elem/s" is expansions per second and
+//! That group measures the thread's CPU time ([`benches::cpu_time`]), not wall time, so a
+//! shared machine's other work does not count. Throughput is counted in expansions, so criterion's "elem/s" is expansions per second and
 //! 1e9 / that is the time per expansion in ns. Every fixture's answer is checked once before
 //! it is timed: MovingAI costs against the `.scen` optimum.
 
 use std::hint::black_box;
 use std::path::Path;
 
+use benches::cpu_time::CpuTime;
 use criterion::{Criterion, Throughput, criterion_group, criterion_main};
 use planners::grid::Lattice;
 use planners::grid::astar::{SearchBuffers, grid_search};
@@ -156,7 +158,7 @@ fn far_pairs(lattice: &Lattice, grid: &Grid, seed: u64) -> Vec<((usize, usize), 
     pairs
 }
 
-fn large768(c: &mut Criterion) {
+fn large768(c: &mut Criterion<CpuTime>) {
     use scenarios::generators::{Family, GenParams, generate};
     let mut group = c.benchmark_group("astar/large768");
     group.sample_size(10);
@@ -208,5 +210,10 @@ fn prepare(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, random_grids, movingai, large768, prepare);
-criterion_main!(benches);
+criterion_group!(benches, random_grids, movingai, prepare);
+criterion_group! {
+    name = cpu;
+    config = Criterion::default().with_measurement(CpuTime::default());
+    targets = large768
+}
+criterion_main!(benches, cpu);

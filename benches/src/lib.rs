@@ -3,11 +3,13 @@
 //!
 //! With the `peers` feature, [`peers`] holds the comparison of ours against the peers
 //! (the `peers` bench and the `peer_ratios` example); [`visgraph_fixture`] the rectangles of the
-//! `visgraph` bench and its profiling driver.
+//! `visgraph` bench and its profiling driver; [`cpu_time`] a criterion measurement of thread CPU
+//! time for the long benches on a shared machine.
 
 use scenarios::Scenario;
 use scenarios::generators::{Family, GenParams, generate};
 
+pub mod cpu_time;
 #[cfg(feature = "peers")]
 pub mod peers;
 pub mod visgraph_fixture;
