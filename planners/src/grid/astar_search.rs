@@ -1,5 +1,6 @@
-//! The A* search core of [`crate::grid::astar`]: exact integer octile costs, a binary heap of packed
-//! `u128` keys, and generation-stamped flat node arrays so a query never clears the grid.
+//! The A* search core of [`crate::grid::astar`]: exact integer octile costs, an open list of packed
+//! `u128` keys ([`crate::grid::astar_queue`], a bucket queue on `f`), and generation-stamped flat
+//! node arrays so a query never clears the grid.
 //!
 //! Costs: a straight move costs [`STRAIGHT`] = 470832, a diagonal one [`DIAGONAL`] = 665857.
 //! `665857 / 470832` is a continued-fraction convergent of sqrt(2) (`665857^2 - 2 * 470832^2
@@ -12,9 +13,8 @@
 //! lowest `h` (the largest `g`) first, then the lowest index, so the search is deterministic.
 //! `f` and `h` stay below 2^47 on grids of at most `MAX_GRID_CELLS` cells.
 
-use std::collections::BinaryHeap;
-
 use crate::cancel::Poll;
+use crate::grid::astar_queue::OpenList;
 use crate::grid::lattice::{DIRECTIONS, Lattice, is_diagonal};
 
 /// Integer cost of a straight move.
@@ -57,7 +57,7 @@ impl Node {
 pub struct SearchBuffers {
     nodes: Vec<Node>,
     generation: u32,
-    heap: BinaryHeap<u128>,
+    open: OpenList,
     expansions: u64,
 }
 
@@ -80,7 +80,7 @@ impl SearchBuffers {
             self.generation = 0;
         }
         self.generation += 2;
-        self.heap.clear();
+        self.open.clear();
         self.expansions = 0;
         (self.generation - 1, self.generation)
     }
@@ -94,8 +94,7 @@ fn octile(i: i64, j: i64, gi: i64, gj: i64) -> u64 {
 }
 
 fn key(f: u64, h: u64, node: usize) -> u128 {
-    // Bitwise not turns std's max-heap into a min-heap on the key.
-    !(((f as u128) << 80) | ((h as u128) << 32) | node as u128)
+    ((f as u128) << 80) | ((h as u128) << 32) | node as u128
 }
 
 /// A* from cell `start` to cell `goal` on `lattice` (8-connected, no corner cutting, octile
@@ -119,13 +118,13 @@ pub fn grid_search(
     let cols = lattice.cols() as u32;
     let h0 = octile(start.0 as i64, start.1 as i64, gi, gj);
     buffers.nodes[s] = Node::new(0, open, 0);
-    buffers.heap.push(key(h0, h0, s));
+    buffers.open.push(key(h0, h0, s));
     let mut poll = Poll::new();
-    while let Some(top) = buffers.heap.pop() {
+    while let Some(top) = buffers.open.pop() {
         if poll.stop() {
             return None;
         }
-        let k = (!top as u32) as usize;
+        let k = (top as u32) as usize;
         let node = buffers.nodes[k];
         if node.stamp() == closed {
             continue;
@@ -152,7 +151,7 @@ pub fn grid_search(
             *next = Node::new(ng, open, d);
             let (di, dj) = DIRECTIONS[d];
             let h = octile(ci + di, cj + dj, gi, gj);
-            buffers.heap.push(key(ng + h, h, n));
+            buffers.open.push(key(ng + h, h, n));
         }
     }
     None
