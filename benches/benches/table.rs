@@ -1,19 +1,21 @@
 //! The planner table: every catalogue planner's prepare and query time at three sizes of the
 //! fig14 sweep (`mixed` obstacles on 100 x 100, cell 1: 10, 50 and 100 obstacles, seed 1), from
 //! one criterion run. A query bench cycles through the map's 16 generated queries, one per
-//! iteration, whatever their outcome (a planner's failures are part of its time).
+//! iteration, whatever their outcome (a planner's failures are part of its time). Times are the
+//! bench thread's CPU time ([`benches::cpu_time`]), so a shared machine's load does not count.
 //! `cargo bench -p benches --bench table`.
 
 use std::hint::black_box;
 use std::time::Duration;
 
+use benches::cpu_time::CpuTime;
 use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use planners::catalogue;
 use scenarios::generators::{Family, GenParams, generate};
 
 const COUNTS: [usize; 3] = [10, 50, 100];
 
-fn table(c: &mut Criterion) {
+fn table(c: &mut Criterion<CpuTime>) {
     for n in COUNTS {
         let mut params = GenParams::new(Family::Mixed, n, 1);
         params.queries = 16;
@@ -41,6 +43,7 @@ fn table(c: &mut Criterion) {
 criterion_group! {
     name = benches;
     config = Criterion::default()
+        .with_measurement(CpuTime::default())
         .sample_size(10)
         .warm_up_time(Duration::from_millis(300))
         .measurement_time(Duration::from_secs(1));
