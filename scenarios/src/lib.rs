@@ -7,6 +7,7 @@
 //!   start/goal [`Query`] and the [`Scenario`] that bundles them; validation errors name the
 //!   obstacle or query at fault.
 //! - [`grid`]: the occupancy [`Grid`] (cell `(i, j)` covers `[i c, (i+1) c] x [j c, (j+1) c]`).
+//! - [`grow`]: the world of a disc robot, obstacles grown by its radius ([`World::grown`]).
 //! - [`rasterise`]: conservative rasterisation of a world onto its grid (paper Fig. 6).
 //! - [`contour`]: contour tracing from a grid back to polygons, holes included.
 //! - [`generators`]: seeded scenario families (the paper's Fig. 1, Fig. 13 and Fig. 14 maps).
@@ -23,6 +24,7 @@ pub mod contour;
 pub mod files;
 pub mod generators;
 pub mod grid;
+pub mod grow;
 pub mod json;
 pub mod load_error;
 pub mod math;
