@@ -124,6 +124,10 @@ pub struct SweepArgs {
     /// The largest estimated memory one world may need, MiB [default: 2048].
     #[arg(long, value_name = "MB")]
     pub max_memory: Option<u64>,
+    /// Plan for a disc robot of radius R: planners get the obstacles grown by R, and every `ok`
+    /// path keeps a clearance of at least R [default: 0, a point robot].
+    #[arg(long, value_name = "R")]
+    pub robot_radius: Option<f64>,
     /// Output folder [default: results/<preset>-<UTC time>].
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -167,6 +171,10 @@ pub struct RunArgs {
     /// The largest estimated memory the world may need, MiB [default: 2048].
     #[arg(long, value_name = "MB")]
     pub max_memory: Option<u64>,
+    /// Plan for a disc robot of radius R: planners get the obstacles grown by R, and every `ok`
+    /// path keeps a clearance of at least R [default: 0, a point robot].
+    #[arg(long, value_name = "R")]
+    pub robot_radius: Option<f64>,
     /// Output folder [default: results/run-<scenario id>-<UTC time>].
     #[arg(long)]
     pub out: Option<PathBuf>,
@@ -218,9 +226,14 @@ pub struct MovingAiArgs {
     /// The .map file.
     #[arg(long)]
     pub map: PathBuf,
-    /// The .scen file.
+    /// The .scen file [default: the map's path with `.scen` appended, MAP.scen].
     #[arg(long)]
-    pub scen: PathBuf,
+    pub scen: Option<PathBuf>,
+    /// Where start and goal sit: `centres` of their cells (the .scen length checked against
+    /// the octile grid planner), or the cells' integer top-left `corners` (GPPC any-angle; the
+    /// length checked against the exact reference, visgraph).
+    #[arg(long, value_enum, default_value_t = crate::config::Endpoints::Centres)]
+    pub endpoints: crate::config::Endpoints,
     /// Comma-separated planners [default: the presets' planners].
     #[arg(long, value_delimiter = ',', help = planner_help(""))]
     pub planners: Option<Vec<String>>,
@@ -243,6 +256,10 @@ pub struct MovingAiArgs {
     /// The largest estimated memory the map may need, MiB [default: 2048].
     #[arg(long, value_name = "MB")]
     pub max_memory: Option<u64>,
+    /// Plan for a disc robot of radius R: planners get the obstacles grown by R, and every `ok`
+    /// path keeps a clearance of at least R [default: 0, a point robot].
+    #[arg(long, value_name = "R")]
+    pub robot_radius: Option<f64>,
     /// Output folder [default: results/movingai-<map>-<UTC time>].
     #[arg(long)]
     pub out: Option<PathBuf>,

@@ -101,6 +101,9 @@ fn apply_overrides(cfg: &mut SweepConfig, a: &SweepArgs) {
     if let Some(v) = a.max_memory {
         cfg.max_memory_mb = Some(v);
     }
+    if let Some(v) = a.robot_radius {
+        cfg.robot_radius = Some(v);
+    }
 }
 
 /// Adds the `--external NAME=COMMAND` planners to `cfg`; unless `--planners` was given, they
@@ -138,6 +141,7 @@ struct Single<'a> {
     timeout: f64,
     movingai: Vec<MovingAiSpec>,
     max_memory_mb: Option<u64>,
+    robot_radius: Option<f64>,
 }
 
 impl Single<'_> {
@@ -165,6 +169,7 @@ impl Single<'_> {
             movingai: self.movingai,
             external: Vec::new(),
             max_memory_mb: self.max_memory_mb,
+            robot_radius: self.robot_radius,
         }
     }
 }
@@ -172,11 +177,8 @@ impl Single<'_> {
 /// `pathbench run SCENARIO.json`: every query of one file, records written, a table printed.
 pub fn run(args: &RunArgs, stop: Arc<AtomicBool>, command: String) -> Result<PathBuf, Error> {
     let scenario = scenarios::json::read_scenario(&args.scenario)?;
-    let item = SweepItem {
-        obstacles: scenario.world.obstacles().len(),
-        scen_optimal: vec![None; scenario.queries.len()],
-        scenario: Arc::new(scenario),
-    };
+    let obstacles = scenario.world.obstacles().len();
+    let item = SweepItem::new(scenario, obstacles);
     let single = Single {
         name: "run",
         planners: &args.planners,
@@ -184,6 +186,7 @@ pub fn run(args: &RunArgs, stop: Arc<AtomicBool>, command: String) -> Result<Pat
         timeout: args.timeout,
         max_memory_mb: args.max_memory,
         movingai: Vec::new(),
+        robot_radius: args.robot_radius,
     };
     let mut cfg = single.config(&item);
     add_external(&mut cfg, &args.external, args.planners.is_some())?;
@@ -206,15 +209,26 @@ pub fn run(args: &RunArgs, stop: Arc<AtomicBool>, command: String) -> Result<Pat
     Ok(out)
 }
 
-/// `pathbench movingai --map --scen`: every scenario line, A* checked against the file. The
-/// manifest records the two paths as given.
+/// The `.scen` file of `movingai`: `--scen`, or the map's path with `.scen` appended.
+pub fn scen_path(args: &MovingAiArgs) -> PathBuf {
+    args.scen.clone().unwrap_or_else(|| {
+        let mut p = args.map.clone().into_os_string();
+        p.push(".scen");
+        PathBuf::from(p)
+    })
+}
+
+/// `pathbench movingai --map [--scen]`: every scenario line, its length checked against the
+/// file's (A*'s octile length with cell centres, the reference's any-angle length with
+/// corners). The manifest records the two paths as given, the endpoints and the planner checked.
 pub fn movingai(
     args: &MovingAiArgs,
     stop: Arc<AtomicBool>,
     command: String,
 ) -> Result<PathBuf, Error> {
-    let item =
-        movingai_item(&args.map, &args.scen, args.limit).map_err(|e| e.for_field("--limit"))?;
+    let scen = scen_path(args);
+    let item = movingai_item(&args.map, &scen, args.limit, args.endpoints)
+        .map_err(|e| e.for_field("--limit"))?;
     let single = Single {
         name: "movingai",
         planners: &args.planners,
@@ -223,9 +237,12 @@ pub fn movingai(
         max_memory_mb: args.max_memory,
         movingai: vec![MovingAiSpec {
             map: args.map.display().to_string(),
-            scen: args.scen.display().to_string(),
+            scen: scen.display().to_string(),
             limit: args.limit,
+            endpoints: args.endpoints,
+            scen_checked: None,
         }],
+        robot_radius: args.robot_radius,
     };
     let mut cfg = single.config(&item);
     add_external(&mut cfg, &args.external, args.planners.is_some())?;
@@ -252,10 +269,15 @@ pub fn movingai(
     if !failed.is_empty() {
         crate::stdout::print(&table(&failed))?;
         report_where(out)?;
-        let failed = failed.len();
+        let mismatched = failed
+            .iter()
+            .filter(|r| r.reason.starts_with("scen_mismatch"))
+            .count();
         return Err(Error::Found(format!(
-            "{failed} runs failed a check (`invalid`: a path the validator refused, or an \
-             octile length that differs from the .scen optimum)"
+            "{} runs failed a check (`invalid`): {} paths the validator refused, {mismatched} \
+             lengths that differ from the .scen optimum (reason scen_mismatch)",
+            failed.len(),
+            failed.len() - mismatched
         )));
     }
     Ok(out)
@@ -277,6 +299,8 @@ fn check_single(cfg: &mut SweepConfig) -> Result<(), Error> {
     crate::limits::check_timeout("--timeout", cfg.timeout_s)?;
     crate::config::check_reference_timeout(cfg.reference_timeout_s)
         .map_err(|e| e.for_field("--reference-timeout"))?;
+    crate::config::check_robot_radius(cfg.robot_radius)
+        .map_err(|e| e.for_field("--robot-radius"))?;
     Ok(())
 }
 

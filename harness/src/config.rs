@@ -18,6 +18,44 @@ pub struct MovingAiSpec {
     /// Use only the first `limit` scenario rows (all when absent).
     #[serde(default)]
     pub limit: Option<usize>,
+    /// Where start and goal sit in their cells (`centres`, the default, or `corners`).
+    #[serde(default, skip_serializing_if = "Endpoints::is_centres")]
+    pub endpoints: Endpoints,
+    /// The planner whose length is checked against the `.scen` file's last column, written by
+    /// the harness for corner endpoints (the exact reference; a value given in a config is
+    /// replaced). Absent with centres, where the catalogue's octile grid planner is checked, so
+    /// manifests of centre runs read as before.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scen_checked: Option<String>,
+}
+
+/// Where a MovingAI row's start and goal sit: what `movingai --endpoints` and a config's
+/// `endpoints` field ask for.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Serialize, Deserialize, clap::ValueEnum)]
+#[serde(rename_all = "lowercase")]
+pub enum Endpoints {
+    /// The centre of the named cell; the `.scen` length is checked against the grid planner
+    /// the catalogue marks (8-connected octile length).
+    #[default]
+    Centres,
+    /// The cell's integer top-left corner, GPPC's any-angle convention; the `.scen` length is
+    /// checked against the exact reference (the any-angle optimum).
+    Corners,
+}
+
+impl Endpoints {
+    /// True for [`Endpoints::Centres`] (the default, left out of a written manifest).
+    pub fn is_centres(&self) -> bool {
+        *self == Endpoints::Centres
+    }
+
+    /// The name used on the command line and in configs.
+    pub fn name(self) -> &'static str {
+        match self {
+            Endpoints::Centres => "centres",
+            Endpoints::Corners => "corners",
+        }
+    }
 }
 
 /// A planner run as a child process (`--external NAME=COMMAND`, or `[[external]]` in a config).
@@ -99,6 +137,10 @@ pub struct SweepConfig {
     /// [`scenarios::DEFAULT_MAX_MEMORY_MB`]); a limit, not part of the results.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub max_memory_mb: Option<u64>,
+    /// The radius of the disc robot every planner plans for (absent or 0: a point robot); see
+    /// [`scenarios::World::grown`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub robot_radius: Option<f64>,
 }
 
 /// A TOML config as written: every field optional, so a config naming a `preset` overrides only
@@ -125,6 +167,7 @@ struct ConfigFile {
     max_memory_mb: Option<u64>,
     reference_timeout_s: Option<f64>,
     external: Option<Vec<ExternalEntry>>,
+    robot_radius: Option<f64>,
 }
 
 /// The fields a config without `preset` must give.
@@ -253,6 +296,7 @@ impl SweepConfig {
             movingai: Vec::new(),
             external: Vec::new(),
             max_memory_mb: None,
+            robot_radius: None,
         };
         match name {
             // The paper's Fig. 14: random mixed obstacles, 5 to 100, averaged over 10 runs.
@@ -297,6 +341,8 @@ impl SweepConfig {
                     map: "fixtures/movingai/arena.map".into(),
                     scen: "fixtures/movingai/arena.map.scen".into(),
                     limit: Some(20),
+                    endpoints: Endpoints::Centres,
+                    scen_checked: None,
                 }],
                 ..base
             }),
@@ -371,6 +417,10 @@ impl SweepConfig {
             let expanded: Vec<String> = every.filter(|n| !listed.contains(n)).collect();
             self.planners.splice(k..=k, expanded);
         }
+        for spec in &mut self.movingai {
+            spec.scen_checked = (spec.endpoints == Endpoints::Corners)
+                .then(|| planners::catalogue::reference().name.to_string());
+        }
     }
 
     /// Checks every field before anything runs; the message names the field at fault.
@@ -428,8 +478,14 @@ impl SweepConfig {
         let world = scenarios::World::new(self.width, self.height, self.cell_size, Vec::new())
             .map_err(|e| size(e.to_string()))?;
         check_reference_timeout(self.reference_timeout_s)?;
+        check_robot_radius(self.robot_radius)?;
         scenarios::check_memory(&world, self.max_memory_mb()).map_err(|e| size(e.to_string()))?;
         Ok(())
+    }
+
+    /// The robot radius, 0 for a point robot.
+    pub fn robot_radius(&self) -> f64 {
+        self.robot_radius.unwrap_or(0.0)
     }
 
     /// The memory limit of one world, MiB.
@@ -533,6 +589,7 @@ impl ConfigFile {
         set(&mut cfg.min_clearance, self.min_clearance.map(Some));
         set(&mut cfg.min_separation, self.min_separation.map(Some));
         set(&mut cfg.max_memory_mb, self.max_memory_mb.map(Some));
+        set(&mut cfg.robot_radius, self.robot_radius.map(Some));
         set(
             &mut cfg.reference_timeout_s,
             self.reference_timeout_s.map(Some),
@@ -643,6 +700,17 @@ impl SweepConfig {
 
 /// The longest reference time limit accepted, seconds (a week).
 pub const MAX_REFERENCE_TIMEOUT_S: f64 = 604_800.0;
+
+/// `Err` naming the field `robot_radius` unless `r` is absent or a finite number at least 0.
+pub fn check_robot_radius(r: Option<f64>) -> Result<(), Error> {
+    match r {
+        Some(r) if !(r.is_finite() && r >= 0.0) => Err(Error::config(
+            "robot_radius",
+            format!("must be a finite number at least 0, got {r}"),
+        )),
+        _ => Ok(()),
+    }
+}
 
 /// `Err` naming the field `reference_timeout_s` unless `secs` is absent or a number of
 /// seconds in `[0, MAX_REFERENCE_TIMEOUT_S]`.

@@ -14,11 +14,12 @@ use std::time::Duration;
 
 use planners::{Counters, Outcome, Planner, Precision, QueryResult};
 use reports::{OptimalStatus, RunRecord, Status};
-use scenarios::{Point, Query, Scenario};
+use scenarios::{Point, Query, Scenario, World};
 
+use crate::config::Endpoints;
 use crate::execute::{Event, Job, Timing, Wait};
 use crate::metrics::{path_length, ratio, turning, turning_max};
-use crate::validate::{Checked, Validator, clearance, mean_clearance};
+use crate::validate::{Checked, Validator, check_radius, clearance, mean_clearance};
 
 /// One scenario of a sweep with what its records need besides the scenario itself.
 #[derive(Debug, Clone)]
@@ -27,8 +28,34 @@ pub struct SweepItem {
     pub scenario: Arc<Scenario>,
     /// The obstacle count it was generated with (the sweep's x axis).
     pub obstacles: usize,
-    /// Per query, the `.scen` file's optimal octile length (MovingAI only).
+    /// Per query, the `.scen` file's optimal length (MovingAI only).
     pub scen_optimal: Vec<Option<f64>>,
+    /// Where a MovingAI row's endpoints sit, which decides the planner its `.scen` length is
+    /// checked against (centres: the catalogue's octile grid planner; corners: the reference).
+    pub endpoints: Endpoints,
+    /// The world the planners plan in when it is not the scenario's: the obstacles grown by the
+    /// robot radius ([`scenarios::World::grown`]); `None` for a point robot.
+    pub planning_world: Option<Arc<World>>,
+}
+
+impl SweepItem {
+    /// An item of `scenario` for a point robot, with no `.scen` lengths.
+    pub fn new(scenario: Scenario, obstacles: usize) -> SweepItem {
+        SweepItem {
+            scen_optimal: vec![None; scenario.queries.len()],
+            scenario: Arc::new(scenario),
+            obstacles,
+            endpoints: Endpoints::Centres,
+            planning_world: None,
+        }
+    }
+
+    /// The world the planners are given: [`SweepItem::planning_world`], or the scenario's.
+    pub fn world_for_planners(&self) -> &World {
+        self.planning_world
+            .as_deref()
+            .unwrap_or(&self.scenario.world)
+    }
 }
 
 /// One finished run: its record and, when the planner returned one, its path.
@@ -86,6 +113,9 @@ pub struct Runner {
     pub done: DoneSet,
     /// Set by Ctrl-C: finish nothing new.
     pub stop: Arc<AtomicBool>,
+    /// The disc robot's radius (0: a point robot): every `ok` path keeps this clearance from
+    /// the scenario's obstacles and the border.
+    pub robot_radius: f64,
 }
 
 impl Runner {
@@ -112,9 +142,10 @@ impl Runner {
         if self.pending(item) == 0 || self.stop.load(Ordering::SeqCst) {
             return;
         }
-        let world = Arc::new(item.scenario.world.clone());
+        let world = Arc::new(item.world_for_planners().clone());
         let validator = Validator::new(&item.scenario.world);
-        let references = self.references(item, &world, &validator);
+        let blocked = blocked_endpoints(item, &validator, self.robot_radius);
+        let references = self.references(item, &world, &validator, &blocked);
         let f32_validator = std::cell::OnceCell::new();
         let calibration_ns = crate::calibrate::calibrate(3);
         for planner in &self.planners {
@@ -139,19 +170,31 @@ impl Runner {
                 references: &references,
                 repeats: self.repeats,
                 calibration_ns,
+                robot_radius: self.robot_radius,
+                scen_checked: scen_checked(item, planner.name(), self.reference.name()),
             };
-            self.run_planner(&ctx, planner, &world, &pending, sink);
+            let (runnable, unreachable): (Vec<usize>, Vec<usize>) =
+                pending.iter().partition(|&&q| blocked[q].is_none());
+            for q in unreachable {
+                let why = blocked[q].as_deref().unwrap_or_default();
+                sink(ctx.bare(q, Status::Unsolvable, why, Timing::default()));
+            }
+            if !runnable.is_empty() {
+                self.run_planner(&ctx, planner, &world, &runnable, sink);
+            }
         }
     }
 
     /// The reference's verdict on every query of `item`. A query that times out (or whose
     /// thread ends) is cancelled and the queries after it go to a fresh reference job, so one
-    /// bad query costs only its own optimum.
+    /// bad query costs only its own optimum. A query whose endpoint is `blocked` for the robot
+    /// is not asked: it is unsolvable.
     fn references(
         &self,
         item: &SweepItem,
         world: &Arc<scenarios::World>,
         validator: &Validator<'_>,
+        blocked: &[Option<String>],
     ) -> Vec<Reference> {
         let queries = &item.scenario.queries;
         let refs = match self.reference_limit {
@@ -170,7 +213,15 @@ impl Runner {
                         );
                         break;
                     }
-                    self.reference_job(world, &queries[refs.len()..], limit, validator, &mut refs);
+                    let from = refs.len();
+                    if blocked[from].is_some() {
+                        refs.push(Reference::Unsolvable);
+                        continue;
+                    }
+                    let to = (from..queries.len())
+                        .find(|&q| blocked[q].is_some())
+                        .unwrap_or(queries.len());
+                    self.reference_job(world, &queries[from..to], limit, validator, &mut refs);
                 }
                 refs
             }
@@ -244,7 +295,7 @@ impl Runner {
                     timing,
                     ..
                 }) if timing.warmup_ns <= limit.as_nanos() as u64 => {
-                    reference_verdict(r.outcome, q, validator)
+                    reference_verdict(r.outcome, q, validator, self.robot_radius)
                 }
                 Ok(Event::Queried {
                     result: Ok(_),
@@ -395,6 +446,9 @@ struct Context<'a> {
     references: &'a [Reference],
     repeats: u32,
     calibration_ns: u64,
+    robot_radius: f64,
+    /// True when this planner's lengths are checked against a `.scen` file's.
+    scen_checked: bool,
 }
 
 impl Context<'_> {
@@ -450,6 +504,7 @@ impl Context<'_> {
             clearance_mean: None,
             turn_total_rad: None,
             turn_max_rad: None,
+            robot_radius: self.robot_radius,
         };
         RunOutput { record, path: None }
     }
@@ -469,6 +524,7 @@ impl Context<'_> {
                 match self
                     .validator
                     .check_within_budget(&p, query.start, query.goal)
+                    .and_then(|()| self.check_radius(&p))
                 {
                     Ok(()) => self.judge_valid(q, &p, unsolvable),
                     Err(Checked::Invalid(why)) => (Status::Invalid, why, Some(p)),
@@ -519,9 +575,21 @@ impl Context<'_> {
         out
     }
 
-    /// A valid path is `ok`, unless it is that of the planner the catalogue checks against a
-    /// `.scen` file (A*) on a MovingAI query and its octile length differs
-    /// from the `.scen` optimum (then `invalid`), or the reference called the query unsolvable.
+    /// [`check_radius`] for this run's robot.
+    fn check_radius(&self, p: &[Point]) -> Result<(), Checked> {
+        check_radius(
+            &self.item.scenario.world,
+            self.validator,
+            p,
+            self.robot_radius,
+        )
+        .map_err(Checked::Invalid)
+    }
+
+    /// A valid path is `ok`, unless it is that of the planner checked against a `.scen` file
+    /// ([`scen_checked`]) on a MovingAI query and its length differs from the `.scen` optimum
+    /// (then `invalid`, reason `scen_mismatch`: the path is free, but it is not the length the
+    /// file states), or the reference called the query unsolvable.
     fn judge_valid(
         &self,
         q: usize,
@@ -530,11 +598,16 @@ impl Context<'_> {
     ) -> (Status, String, Option<Vec<Point>>) {
         let length = path_length(p);
         let scen = self.item.scen_optimal.get(q).copied().flatten();
-        let checked = planners::catalogue::entry_of(self.planner).is_some_and(|e| e.scen_checked);
-        if let (Some(scen), true) = (scen, checked)
+        if let (Some(scen), true) = (scen, self.scen_checked)
             && (length - scen).abs() > scen_tolerance(scen)
         {
-            let why = format!("octile length {length:.6} differs from the .scen optimum {scen:.6}");
+            let kind = match self.item.endpoints {
+                Endpoints::Centres => "octile",
+                Endpoints::Corners => "any-angle",
+            };
+            let why = format!(
+                "scen_mismatch: {kind} length {length:.6} differs from the .scen optimum {scen:.6}"
+            );
             return (Status::Invalid, why, Some(p.to_vec()));
         }
         let reason = if unsolvable {
@@ -546,17 +619,58 @@ impl Context<'_> {
     }
 }
 
+/// True when `planner`'s lengths on `item` are checked against its `.scen` file: with cell
+/// centres, the planner the catalogue marks (the octile grid planner); with corners, the exact
+/// reference `reference` (the any-angle optimum).
+pub fn scen_checked(item: &SweepItem, planner: &str, reference: &str) -> bool {
+    match item.endpoints {
+        Endpoints::Centres => {
+            planners::catalogue::entry_of(planner).is_some_and(|e| e.scen_checked)
+        }
+        Endpoints::Corners => planner == reference,
+    }
+}
+
+/// Per query of `item`, why a disc robot of radius `r` cannot stand at its start or goal (the
+/// point lies inside the grown obstacles [`SweepItem::planning_world`]), or `None`. Such a query
+/// is unsolvable for that robot; its reason starts with `endpoint_blocked` and gives the
+/// point's clearance from the scenario's obstacles and border.
+fn blocked_endpoints(item: &SweepItem, validator: &Validator<'_>, r: f64) -> Vec<Option<String>> {
+    let grown = item.world_for_planners();
+    item.scenario
+        .queries
+        .iter()
+        .map(|q| {
+            let (what, p) = [("start", q.start), ("goal", q.goal)]
+                .into_iter()
+                .find(|(_, p)| grown.check_endpoint(*p).is_err())?;
+            let c = clearance(&item.scenario.world, validator, &[p]).unwrap_or(0.0);
+            Some(format!(
+                "endpoint_blocked: {what} ({}, {}) lies in the obstacles grown by the robot \
+                 radius {r} (clearance {c:.6})",
+                p.x, p.y
+            ))
+        })
+        .collect()
+}
+
 /// The reference's verdict on query `q` from its outcome; a path counts only when `validator`
-/// accepts it within its work budget.
-fn reference_verdict(outcome: Outcome, q: &Query, validator: &Validator<'_>) -> Reference {
+/// accepts it within its work budget and it keeps the robot radius `r` clear.
+fn reference_verdict(outcome: Outcome, q: &Query, validator: &Validator<'_>, r: f64) -> Reference {
     match outcome {
-        Outcome::Path(p) => match validator.check_within_budget(&p, q.start, q.goal) {
-            Ok(()) => Reference::Optimal(path_length(&p)),
-            Err(Checked::OverBudget(why)) => Reference::Unknown(OptimalStatus::Timeout, why),
-            Err(Checked::Invalid(why)) => {
-                Reference::Unknown(OptimalStatus::Invalid, format!("reference path: {why}"))
+        Outcome::Path(p) => {
+            match validator
+                .check_within_budget(&p, q.start, q.goal)
+                .and_then(|()| {
+                    check_radius(validator.world(), validator, &p, r).map_err(Checked::Invalid)
+                }) {
+                Ok(()) => Reference::Optimal(path_length(&p)),
+                Err(Checked::OverBudget(why)) => Reference::Unknown(OptimalStatus::Timeout, why),
+                Err(Checked::Invalid(why)) => {
+                    Reference::Unknown(OptimalStatus::Invalid, format!("reference path: {why}"))
+                }
             }
-        },
+        }
         Outcome::NoPath => Reference::Unsolvable,
         Outcome::Failed(why) => {
             Reference::Unknown(OptimalStatus::Failed, format!("reference failed: {why}"))
@@ -621,6 +735,7 @@ mod tests {
             reference_notes: Mutex::new(Vec::new()),
             done: DoneSet::new(),
             stop: Arc::new(AtomicBool::new(false)),
+            robot_radius: 0.0,
         }
     }
 
@@ -631,11 +746,7 @@ mod tests {
         };
         let world = World::new(10.0, 10.0, 1.0, vec![]).unwrap();
         let queries = vec![q(6.0, 9.0), q(1.0, 9.0), q(7.0, 9.0), q(8.0, 9.0)];
-        SweepItem {
-            scenario: Arc::new(Scenario::new("open", "file", 0, world, queries).unwrap()),
-            obstacles: 0,
-            scen_optimal: vec![None; 4],
-        }
+        SweepItem::new(Scenario::new("open", "file", 0, world, queries).unwrap(), 0)
     }
 
     fn records(runner: &Runner) -> Vec<RunRecord> {

@@ -11,10 +11,10 @@ use indicatif::{ProgressBar, ProgressStyle};
 use rayon::prelude::*;
 use reports::OptimalStatus;
 use scenarios::generators::{Family, GenParams, generate};
-use scenarios::movingai::{MovingAiMap, cell_centre, read_scen};
+use scenarios::movingai::{MovingAiMap, ScenEntry, cell_centre, corner_point, read_scen};
 use scenarios::{Query, Scenario};
 
-use crate::config::{SweepConfig, resolve};
+use crate::config::{Endpoints, SweepConfig, resolve};
 use crate::manifest::check_resume;
 use crate::output::{
     RecordSink, check_unique_ids, done_keys, prepare_dir, scenario_path, write_atomic,
@@ -183,11 +183,7 @@ pub fn build_items(cfg: &SweepConfig, base: &Path) -> Result<Vec<SweepItem>, Err
                 let scenario = generate(&params).map_err(|e| {
                     Error::usage(format!("{name} with {count} obstacles, map {map}: {e}"))
                 })?;
-                items.push(SweepItem {
-                    scenario: Arc::new(scenario),
-                    obstacles: count,
-                    scen_optimal: vec![None; cfg.queries],
-                });
+                items.push(SweepItem::new(scenario, count));
             }
         }
     }
@@ -196,6 +192,7 @@ pub fn build_items(cfg: &SweepConfig, base: &Path) -> Result<Vec<SweepItem>, Err
             &resolve(base, &spec.map),
             &resolve(base, &spec.scen),
             spec.limit,
+            spec.endpoints,
         )?);
     }
     for it in &items {
@@ -206,13 +203,16 @@ pub fn build_items(cfg: &SweepConfig, base: &Path) -> Result<Vec<SweepItem>, Err
 }
 
 /// A MovingAI map and its `.scen` rows as one sweep item: start and goal at the centres of their
-/// cells, the file's optimal length kept as `scen_optimal`. The scenario id is
+/// cells, or with [`Endpoints::Corners`] at the cells' integer top-left corners (GPPC's
+/// any-angle convention, `(x, H - y)`; `x` may then be `W` and `y` be `H`), the file's optimal
+/// length kept as `scen_optimal`. The scenario id is
 /// `movingai-<map file stem>`, kept as it is (files named after it are escaped, so `m.1` and
 /// `m_1` stay apart); a stem breaking the id rules is an error naming the map file.
 pub fn movingai_item(
     map_path: &Path,
     scen_path: &Path,
     limit: Option<usize>,
+    endpoints: Endpoints,
 ) -> Result<SweepItem, Error> {
     let map = MovingAiMap::read(map_path)?;
     let rows = read_scen(scen_path)?;
@@ -245,19 +245,10 @@ pub fn movingai_item(
                 ),
             ));
         }
-        for (what, (x, y)) in [("start", r.start), ("goal", r.goal)] {
-            if !map.is_passable(x, y) {
-                return Err(at_row(
-                    r.line,
-                    what,
-                    format!("cell ({x}, {y}) is blocked in the map"),
-                ));
-            }
+        if endpoints == Endpoints::Centres {
+            check_cells(&map, r).map_err(|(what, msg)| at_row(r.line, what, msg))?;
         }
-        queries.push(Query {
-            start: cell_centre(map.height, r.start.0, r.start.1),
-            goal: cell_centre(map.height, r.goal.0, r.goal.1),
-        });
+        queries.push(row_query(&map, r, endpoints));
     }
     let world = map.to_world();
     let obstacles = world.obstacles().len();
@@ -269,11 +260,56 @@ pub fn movingai_item(
             scenarios::WorldError::Id(_) => Error::input(map_path, e.to_string()),
             _ => Error::input(scen_path, e.to_string()),
         })?;
-    Ok(SweepItem {
-        scenario: Arc::new(scenario),
-        obstacles,
-        scen_optimal: rows.iter().map(|r| Some(r.optimal)).collect(),
-    })
+    let mut item = SweepItem::new(scenario, obstacles);
+    item.scen_optimal = rows.iter().map(|r| Some(r.optimal)).collect();
+    item.endpoints = endpoints;
+    Ok(item)
+}
+
+/// `Err((field, message))` unless the row's start and goal are passable cells of `map`.
+fn check_cells(map: &MovingAiMap, r: &ScenEntry) -> Result<(), (&'static str, String)> {
+    for (what, (x, y)) in [("start", r.start), ("goal", r.goal)] {
+        if x >= map.width || y >= map.height {
+            let msg = format!(
+                "cell ({x}, {y}) is outside the {} x {} map",
+                map.width, map.height
+            );
+            return Err((what, msg));
+        }
+        if !map.is_passable(x, y) {
+            return Err((what, format!("cell ({x}, {y}) is blocked in the map")));
+        }
+    }
+    Ok(())
+}
+
+/// The world query of `.scen` row `r` with its endpoints placed as `endpoints` says.
+fn row_query(map: &MovingAiMap, r: &ScenEntry, endpoints: Endpoints) -> Query {
+    let at = |(x, y): (usize, usize)| match endpoints {
+        Endpoints::Centres => cell_centre(map.height, x, y),
+        Endpoints::Corners => corner_point(map.height, x as f64, y as f64),
+    };
+    Query {
+        start: at(r.start),
+        goal: at(r.goal),
+    }
+}
+
+/// `items` with each world grown for a disc robot of radius `r` (none grown for `r = 0`).
+pub fn with_robot_radius(mut items: Vec<SweepItem>, r: f64) -> Result<Vec<SweepItem>, Error> {
+    if r <= 0.0 {
+        return Ok(items);
+    }
+    for it in &mut items {
+        let grown = it.scenario.world.grown(r).map_err(|e| {
+            Error::usage(format!(
+                "{}: cannot grow the obstacles by {r}: {e}",
+                it.scenario.id
+            ))
+        })?;
+        it.planning_world = Some(Arc::new(grown));
+    }
+    Ok(items)
 }
 
 /// How much longer than the run's time limit an external planner may stay silent before its
@@ -339,6 +375,7 @@ pub fn run_sweep(
         .filter(|(k, _)| opts.shard.is_none_or(|s| s.owns(*k)))
         .map(|(_, it)| it)
         .collect();
+    let items = with_robot_radius(items, cfg.robot_radius())?;
     let ids: Vec<String> = items.iter().map(|i| i.scenario.id.clone()).collect();
     let files = items
         .iter()
@@ -375,6 +412,7 @@ pub fn run_sweep(
         reference_notes: Mutex::new(Vec::new()),
         done,
         stop: stop.clone(),
+        robot_radius: cfg.robot_radius(),
     };
     let total: usize = items.iter().map(|it| runner.pending(it)).sum();
     let sink = Mutex::new(

@@ -135,6 +135,11 @@ impl<'w> Validator<'w> {
         self.check(path, start, goal).map_err(Checked::Invalid)
     }
 
+    /// The world it judges paths in.
+    pub fn world(&self) -> &'w World {
+        self.world
+    }
+
     /// The tolerance used, in world units ([`tolerance_for`]).
     pub fn tolerance(&self) -> f64 {
         self.tol
@@ -534,6 +539,30 @@ pub fn clearance(world: &World, validator: &Validator<'_>, path: &[Point]) -> Op
         }
     }
     Some(best)
+}
+
+/// The slack of [`check_radius`], relative to the radius.
+pub const RADIUS_SLACK: f64 = 1e-9;
+
+/// `Err` with a reason starting `clearance_below_radius` when `path` comes nearer than the
+/// robot radius `r` (less [`RADIUS_SLACK`] `x r`) to an obstacle of `world` or to its border,
+/// measured by [`clearance`]; a point robot (`r = 0`) always passes. Call it on a path within
+/// the validator's work budget.
+pub fn check_radius(
+    world: &World,
+    validator: &Validator<'_>,
+    path: &[Point],
+    r: f64,
+) -> Result<(), String> {
+    if r <= 0.0 {
+        return Ok(());
+    }
+    match clearance(world, validator, path) {
+        Some(c) if c < r * (1.0 - RADIUS_SLACK) => Err(format!(
+            "clearance_below_radius: clearance {c:.6e} is below the robot radius {r}"
+        )),
+        _ => Ok(()),
+    }
 }
 
 /// The points along one path its mean clearance is sampled at.

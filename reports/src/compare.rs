@@ -103,7 +103,7 @@ pub struct RunFolder {
 
 /// The config fields that decide what a scenario holds without changing its id or a run's key:
 /// folders that differ in one of them cannot be compared run by run.
-pub const SCENARIO_FIELDS: [&str; 7] = [
+pub const SCENARIO_FIELDS: [&str; 8] = [
     "seed",
     "width",
     "height",
@@ -111,6 +111,7 @@ pub const SCENARIO_FIELDS: [&str; 7] = [
     "min_clearance",
     "min_separation",
     "movingai",
+    "robot_radius",
 ];
 
 /// Reads a run folder for comparison; the error names the file and what is missing.

@@ -87,8 +87,27 @@ const HARNESS_REASONS: &[(&str, &str)] = &[
         "the planner returned an empty path",
     ),
     (
-        "octile length N differs from the .scen optimum N",
-        "the grid path's octile length is not the MovingAI file's optimum",
+        "scen_mismatch: octile length N differs from the .scen optimum N",
+        "the grid path is free, but its octile length is not the MovingAI file's optimum",
+    ),
+    (
+        "scen_mismatch: any-angle length N differs from the .scen optimum N",
+        "the exact path between cell corners is free, but its length is not the file's \
+         any-angle optimum",
+    ),
+    (
+        "clearance_below_radius: clearance N is below the robot radius N",
+        "the path comes nearer than the robot radius to an obstacle or the border",
+    ),
+    (
+        "endpoint_blocked: start (x, y) lies in the obstacles grown by the robot radius N \
+         (clearance N)",
+        "the robot cannot stand at the start: the query is unsolvable for a disc that size",
+    ),
+    (
+        "endpoint_blocked: goal (x, y) lies in the obstacles grown by the robot radius N \
+         (clearance N)",
+        "the robot cannot stand at the goal: the query is unsolvable for a disc that size",
     ),
 ];
 
@@ -274,6 +293,35 @@ mod tests {
             reason_kind("octile length 12.5 differs from the .scen optimum 12.4"),
             "octile length N differs from the .scen optimum N"
         );
+    }
+
+    #[test]
+    fn robot_radius_and_scen_reasons_are_in_the_glossary() {
+        let cases = [
+            (
+                "scen_mismatch: octile length 12.500000 differs from the .scen optimum 12.400000",
+                Status::Invalid,
+            ),
+            (
+                "scen_mismatch: any-angle length 3.000000 differs from the .scen optimum 3.162280",
+                Status::Invalid,
+            ),
+            (
+                "clearance_below_radius: clearance 1.500000e-1 is below the robot radius 0.2",
+                Status::Invalid,
+            ),
+            (
+                "endpoint_blocked: goal (0.5, 12) lies in the obstacles grown by the robot radius \
+                 0.2 (clearance 0.000000)",
+                Status::Unsolvable,
+            ),
+        ];
+        for (reason, status) in cases {
+            let kind = reason_kind(reason);
+            let own = HARNESS_REASONS.iter().find(|(r, _)| *r == kind);
+            assert!(own.is_some(), "{kind}");
+            assert_eq!(explain("astar", status, &kind), own.unwrap().1);
+        }
     }
 
     #[test]

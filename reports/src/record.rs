@@ -197,6 +197,9 @@ pub struct RunRecord {
     /// The sharpest single turn (radians).
     #[serde(default)]
     pub turn_max_rad: Option<f64>,
+    /// The radius of the disc robot planned for (0: a point robot, and in older files).
+    #[serde(default)]
+    pub robot_radius: f64,
 }
 
 impl RunRecord {
@@ -207,7 +210,7 @@ impl RunRecord {
 }
 
 /// The `runs.csv` column names, in order.
-pub const COLUMNS: [&str; 37] = [
+pub const COLUMNS: [&str; 38] = [
     "scenario",
     "family",
     "obstacles",
@@ -245,6 +248,7 @@ pub const COLUMNS: [&str; 37] = [
     "clearance_mean",
     "turn_total_rad",
     "turn_max_rad",
+    "robot_radius",
 ];
 
 /// Columns that a `runs.csv` written by an earlier version may lack: each is a trailing field
@@ -259,6 +263,7 @@ pub const ADDED_COLUMNS: &[&str] = &[
     "clearance_mean",
     "turn_total_rad",
     "turn_max_rad",
+    "robot_radius",
 ];
 
 /// True when `header` is [`COLUMNS`] in order, with at most the [`ADDED_COLUMNS`] left out.
@@ -452,6 +457,7 @@ mod tests {
             clearance_mean: Some(1.5),
             turn_total_rad: Some(0.25),
             turn_max_rad: Some(0.25),
+            robot_radius: 0.0,
         }
     }
 

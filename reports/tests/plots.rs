@@ -59,6 +59,7 @@ fn record(scenario: &str, family: &str, n: usize, seed: u64, planner: &str) -> R
         clearance_mean: None,
         turn_total_rad: None,
         turn_max_rad: None,
+        robot_radius: 0.0,
     }
 }
 

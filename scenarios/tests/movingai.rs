@@ -212,12 +212,12 @@ fn bad_scens_name_file_line_and_field() {
             "bad.scen:3: sy: \"-1\" is not a non-negative integer",
         ),
         (
-            format!("{v}0\tm\t4\t4\t4\t0\t1\t1\t1\n"),
-            "bad.scen:2: sx: 4 is outside the map width 4",
+            format!("{v}0\tm\t4\t4\t5\t0\t1\t1\t1\n"),
+            "bad.scen:2: sx: 5 is outside the map width 4 (corners run from 0 to 4)",
         ),
         (
-            format!("{v}0\tm\t4\t3\t0\t0\t1\t3\t1\n"),
-            "bad.scen:2: gy: 3 is outside the map height 3",
+            format!("{v}0\tm\t4\t3\t0\t0\t1\t4\t1\n"),
+            "bad.scen:2: gy: 4 is outside the map height 3 (corners run from 0 to 3)",
         ),
         (
             format!("{v}0\tm\t0\t3\t0\t0\t1\t3\t1\n"),

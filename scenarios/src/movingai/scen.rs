@@ -1,8 +1,10 @@
 //! MovingAI `.scen` files: an optional `version 1` (or `version 1.0`) header, then one row per
 //! query, `bucket map width height sx sy gx gy optimal`, tab separated (or, in a row without a
 //! tab, space separated). Blank lines are skipped. A file with only a header holds no entries;
-//! an empty file is an error. Start and goal must lie inside the width and height the row gives;
-//! whether those match the map itself is for the caller to check.
+//! an empty file is an error. Start and goal must lie inside the width and height the row gives,
+//! read as corners (`0..=W`, `0..=H`: any-angle files name cell corners); that a cell-centre
+//! row names a cell (`x < W`, `y < H`) and whether the sizes match the map itself is for the
+//! caller to check.
 
 use std::path::Path;
 
@@ -21,11 +23,12 @@ pub struct ScenEntry {
     pub map_width: usize,
     /// The map height the row states.
     pub map_height: usize,
-    /// Start cell `(x, y)`.
+    /// Start cell `(x, y)`, or corner for any-angle rows.
     pub start: (usize, usize),
-    /// Goal cell `(x, y)`.
+    /// Goal cell `(x, y)`, or corner for any-angle rows.
     pub goal: (usize, usize),
-    /// The optimal octile length the file states (finite, at least 0).
+    /// The optimal length the file states (octile, or any-angle for corner rows; finite, at
+    /// least 0).
     pub optimal: f64,
 }
 
@@ -101,8 +104,11 @@ fn parse_row(text: &str, line: usize) -> Result<ScenEntry, (&'static str, String
         } else {
             (height, "height")
         };
-        if *c >= limit {
-            return Err((FIELDS[k], format!("{c} is outside the map {name} {limit}")));
+        if *c > limit {
+            return Err((
+                FIELDS[k],
+                format!("{c} is outside the map {name} {limit} (corners run from 0 to {limit})"),
+            ));
         }
     }
     let optimal = match fields[8].parse::<f64>() {
