@@ -789,6 +789,87 @@ mod tests {
         );
     }
 
+    /// A planner that answers every query with the straight segment.
+    struct Straight;
+
+    impl Planner for Straight {
+        fn name(&self) -> &'static str {
+            "straight"
+        }
+        fn prepare(&self, _world: &scenarios::World) -> Box<dyn Prepared> {
+            Box::new(Straight)
+        }
+    }
+
+    impl Prepared for Straight {
+        fn query(&mut self, start: Point, goal: Point) -> QueryResult {
+            QueryResult {
+                outcome: Outcome::Path(vec![start, goal]),
+                counters: Counters::default(),
+            }
+        }
+    }
+
+    #[test]
+    fn a_disc_robot_needs_its_radius_clear_and_room_at_both_ends() {
+        let r = 0.5;
+        let ob = scenarios::Obstacle::rectangle(4.0, 2.0, 6.0, 4.0).unwrap();
+        let world = World::new(10.0, 10.0, 1.0, vec![ob]).unwrap();
+        let q = |x0: f64, y0: f64, x1: f64, y1: f64| Query {
+            start: Point::new(x0, y0),
+            goal: Point::new(x1, y1),
+        };
+        // Query 0 passes 0.1 above the box; query 1 starts 0.2 from it.
+        let queries = vec![q(1.0, 4.1, 9.0, 4.1), q(5.0, 4.2, 9.0, 8.0)];
+        let scenario = Scenario::new("box", "file", 0, world, queries).unwrap();
+        let mut item = SweepItem::new(scenario, 1);
+        item = crate::sweep::with_robot_radius(vec![item], r)
+            .unwrap()
+            .remove(0);
+        let mut runner = runner(Some(Duration::from_secs(5)));
+        runner.reference = Arc::new(VisGraph);
+        runner.planners = vec![Arc::new(VisGraph), Arc::new(Straight)];
+        runner.robot_radius = r;
+        let out = Mutex::new(Vec::new());
+        runner.run_item(&item, &|o| out.lock().unwrap().push(o.record));
+        let recs = out.into_inner().unwrap();
+        let find = |planner: &str, query: usize| {
+            recs.iter()
+                .find(|x| x.planner == planner && x.query == query)
+                .unwrap()
+        };
+        let exact = find("visgraph", 0);
+        assert_eq!(exact.status, Status::Ok, "{}", exact.reason);
+        assert!(
+            exact.clearance_min.unwrap() >= r,
+            "{:?}",
+            exact.clearance_min
+        );
+        assert_eq!(exact.robot_radius, r);
+        assert!(exact.optimal.unwrap() > 8.0);
+        let grazing = find("straight", 0);
+        assert_eq!(grazing.status, Status::Invalid);
+        assert!(
+            grazing
+                .reason
+                .starts_with("clearance_below_radius: clearance 1.0"),
+            "{}",
+            grazing.reason
+        );
+        for planner in ["visgraph", "straight"] {
+            let blocked = find(planner, 1);
+            assert_eq!(blocked.status, Status::Unsolvable);
+            assert_eq!(blocked.optimal_status, Some(OptimalStatus::Unsolvable));
+            assert!(
+                blocked
+                    .reason
+                    .starts_with("endpoint_blocked: start (5, 4.2)"),
+                "{}",
+                blocked.reason
+            );
+        }
+    }
+
     #[test]
     fn a_path_over_the_validation_budget_is_not_checked() {
         let world = World::new(10.0, 10.0, 1.0, vec![]).unwrap();
