@@ -171,7 +171,9 @@ impl Runner {
                 repeats: self.repeats,
                 calibration_ns,
                 robot_radius: self.robot_radius,
-                scen_checked: scen_checked(item, planner.name(), self.reference.name()),
+                // A `.scen` length is a point robot's: a disc robot's paths are not held to it.
+                scen_checked: self.robot_radius == 0.0
+                    && scen_checked(item, planner.name(), self.reference.name()),
             };
             let (runnable, unreachable): (Vec<usize>, Vec<usize>) =
                 pending.iter().partition(|&&q| blocked[q].is_none());

@@ -305,3 +305,25 @@ fn visgraph_in_the_grown_world_is_within_one_percent_of_the_disc_optimum() {
     assert!(compared >= 40, "{compared}");
     assert!(worst <= 1.01, "{worst}");
 }
+
+#[test]
+fn a_disc_robot_is_not_held_to_the_point_robots_scen_lengths() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("o");
+    run_ok(&[
+        "movingai",
+        "--map",
+        &fixture("arena.map"),
+        "--limit",
+        "20",
+        "--planners",
+        "astar",
+        "--robot-radius",
+        "0.2",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let records = read_runs(&out.join("runs.csv")).unwrap();
+    assert!(records.iter().all(|r| r.status != Status::Invalid));
+    assert!(records.iter().all(|r| r.scen_optimal.is_some()));
+}

@@ -111,7 +111,7 @@ fn xy(p: &Point) -> [f64; 2] {
 /// A regular `n`-gon whose edges lie at distance `r` from the origin, an edge facing +x.
 fn outside_polygon(r: f64, n: usize) -> Vec<[f64; 2]> {
     assert!(
-        n >= 4 && n % 4 == 0,
+        n >= 4 && n.is_multiple_of(4),
         "Arcs::Outside needs a multiple of 4 sides, got {n}"
     );
     let step = std::f64::consts::TAU / n as f64;

@@ -175,6 +175,7 @@ pub fn sweep_flags(args: &SweepArgs) -> Vec<String> {
         args.reference_timeout.map(|v| v.to_string()),
     );
     add("--max-memory", args.max_memory.map(|v| v.to_string()));
+    add("--robot-radius", args.robot_radius.map(|v| v.to_string()));
     for e in &args.external {
         add("--external", Some(e.clone()));
     }
@@ -224,6 +225,7 @@ mod tests {
             "timeout",
             "reference_timeout",
             "max_memory",
+            "robot_radius",
             "external",
         ];
         let cmd = SweepArgs::augment_args(Command::new("sweep"));
@@ -253,6 +255,8 @@ mod tests {
             "5,10",
             "--seed",
             "7",
+            "--robot-radius",
+            "0.25",
             "--external",
             "mine=python3 my planner.py",
             "--out",
@@ -271,6 +275,7 @@ mod tests {
         assert_eq!(again.external, args.external);
         assert_eq!(again.obstacles, Some(vec![5, 10]));
         assert_eq!(again.seed, Some(7));
+        assert_eq!(again.robot_radius, Some(0.25));
     }
 
     #[test]
