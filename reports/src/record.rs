@@ -201,6 +201,9 @@ pub struct RunRecord {
     /// 0 for the others, and when empty or missing (files written before the column existed).
     #[serde(default, deserialize_with = "empty_is_zero")]
     pub fallbacks: u64,
+    /// The radius of the disc robot planned for (0: a point robot, and in older files).
+    #[serde(default)]
+    pub robot_radius: f64,
 }
 
 /// Reads a counter that may be left empty: empty is 0.
@@ -220,7 +223,7 @@ impl RunRecord {
 }
 
 /// The `runs.csv` column names, in order.
-pub const COLUMNS: [&str; 38] = [
+pub const COLUMNS: [&str; 39] = [
     "scenario",
     "family",
     "obstacles",
@@ -259,6 +262,7 @@ pub const COLUMNS: [&str; 38] = [
     "turn_total_rad",
     "turn_max_rad",
     "fallbacks",
+    "robot_radius",
 ];
 
 /// Columns that a `runs.csv` written by an earlier version may lack: each is a trailing field
@@ -274,6 +278,7 @@ pub const ADDED_COLUMNS: &[&str] = &[
     "turn_total_rad",
     "turn_max_rad",
     "fallbacks",
+    "robot_radius",
 ];
 
 /// True when `header` is [`COLUMNS`] in order, with at most the [`ADDED_COLUMNS`] left out.
@@ -468,6 +473,7 @@ mod tests {
             turn_total_rad: Some(0.25),
             turn_max_rad: Some(0.25),
             fallbacks: 0,
+            robot_radius: 0.0,
         }
     }
 

@@ -55,5 +55,6 @@ pub fn record(
         turn_total_rad: None,
         turn_max_rad: None,
         fallbacks: 0,
+        robot_radius: 0.0,
     }
 }

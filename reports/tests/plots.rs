@@ -60,6 +60,7 @@ fn record(scenario: &str, family: &str, n: usize, seed: u64, planner: &str) -> R
         turn_total_rad: None,
         turn_max_rad: None,
         fallbacks: 0,
+        robot_radius: 0.0,
     }
 }
 
