@@ -175,6 +175,7 @@ pub fn run(args: &RunArgs, stop: Arc<AtomicBool>, command: String) -> Result<Pat
     let item = SweepItem {
         obstacles: scenario.world.obstacles().len(),
         scen_optimal: vec![None; scenario.queries.len()],
+        scen_bucket: vec![None; scenario.queries.len()],
         scenario: Arc::new(scenario),
     };
     let single = Single {

@@ -29,6 +29,8 @@ pub struct SweepItem {
     pub obstacles: usize,
     /// Per query, the `.scen` file's optimal octile length (MovingAI only).
     pub scen_optimal: Vec<Option<f64>>,
+    /// Per query, the `.scen` row's difficulty bucket (MovingAI only).
+    pub scen_bucket: Vec<Option<u32>>,
 }
 
 /// One finished run: its record and, when the planner returned one, its path.
@@ -450,6 +452,7 @@ impl Context<'_> {
             clearance_mean: None,
             turn_total_rad: None,
             turn_max_rad: None,
+            scen_bucket: self.item.scen_bucket.get(q).copied().flatten(),
         };
         RunOutput { record, path: None }
     }
@@ -635,6 +638,7 @@ mod tests {
             scenario: Arc::new(Scenario::new("open", "file", 0, world, queries).unwrap()),
             obstacles: 0,
             scen_optimal: vec![None; 4],
+            scen_bucket: vec![None; 4],
         }
     }
 

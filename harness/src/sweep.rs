@@ -187,6 +187,7 @@ pub fn build_items(cfg: &SweepConfig, base: &Path) -> Result<Vec<SweepItem>, Err
                     scenario: Arc::new(scenario),
                     obstacles: count,
                     scen_optimal: vec![None; cfg.queries],
+                    scen_bucket: vec![None; cfg.queries],
                 });
             }
         }
@@ -206,9 +207,9 @@ pub fn build_items(cfg: &SweepConfig, base: &Path) -> Result<Vec<SweepItem>, Err
 }
 
 /// A MovingAI map and its `.scen` rows as one sweep item: start and goal at the centres of their
-/// cells, the file's optimal length kept as `scen_optimal`. The scenario id is
-/// `movingai-<map file stem>`, kept as it is (files named after it are escaped, so `m.1` and
-/// `m_1` stay apart); a stem breaking the id rules is an error naming the map file.
+/// cells, the file's optimal length kept as `scen_optimal` and its bucket as `scen_bucket`. The
+/// scenario id is `movingai-<map file stem>`, kept as it is (files named after it are escaped, so
+/// `m.1` and `m_1` stay apart); a stem breaking the id rules is an error naming the map file.
 pub fn movingai_item(
     map_path: &Path,
     scen_path: &Path,
@@ -273,6 +274,7 @@ pub fn movingai_item(
         scenario: Arc::new(scenario),
         obstacles,
         scen_optimal: rows.iter().map(|r| Some(r.optimal)).collect(),
+        scen_bucket: rows.iter().map(|r| u32::try_from(r.bucket).ok()).collect(),
     })
 }
 

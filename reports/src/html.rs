@@ -65,13 +65,14 @@ p.warn{background:#fff4e5;border-left:4px solid #d97706;padding:6px 10px}";
 
 /// Writes `out_dir/index.html` atomically ([`scenarios::files::write_atomic`]): the run's head
 /// (from `manifest`, shown in full at the end), a table of contents, the claims, the
-/// comparisons, the summary, `plots` (files under `out_dir`, SVG and/or PNG) and `failures`
-/// (pre-rendered).
+/// comparisons, the summary, `maps` (the per-map, per-bucket tables, pre-rendered), `plots`
+/// (files under `out_dir`, SVG and/or PNG) and `failures` (pre-rendered).
 pub fn write_index(
     out_dir: &Path,
     manifest: Option<&Manifest>,
     summary: &[SummaryRow],
     compared: &Compared,
+    maps: &str,
     failures: &str,
     plots: &[PathBuf],
 ) -> std::io::Result<()> {
@@ -95,6 +96,7 @@ pub fn write_index(
     body += &claims_table(&claims(summary));
     body += &compared_tables(compared);
     body += &summary_table(summary);
+    body += maps;
     body += &figures(out_dir, plots)?;
     // Last before the manifest: a long failure table must not push the charts out of sight.
     body += failures;

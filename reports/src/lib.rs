@@ -16,6 +16,7 @@
 //! - [`run_folder`]: `manifest.json` ([`Manifest`]) and where a scenario's file lies in a run
 //!   folder.
 //! - [`console`]: the per-planner table the commands print at the end.
+//! - [`maps`]: MovingAI and imported maps grouped by map and `.scen` bucket.
 //! - [`failures`]: reasons by kind (`reasons.csv`), their glossary and the failure table.
 //! - [`compare`]: baseline comparison, exact for deterministic results, time as ratios to a
 //!   calibration measured in the same run.
@@ -29,6 +30,7 @@ pub mod failures;
 pub mod font;
 pub mod gallery;
 pub mod html;
+pub mod maps;
 pub mod paired;
 pub mod paths;
 pub mod plots;

@@ -197,6 +197,10 @@ pub struct RunRecord {
     /// The sharpest single turn (radians).
     #[serde(default)]
     pub turn_max_rad: Option<f64>,
+    /// The difficulty bucket of the query's MovingAI `.scen` row (its first column); empty for
+    /// queries not read from a `.scen` file, and in older files.
+    #[serde(default)]
+    pub scen_bucket: Option<u32>,
 }
 
 impl RunRecord {
@@ -207,7 +211,7 @@ impl RunRecord {
 }
 
 /// The `runs.csv` column names, in order.
-pub const COLUMNS: [&str; 37] = [
+pub const COLUMNS: [&str; 38] = [
     "scenario",
     "family",
     "obstacles",
@@ -245,6 +249,7 @@ pub const COLUMNS: [&str; 37] = [
     "clearance_mean",
     "turn_total_rad",
     "turn_max_rad",
+    "scen_bucket",
 ];
 
 /// Columns that a `runs.csv` written by an earlier version may lack: each is a trailing field
@@ -259,6 +264,7 @@ pub const ADDED_COLUMNS: &[&str] = &[
     "clearance_mean",
     "turn_total_rad",
     "turn_max_rad",
+    "scen_bucket",
 ];
 
 /// True when `header` is [`COLUMNS`] in order, with at most the [`ADDED_COLUMNS`] left out.
@@ -452,6 +458,7 @@ mod tests {
             clearance_mean: Some(1.5),
             turn_total_rad: Some(0.25),
             turn_max_rad: Some(0.25),
+            scen_bucket: Some(3),
         }
     }
 
@@ -501,7 +508,7 @@ mod tests {
         std::fs::create_dir_all(&dir).unwrap();
         let path = dir.join("runs.csv");
         let mut text = COLUMNS.join(",") + "\n";
-        text += "s,f,5,1,1,0,astar,flying,,1,1,1,2,0,0,1,1,1,1,1,0,0,0,0,0,0,,0,,,ok,,,,,,\n";
+        text += "s,f,5,1,1,0,astar,flying,,1,1,1,2,0,0,1,1,1,1,1,0,0,0,0,0,0,,0,,,ok,,,,,,,\n";
         std::fs::write(&path, text).unwrap();
         let err = read_runs(&path).unwrap_err().to_string();
         assert!(err.contains("runs.csv:2: status:"), "{err}");

@@ -18,7 +18,7 @@ use crate::gallery::{GalleryItem, draw_gallery};
 use crate::paths::{PathLine, read_paths};
 use crate::record::{RunRecord, read_runs};
 use crate::run_folder::{Manifest, manifest_file, scenario_file};
-use crate::{failures, html, paired, plots, summary};
+use crate::{failures, html, maps, paired, plots, summary};
 use scenarios::Scenario;
 
 /// Up to this many map-query pairs, the gallery shows all of them.
@@ -71,12 +71,14 @@ pub fn report_dir_with(dir: &Path, shade: Shading<'_>) -> Result<(), ReportError
     failures::write_reasons(&failures::reason_counts(&records), &reasons_path)
         .map_err(|e| ReportError::io(&reasons_path, "cannot write", e))?;
     let failure_html = failures::failure_section(&records, dir);
+    let map_html = maps::map_section(&maps::bucket_rows(&records));
     let index = dir.join("index.html");
     html::write_index(
         dir,
         manifest.as_ref(),
         &rows,
         &compared,
+        &map_html,
         &failure_html,
         &files,
     )
@@ -176,6 +178,7 @@ fn gallery_items(
             .push(l);
     }
     let chosen = select_gallery(records, &groups);
+    let planners = plots::planner_names(records);
     let mut items = Vec::new();
     for key in chosen {
         let mut group = groups.remove(&key).unwrap_or_default();
@@ -194,6 +197,7 @@ fn gallery_items(
                 .into_iter()
                 .map(|l| (l.planner, l.status, l.length, l.path))
                 .collect(),
+            planners: planners.clone(),
         });
     }
     Ok(items)

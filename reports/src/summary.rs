@@ -211,6 +211,12 @@ pub fn summarise(records: &[RunRecord]) -> Vec<SummaryRow> {
     rows
 }
 
+/// One row per family x obstacle count x planner, without pooled rows; the common-success set
+/// is taken over all of `records`.
+pub fn by_family(records: &[RunRecord]) -> Vec<SummaryRow> {
+    group_rows(records, &common_success(records), |r| r.family.clone())
+}
+
 /// One row per obstacle count x planner over every family (family `all`).
 pub fn pooled(records: &[RunRecord]) -> Vec<SummaryRow> {
     group_rows(records, &common_success(records), |_| "all".to_string())

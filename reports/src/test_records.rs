@@ -54,5 +54,6 @@ pub fn record(
         clearance_mean: None,
         turn_total_rad: None,
         turn_max_rad: None,
+        scen_bucket: None,
     }
 }

@@ -59,6 +59,7 @@ fn record(scenario: &str, family: &str, n: usize, seed: u64, planner: &str) -> R
         clearance_mean: None,
         turn_total_rad: None,
         turn_max_rad: None,
+        scen_bucket: None,
     }
 }
 
@@ -176,6 +177,7 @@ fn gallery_item() -> GalleryItem {
             ),
             ("potential".into(), Status::Failed, None, vec![]),
         ],
+        planners: Vec::new(),
     }
 }
 
@@ -262,11 +264,15 @@ fn every_plot_and_the_page_from_a_synthetic_sweep() {
     assert!(files.contains(&gallery_png));
     assert_eq!(files.len(), 16);
     check_all(&files);
-    assert_eq!(check_png(&dir.join("plots/fig14_runtime.png")), (1500, 620));
+    // Three families: a row of two panels (total; prepare and query) per family.
+    assert_eq!(
+        check_png(&dir.join("plots/fig14_runtime.png")),
+        (1500, 3 * 480)
+    );
 
     let rows = reports::summary::summarise(&records);
     reports::summary::write_summary(&rows, &dir.join("summary.csv")).unwrap();
-    reports::html::write_index(&dir, None, &rows, &Default::default(), "", &files).unwrap();
+    reports::html::write_index(&dir, None, &rows, &Default::default(), "", "", &files).unwrap();
     let page = std::fs::read_to_string(dir.join("index.html")).unwrap();
     for f in &files {
         let rel = f
@@ -389,17 +395,18 @@ fn one_scenario() -> Vec<RunRecord> {
 fn every_point_carries_its_n_as_an_svg_title() {
     let dir = fresh_dir("titles");
     let records = synthetic_records();
-    let rows = reports::summary::pooled(&records);
+    let rows = reports::summary::by_family(&records);
     let row = |planner: &str, n: usize| {
         let found = rows
             .iter()
-            .find(|r| r.planner == planner && r.obstacles == n);
+            .find(|r| r.family == "traps" && r.planner == planner && r.obstacles == n);
         found.unwrap().clone()
     };
     let success = chart_svg(&records, &dir, "success");
-    assert_eq!(success.matches("<g class=\"point\"><title>").count(), 4 * 5);
+    let points = success.matches("<g class=\"point\"><title>").count();
+    assert_eq!(points, 3 * 4 * 5, "3 family panels x 4 planners x 5 counts");
     let r = row("heightmap", 50);
-    let want = "<title>heightmap, 50 obstacles: success rate ";
+    let want = "<title>heightmap, traps, 50 obstacles: success rate ";
     let at = success
         .find(want)
         .expect("the heightmap point at 50 has a title");
@@ -407,14 +414,14 @@ fn every_point_carries_its_n_as_an_svg_title() {
     assert!(title.ends_with(&format!(", n = {}", r.solvable)), "{title}");
     let runtime = std::fs::read_to_string(dir.join("plots/fig14_runtime.svg")).unwrap();
     let want = format!(
-        "visgraph, 100 obstacles: median total time {:.0} ms, n = {}",
+        "visgraph, traps, 100 obstacles: median total time {:.0} ms, n = {}",
         row("visgraph", 100).total.median.unwrap(),
         row("visgraph", 100).runs
     );
     assert!(runtime.contains(&want), "no `{want}`");
     let ratios = std::fs::read_to_string(dir.join("plots/optimality.svg")).unwrap();
     let r = row("potential", 100);
-    assert!(ratios.contains("potential median, 100 obstacles: median length ratio "));
+    assert!(ratios.contains("potential median, traps, 100 obstacles: median length ratio "));
     assert!(ratios.contains(&format!(", n = {}</title>", r.ratio_count)));
     let boxes = std::fs::read_to_string(dir.join("plots/query_box.svg")).unwrap();
     assert!(
@@ -436,9 +443,14 @@ fn points_on_fewer_than_ten_runs_are_hollow_and_the_legend_says_so() {
     let svg = chart_svg(&one_scenario(), &dir, "success");
     assert!(svg.contains("hollow marker: n &lt; 10 runs"), "{svg}");
     assert!(svg.contains("fill=\"#FFFFFF\" points="), "no hollow marker");
+    // One family of twelve maps a count.
     let many: Vec<RunRecord> = synthetic_records()
         .into_iter()
         .filter(|r| r.planner == "visgraph")
+        .map(|mut r| {
+            r.family = "rectangles".into();
+            r
+        })
         .collect();
     let svg = chart_svg(&many, &dir, "fig14_runtime");
     assert!(!svg.contains("hollow marker"), "12 runs a point are enough");
@@ -502,6 +514,7 @@ fn identical_success_lines_are_drawn_apart() {
     let records: Vec<RunRecord> = synthetic_records()
         .into_iter()
         .filter(|r| r.planner == "visgraph" || r.planner == "astar")
+        .filter(|r| r.family == "rectangles")
         .collect();
     let svg = chart_svg(&records, &dir, "success");
     let lines: Vec<&str> = svg
@@ -537,4 +550,191 @@ fn every_planner_has_its_own_colour() {
             assert!(a == b || ca != cb, "{a} and {b} share {ca:?}");
         }
     }
+}
+
+/// The panel titles of `svg` that start with `prefix`.
+fn titles_starting(svg: &str, prefix: &str) -> usize {
+    svg.split("<text")
+        .skip(1)
+        .filter_map(|e| e.split_once('>'))
+        .filter(|(_, rest)| rest.trim_start().starts_with(prefix))
+        .count()
+}
+
+#[test]
+fn a_multi_family_sweep_gets_one_panel_per_family() {
+    let dir = fresh_dir("panels");
+    let records = synthetic_records();
+    reports::plots::draw_all(&records, &dir).unwrap();
+    for (chart, per_family) in [
+        ("fig14_runtime", 2),
+        ("optimality", 1),
+        ("success", 1),
+        ("handled", 1),
+        ("quality", 2),
+    ] {
+        let svg = std::fs::read_to_string(dir.join(format!("plots/{chart}.svg"))).unwrap();
+        for family in ["rectangles", "traps", "irregular"] {
+            let n = titles_starting(&svg, &format!("{family}: "));
+            assert_eq!(n, per_family, "{chart}: {family} panels");
+        }
+    }
+    // A family's points are its own: traps' 20 obstacles rest on the 4 traps maps, not 12.
+    let svg = std::fs::read_to_string(dir.join("plots/fig14_runtime.svg")).unwrap();
+    assert!(svg.contains("astar, traps, 20 obstacles: median total time "));
+    assert!(!svg.contains(", n = 12</title>"), "a pooled point");
+    // One family: one panel, untitled by family, as before.
+    let one: Vec<RunRecord> = records
+        .into_iter()
+        .filter(|r| r.family == "traps")
+        .collect();
+    let svg = chart_svg(&one, &dir, "success");
+    assert_eq!(titles_starting(&svg, "traps: "), 0);
+    assert_eq!(check_png(&dir.join("plots/success.png")), (960, 620));
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+/// The records of a MovingAI map: 4 buckets x 3 queries x 2 planners, astar 5% longer in the
+/// higher buckets, and one generated-family map beside it.
+fn movingai_records() -> Vec<RunRecord> {
+    let mut out = Vec::new();
+    for q in 0..12usize {
+        let bucket = (q / 3) as u32;
+        for planner in ["visgraph", "astar"] {
+            let mut r = record("movingai-arena", "movingai", 6, 0, planner);
+            r.query = q;
+            r.scen_bucket = Some(bucket);
+            let ratio = if planner == "astar" {
+                1.0 + 0.05 * f64::from(bucket)
+            } else {
+                1.0
+            };
+            r.optimal = Some(10.0 + q as f64);
+            r.length = Some(r.optimal.unwrap() * ratio);
+            r.ratio = Some(ratio);
+            r.scen_optimal = Some(10.5 + q as f64);
+            (r.model_ns, r.query_ns) = (1_000_000, 100_000 * (1 + q as u64));
+            out.push(r);
+        }
+    }
+    out
+}
+
+#[test]
+fn a_movingai_folder_is_grouped_by_map_and_bucket() {
+    let dir = fresh_dir("movingai-buckets");
+    let mut w = csv::Writer::from_path(dir.join("runs.csv")).unwrap();
+    for r in movingai_records() {
+        w.serialize(r).unwrap();
+    }
+    w.flush().unwrap();
+    reports::report_dir(&dir).unwrap();
+    let page = std::fs::read_to_string(dir.join("index.html")).unwrap();
+    assert!(
+        page.contains("Maps by name and .scen bucket"),
+        "no map section"
+    );
+    let table = &page[page
+        .find("<h3>movingai-arena</h3>")
+        .expect("a table for the map")..];
+    let table = &table[..table.find("</table>").unwrap()];
+    assert_eq!(
+        table.matches("<tr><td>").count(),
+        4 * 2,
+        "bucket x planner rows"
+    );
+    assert!(table.contains("<tr><td>3</td><td class=\"l\">astar</td><td>3</td>"));
+    assert!(
+        table.contains("<td>1.15</td>"),
+        "astar's bucket-3 ratio: {table}"
+    );
+    let chart = std::fs::read_to_string(dir.join("plots/maps/movingai-arena.svg")).unwrap();
+    assert!(chart.contains(".scen bucket"));
+    assert!(chart.contains("<title>astar median, bucket 3: median length ratio 1.15, n = 3"));
+    assert!(!dir.join("plots/fig14_runtime.svg").exists());
+    for f in std::fs::read_dir(dir.join("plots")).unwrap().flatten() {
+        if f.path().extension().is_some_and(|e| e == "svg") {
+            let text = std::fs::read_to_string(f.path()).unwrap();
+            assert!(
+                !text.contains("obstacles"),
+                "{} has an obstacle-count axis",
+                f.path().display()
+            );
+        }
+    }
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn a_map_beside_generated_families_stays_off_the_obstacle_axis() {
+    let dir = fresh_dir("movingai-beside");
+    let mut records = movingai_records();
+    records.extend(one_scenario());
+    let svg = chart_svg(&records, &dir, "success");
+    let labels = tick_labels(&svg, "middle");
+    assert!(!labels.contains(&"6".to_string()), "{labels:?}");
+    assert!(!svg.contains("6 obstacles"));
+    assert!(dir.join("plots/maps/movingai-arena.svg").exists());
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn profile_points_carry_their_n_and_few_are_hollow() {
+    let dir = fresh_dir("profile-n");
+    let svg = chart_svg(&one_scenario(), &dir, "profile");
+    assert!(
+        svg.contains("<title>astar (n = 1), tau 1: share within tau "),
+        "no hover n"
+    );
+    assert!(svg.contains("hollow marker: n &lt; 10 runs"));
+    let titles = svg.matches("<g class=\"point\"><title>astar ").count();
+    assert_eq!(titles, 11, "a marker every 20 of 201 points");
+    let svg = chart_svg(&synthetic_records(), &dir, "profile");
+    assert!(!svg.contains("hollow marker"), "60 queries a curve");
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+#[test]
+fn gallery_axes_are_in_world_units_and_equal_paths_stay_apart() {
+    let dir = fresh_dir("gallery-axes");
+    let mut item = gallery_item();
+    let same = item.paths[1].3.clone();
+    item.paths[2].3 = same;
+    item.paths[3].0 = "potential:k_rep=2".into();
+    item.planners = ["astar", "heightmap", "potential:k_rep=2", "visgraph"]
+        .map(String::from)
+        .to_vec();
+    let files = draw_gallery(&[item], &dir).unwrap();
+    let svg = std::fs::read_to_string(&files[0]).unwrap();
+    assert!(svg.contains("x (world units)") && svg.contains("y (world units)"));
+    for labels in [tick_labels(&svg, "middle"), tick_labels(&svg, "end")] {
+        for want in ["0", "20", "100"] {
+            assert!(labels.contains(&want.to_string()), "{labels:?}");
+        }
+    }
+    // visgraph and astar share every vertex: drawn side by side, the first the wider.
+    let lines: Vec<(&str, &str)> = svg
+        .split("<polyline")
+        .skip(1)
+        .filter_map(|l| {
+            let width = l.split("stroke-width=\"").nth(1)?.split('"').next()?;
+            let points = l.split("points=\"").nth(1)?.split('"').next()?;
+            Some((width, points))
+        })
+        .filter(|(_, p)| p.split_whitespace().count() == 4)
+        .collect();
+    assert!(lines.len() >= 2, "{lines:?}");
+    let (visgraph, astar) = (lines[lines.len() - 2], lines[lines.len() - 1]);
+    assert_ne!(
+        visgraph.1, astar.1,
+        "equal paths drawn on top of each other"
+    );
+    assert!(visgraph.0.parse::<u32>().unwrap() > astar.0.parse::<u32>().unwrap());
+    // The configured planner has its chart colour: its place among the sweep's planners.
+    let chart = reports::plots::planner_colour("potential:k_rep=2", 2);
+    let other = reports::plots::planner_colour("potential:k_rep=2", 3);
+    let hex = |c: plotters::style::RGBColor| format!("#{:02X}{:02X}{:02X}", c.0, c.1, c.2);
+    assert!(svg.contains(&hex(chart)), "not the chart colour");
+    assert!(!svg.contains(&hex(other)));
+    std::fs::remove_dir_all(&dir).unwrap();
 }

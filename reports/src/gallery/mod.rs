@@ -5,7 +5,11 @@
 //!
 //! Decisions: the caller computes the height field (this crate does not depend on the planners);
 //! without one, obstacles are filled flat grey and the legend says no height map was available.
-//! The exact optimum (`visgraph`) is drawn dashed so paths along it stay visible. Characters of a
+//! Overlapping paths stay visible: the first drawn is the widest and each later one narrower
+//! ([`path_width`]), each is shifted a pixel or two from the next ([`path_offset_px`]), and the
+//! exact optimum (`visgraph`) is drawn dashed. The axes are in world units, ticked at round
+//! values of the world's own coordinates. Each planner has its chart colour
+//! ([`GalleryItem::planners`]). Characters of a
 //! scenario id outside `[A-Za-z0-9_-]` are escaped as `%XX` in the file name
 //! ([`scenarios::files::file_stem`]), so every map and query has a file of its own.
 
@@ -20,6 +24,7 @@ use scenarios::{Point, Scenario};
 use crate::error::ReportError;
 use crate::plots::lines::legend_sample;
 use crate::plots::render::{Chart, DrawResult, planner_colour, render, text};
+use crate::plots::ticks::{self, AxisFormat};
 use crate::record::Status;
 
 /// One map and query of the gallery.
@@ -34,6 +39,23 @@ pub struct GalleryItem {
     pub heights: Option<(usize, usize, Vec<u32>)>,
     /// Every planner's `(planner, status, length, path)`; the path may be empty.
     pub paths: Vec<(String, Status, Option<f64>, Vec<Point>)>,
+    /// The sweep's planners, sorted as the charts list them ([`crate::plots::planner_names`]):
+    /// a planner outside the catalogue takes its chart colour from its position here; empty
+    /// means the order of `paths`.
+    pub planners: Vec<String>,
+}
+
+/// The stroke width in pixels of the `k`-th of `n` paths drawn: the first the widest, each
+/// later one a pixel narrower, down to 2, so a path drawn over an equal one leaves its edges
+/// showing.
+pub fn path_width(k: usize, n: usize) -> u32 {
+    2 + n.saturating_sub(k + 1).min(5) as u32
+}
+
+/// How far, in pixels right and up, the `k`-th of `n` paths is shifted: 1.5 px per step,
+/// centred on 0, so equal paths run side by side.
+pub fn path_offset_px(k: usize, n: usize) -> f64 {
+    1.5 * (k as f64 - n.saturating_sub(1) as f64 / 2.0)
 }
 
 const MAP_PX: u32 = 820;
@@ -75,7 +97,9 @@ impl Chart for GalleryItem {
 
 impl GalleryItem {
     fn colour(&self, k: usize) -> RGBColor {
-        planner_colour(&self.paths[k].0, k)
+        let name = &self.paths[k].0;
+        let index = self.planners.iter().position(|p| p == name).unwrap_or(k);
+        planner_colour(name, index)
     }
 
     fn draw_map<DB: DrawingBackend>(&self, area: &DrawingArea<DB, Shift>) -> DrawResult
@@ -85,8 +109,8 @@ impl GalleryItem {
         let world = &self.scenario.world;
         let (w, h) = (world.width(), world.height());
         // Keep the aspect ratio: shrink the longer side's margin.
-        // Plot area = map area - margins - label areas - caption (about 35 px).
-        let side = (MAP_PX - 120) as f64;
+        // Plot area = map area - margins - label areas (45 and 55 px) - caption (about 35 px).
+        let side = (MAP_PX - 135) as f64;
         let (pw, ph) = if w >= h {
             (side, side * h / w)
         } else {
@@ -99,14 +123,24 @@ impl GalleryItem {
             )
             .margin_left(10)
             .margin_top(10)
-            .margin_right((MAP_PX as f64 - 50.0 - pw).max(10.0) as u32)
-            .margin_bottom((MAP_PX as f64 - 75.0 - ph).max(10.0) as u32)
-            .x_label_area_size(30)
-            .y_label_area_size(40)
-            .build_cartesian_2d(0.0..w, 0.0..h)?;
+            .margin_right((MAP_PX as f64 - 65.0 - pw).max(10.0) as u32)
+            .margin_bottom((MAP_PX as f64 - 90.0 - ph).max(10.0) as u32)
+            .x_label_area_size(45)
+            .y_label_area_size(55)
+            .build_cartesian_2d(
+                ticks::linear(0.0..w, ticks::round_ticks(0.0, w, 8)),
+                ticks::linear(0.0..h, ticks::round_ticks(0.0, h, 8)),
+            )?;
+        let x_format = AxisFormat::of(&ticks::round_ticks(0.0, w, 8));
+        let y_format = AxisFormat::of(&ticks::round_ticks(0.0, h, 8));
         chart
             .configure_mesh()
             .disable_mesh()
+            .x_desc("x (world units)")
+            .y_desc("y (world units)")
+            .axis_desc_style(text(14))
+            .x_label_formatter(&|v| x_format.label(*v))
+            .y_label_formatter(&|v| y_format.label(*v))
             .label_style(text(13))
             .draw()?;
         if let Some((cols, rows, heights)) = &self.heights {
@@ -130,9 +164,12 @@ impl GalleryItem {
                 chart.draw_series([PathElement::new(pts, outline.stroke_width(1))])?;
             }
         }
+        let units_per_px = w / pw;
+        let n = self.paths.len();
         for (k, (planner, _, _, path)) in self.paths.iter().enumerate() {
-            let pts: Vec<(f64, f64)> = path.iter().map(|p| (p.x, p.y)).collect();
-            let style = self.colour(k).stroke_width(if k == 0 { 3 } else { 2 });
+            let d = path_offset_px(k, n) * units_per_px;
+            let pts: Vec<(f64, f64)> = path.iter().map(|p| (p.x + d, p.y + d)).collect();
+            let style = self.colour(k).stroke_width(path_width(k, n));
             if planners::catalogue::entry_of(planner).is_some_and(|e| e.dashed) {
                 chart.draw_series(DashedLineSeries::new(pts, 9, 6, style))?;
             } else {
@@ -161,7 +198,12 @@ impl GalleryItem {
         line(format!("family: {}", self.scenario.family), &mut y, 16)?;
         let n = world.obstacles().len();
         line(
-            format!("{n} obstacles, {} x {}", world.width(), world.height()),
+            format!(
+                "{n} obstacles, {} x {} world units (cell {})",
+                world.width(),
+                world.height(),
+                world.cell_size()
+            ),
             &mut y,
             16,
         )?;
@@ -180,6 +222,12 @@ impl GalleryItem {
             ))?;
             y += 24;
         }
+        line(
+            "drawn widest first, each shifted 1.5 px,".into(),
+            &mut y,
+            13,
+        )?;
+        line("so overlapping paths stay visible".into(), &mut y, 13)?;
         y += 10;
         area.draw(&Circle::new((22, y + 8), 7, START.filled()))?;
         area.draw(&Text::new("start", (50, y), text(15)))?;

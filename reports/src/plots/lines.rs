@@ -37,6 +37,12 @@ pub struct Series {
     pub dashed: bool,
     /// The marker of its points (the planner's, from the catalogue); `None` for a plain line.
     pub marker: Option<Marker>,
+    /// How the hover text names a point's x: `{}` stands for the value (`"{} obstacles"`,
+    /// `"bucket {}"`, `"tau {}"`).
+    pub x_text: String,
+    /// Markers (and their hover text) on every `marker_every`-th point and the last; 1 (or 0)
+    /// marks every point, more keeps a dense curve readable.
+    pub marker_every: usize,
 }
 
 impl Series {
@@ -46,9 +52,9 @@ impl Series {
         let n = self.samples.get(k)?;
         let (x, y) = self.points.get(k)?;
         Some(format!(
-            "{}, {} obstacles: {} {}{}, n = {n}",
+            "{}, {}: {} {}{}, n = {n}",
             self.name,
-            fmt_num(*x),
+            self.x_text.replace("{}", &fmt_num(*x)),
             self.what,
             fmt_sig(*y),
             self.unit
@@ -58,6 +64,11 @@ impl Series {
     /// Point `k` rests on fewer than [`FEW`] runs.
     pub fn few(&self, k: usize) -> bool {
         self.samples.get(k).is_some_and(|n| *n < FEW)
+    }
+
+    /// Point `k` gets a marker: every [`Series::marker_every`]-th point and the last.
+    pub fn marked(&self, k: usize) -> bool {
+        k.is_multiple_of(self.marker_every.max(1)) || k + 1 == self.points.len()
     }
 }
 
@@ -173,7 +184,9 @@ impl Panel {
         }
     }
 
-    fn y_fit(&self) -> (f64, f64) {
+    /// The y range drawn: [`Panel::y_range`], or one that fits the data (whole decades on a
+    /// log axis).
+    pub fn y_fit(&self) -> (f64, f64) {
         if let Some(r) = self.y_range {
             return r;
         }
@@ -329,7 +342,7 @@ impl Panel {
             let Some(shape) = s.marker else {
                 continue;
             };
-            for (k, p) in pts.iter().enumerate() {
+            for (k, p) in pts.iter().enumerate().filter(|(k, _)| s.marked(*k)) {
                 let title = s.hover(k).filter(|_| hover);
                 let area = chart.plotting_area();
                 if let Some(t) = &title {

@@ -10,10 +10,17 @@
 //! - `profile`: the performance profile (share of decided queries within tau of the optimum);
 //! - `query_box`: box plot of query time per planner over all runs (log y).
 //!
-//! Decisions: curves pool every family ([`crate::summary::pooled`]); times are medians over all
-//! runs of a count (failures included); ratios are over successful runs only.
+//! - `maps/<map>`: a MovingAI (or imported) map's `.scen` buckets against median and worst
+//!   ratio, success and median time ([`buckets`]).
+//!
+//! Decisions: a sweep of several families gets a panel per family in each obstacle-count chart
+//! (small multiples, [`grid`]), never one line pooling them; scenarios outside the generated
+//! families (MovingAI, imported maps) stay off the obstacle-count axis; times are medians over
+//! all runs of a count (failures included); ratios are over successful runs only.
 
 pub mod boxplot;
+pub mod buckets;
+pub mod grid;
 pub mod hover;
 pub mod lines;
 pub mod markers;
@@ -28,7 +35,8 @@ use plotters::prelude::*;
 
 use crate::error::ReportError;
 use crate::record::RunRecord;
-use crate::summary::{SummaryRow, TimeStats, pooled};
+use crate::summary::{SummaryRow, TimeStats};
+use grid::per_family;
 pub use lines::{Panel, Series};
 pub use render::{Chart, DrawResult, planner_colour, planner_marker, render};
 
@@ -86,37 +94,55 @@ impl Chart for Pair {
 
 /// Draws every chart of `records` into `out_dir/plots/`; returns the files written (SVG and PNG
 /// of each chart). Charts without data (no records) are still drawn, empty, so the report always
-/// has the same files.
+/// has the same files. The obstacle-count charts draw the scenarios of generated families only,
+/// a panel per family when there are several ([`grid::family_rows`]); they are left out when
+/// every record is of another scenario (a MovingAI or imported map), which gets its per-map,
+/// per-bucket chart instead ([`buckets`]).
 pub fn draw_all(records: &[RunRecord], out_dir: &Path) -> Result<Vec<PathBuf>, ReportError> {
     let dir = out_dir.join("plots");
-    let rows = pooled(records);
     let planners = planner_names(records);
+    let generated: Vec<RunRecord> = records
+        .iter()
+        .filter(|r| crate::maps::generated(&r.family))
+        .cloned()
+        .collect();
     let mut files = Vec::new();
-    files.extend(render(
-        &runtime_chart(&rows, &planners),
-        &dir.join("fig14_runtime"),
-    )?);
-    files.extend(render(
-        &Single(optimality_panel(&rows, &planners)),
-        &dir.join("optimality"),
-    )?);
-    files.extend(render(
-        &Single(success_panel(&rows, &planners)),
-        &dir.join("success"),
-    )?);
-    files.extend(render(
-        &Single(handled_panel(&rows, &planners)),
-        &dir.join("handled"),
-    )?);
-    files.extend(render(
-        &quality::quality_chart(&rows, &planners),
-        &dir.join("quality"),
-    )?);
+    if !generated.is_empty() || records.is_empty() {
+        files.extend(count_charts(&generated, &planners, &dir)?);
+    }
     if let Some(panel) = profile_panel(records, &planners) {
         files.extend(render(&Single(panel), &dir.join("profile"))?);
     }
     let boxes = boxplot::QueryBoxes::new(records, &planners);
     files.extend(render(&boxes, &dir.join("query_box"))?);
+    files.extend(buckets::draw(records, &planners, &dir)?);
+    Ok(files)
+}
+
+/// The charts against the obstacle count of `records` (all of generated families) into `dir`.
+fn count_charts(
+    records: &[RunRecord],
+    planners: &[String],
+    dir: &Path,
+) -> Result<Vec<PathBuf>, ReportError> {
+    let groups = grid::family_rows(records);
+    let mut files = Vec::new();
+    let runtime = per_family(&groups, |rows| {
+        let Pair(total, parts) = runtime_chart(rows, planners);
+        vec![total, parts]
+    });
+    files.extend(render(&runtime, &dir.join("fig14_runtime"))?);
+    let optimality = per_family(&groups, |rows| vec![optimality_panel(rows, planners)]);
+    files.extend(render(&optimality, &dir.join("optimality"))?);
+    let success = per_family(&groups, |rows| vec![success_panel(rows, planners)]);
+    files.extend(render(&success, &dir.join("success"))?);
+    let handled = per_family(&groups, |rows| vec![handled_panel(rows, planners)]);
+    files.extend(render(&handled, &dir.join("handled"))?);
+    let quality = per_family(&groups, |rows| {
+        let Pair(clearance, turning) = quality::quality_chart(rows, planners);
+        vec![clearance, turning]
+    });
+    files.extend(render(&quality, &dir.join("quality"))?);
     Ok(files)
 }
 
@@ -173,6 +199,8 @@ pub(super) fn series_of(
             band,
             dashed: stat.dashed,
             marker: Some(planner_marker(p)),
+            x_text: "{} obstacles".into(),
+            marker_every: 1,
         });
     }
     out
@@ -269,7 +297,8 @@ fn optimality_panel(rows: &[SummaryRow], planners: &[String]) -> Panel {
 /// The performance profile ([`crate::paired::profile`]): per planner, the share of decided
 /// queries solved within ratio tau of the optimum, tau from 1 to the largest ratio seen (at most
 /// 3); failures are never within, so a curve ends below 1 by its failure share. Each legend
-/// entry gives the queries its curve rests on.
+/// entry and each marker's hover text gives the queries its curve rests on; the markers are
+/// hollow when that is under ten, as in every chart.
 fn profile_panel(records: &[RunRecord], planners: &[String]) -> Option<Panel> {
     let worst = records
         .iter()
@@ -293,13 +322,15 @@ fn profile_panel(records: &[RunRecord], planners: &[String]) -> Option<Panel> {
         series.push(Series {
             name: format!("{p} (n = {decided})"),
             colour: planner_colour(p, k),
+            samples: vec![decided as u64; points.len()],
             points,
-            samples: Vec::new(),
-            what: String::new(),
+            what: "share within tau".into(),
             unit: String::new(),
             band: Vec::new(),
             dashed: false,
-            marker: None,
+            marker: Some(planner_marker(p)),
+            x_text: "tau {}".into(),
+            marker_every: PROFILE_MARK_EVERY,
         });
     }
     (!series.is_empty()).then(|| Panel {
@@ -309,10 +340,14 @@ fn profile_panel(records: &[RunRecord], planners: &[String]) -> Option<Panel> {
         count_x: false,
         log_y: false,
         y_range: Some((0.0, 1.05)),
-        dodge: false,
+        dodge: true,
         series,
     })
 }
+
+/// The profile's curves have a marker (with its hover text) every this many of their 201
+/// points, so they read like the other charts without a marker crowding every step.
+const PROFILE_MARK_EVERY: usize = 20;
 
 fn success_panel(rows: &[SummaryRow], planners: &[String]) -> Panel {
     let stat = Stat {
@@ -373,6 +408,8 @@ fn handled_panel(rows: &[SummaryRow], planners: &[String]) -> Panel {
         band: Vec::new(),
         dashed: true,
         marker: None,
+        x_text: "{} obstacles".into(),
+        marker_every: 1,
     });
     Panel {
         title: "Obstacle regions dealt with (mean over runs; paper Fig. 15)".into(),
