@@ -118,15 +118,19 @@ pub fn map_section(rows: &[BucketRow]) -> String {
     let mut maps: Vec<&str> = rows.iter().map(|r| r.map.as_str()).collect();
     maps.dedup();
     for map in maps {
+        let mine: Vec<&BucketRow> = rows.iter().filter(|r| r.map == map).collect();
+        let open = if mine.len() <= OPEN_ROWS { " open" } else { "" };
         let _ = write!(
             s,
-            "<h3>{}</h3><table><tr><th>bucket</th><th>planner</th><th>runs</th>\
+            "<h3>{}</h3><details{open}><summary>{} rows: bucket x planner</summary>\
+             <table><tr><th>bucket</th><th>planner</th><th>runs</th>\
              <th>success [Wilson 95%]</th><th>median ratio</th><th>max ratio</th>\
              <th>ratios (n)</th><th>median length / .scen optimum</th>\
              <th>median time ms</th></tr>",
-            escape(map)
+            escape(map),
+            mine.len()
         );
-        for r in rows.iter().filter(|r| r.map == map) {
+        for r in mine {
             let success = r.success_rate.map_or("n/a".into(), |v| {
                 format!("{v:.3} [{:.3}, {:.3}]", r.success_ci.0, r.success_ci.1)
             });
@@ -144,10 +148,14 @@ pub fn map_section(rows: &[BucketRow]) -> String {
                 num(r.time_median),
             );
         }
-        s += "</table>\n";
+        s += "</table></details>\n";
     }
     s
 }
+
+/// A map's table with at most this many rows is shown open; a longer one starts folded, so the
+/// charts after it stay in reach.
+const OPEN_ROWS: usize = 40;
 
 /// Three significant digits, or `-`.
 fn num(x: Option<f64>) -> String {

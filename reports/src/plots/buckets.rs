@@ -1,5 +1,5 @@
 //! `maps/<map>`: one chart per map of no generated family whose queries have `.scen` buckets
-//! (MovingAI): the bucket against the median (solid) and worst (dashed) length ratio, the
+//! (MovingAI), two panels to a row: the bucket against the median (solid) and worst (dashed) length ratio, the
 //! success rate with its Wilson band, and the median time (log y), one line per planner, in the
 //! planner's colour and marker ([`crate::maps::bucket_rows`] gives the numbers).
 
