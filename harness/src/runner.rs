@@ -30,6 +30,8 @@ pub struct SweepItem {
     pub obstacles: usize,
     /// Per query, the `.scen` file's optimal length (MovingAI only).
     pub scen_optimal: Vec<Option<f64>>,
+    /// Per query, the `.scen` row's difficulty bucket (MovingAI only).
+    pub scen_bucket: Vec<Option<u32>>,
     /// Where a MovingAI row's endpoints sit, which decides the planner its `.scen` length is
     /// checked against (centres: the catalogue's octile grid planner; corners: the reference).
     pub endpoints: Endpoints,
@@ -43,6 +45,7 @@ impl SweepItem {
     pub fn new(scenario: Scenario, obstacles: usize) -> SweepItem {
         SweepItem {
             scen_optimal: vec![None; scenario.queries.len()],
+            scen_bucket: vec![None; scenario.queries.len()],
             scenario: Arc::new(scenario),
             obstacles,
             endpoints: Endpoints::Centres,
@@ -508,6 +511,7 @@ impl Context<'_> {
             turn_max_rad: None,
             fallbacks: 0,
             robot_radius: self.robot_radius,
+            scen_bucket: self.item.scen_bucket.get(q).copied().flatten(),
         };
         RunOutput { record, path: None }
     }

@@ -205,7 +205,7 @@ pub fn build_items(cfg: &SweepConfig, base: &Path) -> Result<Vec<SweepItem>, Err
 /// A MovingAI map and its `.scen` rows as one sweep item: start and goal at the centres of their
 /// cells, or with [`Endpoints::Corners`] at the cells' integer top-left corners (GPPC's
 /// any-angle convention, `(x, H - y)`; `x` may then be `W` and `y` be `H`), the file's optimal
-/// length kept as `scen_optimal`. The scenario id is
+/// length kept as `scen_optimal` and its bucket as `scen_bucket`. The scenario id is
 /// `movingai-<map file stem>`, kept as it is (files named after it are escaped, so `m.1` and
 /// `m_1` stay apart); a stem breaking the id rules is an error naming the map file.
 pub fn movingai_item(
@@ -262,6 +262,7 @@ pub fn movingai_item(
         })?;
     let mut item = SweepItem::new(scenario, obstacles);
     item.scen_optimal = rows.iter().map(|r| Some(r.optimal)).collect();
+    item.scen_bucket = rows.iter().map(|r| u32::try_from(r.bucket).ok()).collect();
     item.endpoints = endpoints;
     Ok(item)
 }

@@ -204,6 +204,10 @@ pub struct RunRecord {
     /// The radius of the disc robot planned for (0: a point robot, and in older files).
     #[serde(default)]
     pub robot_radius: f64,
+    /// The difficulty bucket of the query's MovingAI `.scen` row (its first column); empty for
+    /// queries not read from a `.scen` file, and in older files.
+    #[serde(default)]
+    pub scen_bucket: Option<u32>,
 }
 
 /// Reads a counter that may be left empty: empty is 0.
@@ -223,7 +227,7 @@ impl RunRecord {
 }
 
 /// The `runs.csv` column names, in order.
-pub const COLUMNS: [&str; 39] = [
+pub const COLUMNS: [&str; 40] = [
     "scenario",
     "family",
     "obstacles",
@@ -263,6 +267,7 @@ pub const COLUMNS: [&str; 39] = [
     "turn_max_rad",
     "fallbacks",
     "robot_radius",
+    "scen_bucket",
 ];
 
 /// Columns that a `runs.csv` written by an earlier version may lack: each is a trailing field
@@ -279,6 +284,7 @@ pub const ADDED_COLUMNS: &[&str] = &[
     "turn_max_rad",
     "fallbacks",
     "robot_radius",
+    "scen_bucket",
 ];
 
 /// True when `header` is [`COLUMNS`] in order, with at most the [`ADDED_COLUMNS`] left out.
@@ -474,6 +480,7 @@ mod tests {
             turn_max_rad: Some(0.25),
             fallbacks: 0,
             robot_radius: 0.0,
+            scen_bucket: Some(3),
         }
     }
 

@@ -56,5 +56,6 @@ pub fn record(
         turn_max_rad: None,
         fallbacks: 0,
         robot_radius: 0.0,
+        scen_bucket: None,
     }
 }
