@@ -507,7 +507,7 @@ mod tests {
         std::fs::create_dir_all(&dir).unwrap();
         let path = dir.join("runs.csv");
         let mut text = COLUMNS.join(",") + "\n";
-        text += "s,f,5,1,1,0,astar,flying,,1,1,1,2,0,0,1,1,1,1,1,0,0,0,0,0,0,,0,,,ok,,,,,,\n";
+        text += "s,f,5,1,1,0,astar,flying,,1,1,1,2,0,0,1,1,1,1,1,0,0,0,0,0,0,,0,,,ok,,,,,,,0\n";
         std::fs::write(&path, text).unwrap();
         let err = read_runs(&path).unwrap_err().to_string();
         assert!(err.contains("runs.csv:2: status:"), "{err}");
