@@ -34,7 +34,7 @@ pub fn draw(
             .collect();
         let stem = dir.join("maps").join(scenarios::files::file_stem(map));
         files.extend(render(
-            &Grid::new(panels(map, &mine, planners), 3, 3),
+            &Grid::new(panels(map, &mine, planners), 2, 3),
             &stem,
         )?);
     }
