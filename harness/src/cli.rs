@@ -24,6 +24,9 @@ pub enum Command {
     Gen(GenArgs),
     /// Run every scenario line of a MovingAI .map/.scen pair.
     Movingai(MovingAiArgs),
+    /// Import a ROS map (.yaml), an image (.png/.pgm) or a polygon file (.geojson/.json/.wkt)
+    /// as a scenario file with queries.
+    Import(ImportArgs),
     /// Join shard folders into one run folder.
     Merge(MergeArgs),
     /// Re-draw summary, plots and index.html of a run folder from its records.
@@ -254,6 +257,53 @@ pub struct MovingAiArgs {
     /// the rest.
     #[arg(long)]
     pub resume: bool,
+}
+
+/// `pathbench import`.
+#[derive(Debug, Args)]
+pub struct ImportArgs {
+    /// The map: a ROS map_server YAML (.yaml/.yml), an image (.png/.pgm) or polygons
+    /// (.geojson/.json/.wkt); the extension chooses the format.
+    pub file: PathBuf,
+    /// Random start/goal pairs to draw, 1 to 10000 (ignored with --queries-file).
+    #[arg(long, default_value_t = 20)]
+    pub queries: usize,
+    /// Seed of the random pairs.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// The smallest start-goal distance, world units (metres for ROS maps) [default: a quarter
+    /// of the diagonal of the free cells' bounding box].
+    #[arg(long)]
+    pub min_distance: Option<f64>,
+    /// Given pairs instead of random ones: one `sx sy gx gy` a line, in the map's frame.
+    #[arg(long, conflicts_with_all = ["min_distance"])]
+    pub queries_file: Option<PathBuf>,
+    /// ROS maps: what unknown cells become.
+    #[arg(long, default_value = "occupied", value_parser = ["free", "occupied"])]
+    pub unknown: String,
+    /// ROS maps: rotate the world by the origin's yaw (without it the yaw is only recorded).
+    #[arg(long)]
+    pub apply_yaw: bool,
+    /// Plain images: pixels darker than this brightness (0 black, 1 white) are occupied.
+    #[arg(long, default_value_t = 0.5)]
+    pub threshold: f64,
+    /// Plain images: the side of a pixel [default: 1]; polygon files: the grid cell size
+    /// [default: the longer workspace side / 200].
+    #[arg(long)]
+    pub resolution: Option<f64>,
+    /// Polygon files: the workspace x0,y0,x1,y1 in the file's coordinates [default: the
+    /// polygons' bounding box plus --margin].
+    #[arg(long, value_name = "X0,Y0,X1,Y1", allow_hyphen_values = true)]
+    pub workspace: Option<String>,
+    /// Polygon files: the margin around the bounding box [default: 5% of its longer side].
+    #[arg(long)]
+    pub margin: Option<f64>,
+    /// The largest estimated memory the world may need, MiB [default: 2048].
+    #[arg(long, value_name = "MB")]
+    pub max_memory: Option<u64>,
+    /// Output file [default: standard output].
+    #[arg(long)]
+    pub out: Option<PathBuf>,
 }
 
 /// `pathbench merge`.

@@ -163,6 +163,7 @@ impl Single<'_> {
             min_clearance: None,
             min_separation: None,
             movingai: self.movingai,
+            map_files: Vec::new(),
             external: Vec::new(),
             max_memory_mb: self.max_memory_mb,
         }

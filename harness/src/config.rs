@@ -20,6 +20,37 @@ pub struct MovingAiSpec {
     pub limit: Option<usize>,
 }
 
+/// An imported map to include in a sweep (`maps = [{ file = "...", queries = N }]`): a ROS
+/// map, an image or a polygon file, as `pathbench import` reads it.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MapSpec {
+    /// The map file (relative paths from the config's folder).
+    pub file: String,
+    /// Random start/goal pairs to draw.
+    pub queries: usize,
+    /// Their seed (the config's `seed` when absent).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seed: Option<u64>,
+    /// The smallest start-goal distance (`import --min-distance`'s default when absent).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub min_distance: Option<f64>,
+    /// ROS maps: `free` or `occupied` (the default) for unknown cells.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub unknown: Option<String>,
+    /// ROS maps: rotate the world by the origin's yaw.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub apply_yaw: bool,
+}
+
+/// A config's `maps`: the count of maps per (family, count), or a list of map files.
+#[derive(Debug, Deserialize)]
+#[serde(untagged)]
+enum MapsField {
+    Count(usize),
+    Files(Vec<MapSpec>),
+}
+
 /// A planner run as a child process (`--external NAME=COMMAND`, or `[[external]]` in a config).
 #[derive(Debug, Clone, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -92,6 +123,9 @@ pub struct SweepConfig {
     /// MovingAI benchmarks to run too.
     #[serde(default)]
     pub movingai: Vec<MovingAiSpec>,
+    /// Imported maps to run too (a config's `maps = [...]` list).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub map_files: Vec<MapSpec>,
     /// Planners run as child processes; `planners` names the ones to run.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub external: Vec<ExternalEntry>,
@@ -110,7 +144,7 @@ struct ConfigFile {
     name: Option<String>,
     families: Option<Vec<String>>,
     obstacles: Option<Vec<usize>>,
-    maps: Option<usize>,
+    maps: Option<MapsField>,
     queries: Option<usize>,
     repeats: Option<u32>,
     seed: Option<u64>,
@@ -251,6 +285,7 @@ impl SweepConfig {
             min_clearance: None,
             min_separation: None,
             movingai: Vec::new(),
+            map_files: Vec::new(),
             external: Vec::new(),
             max_memory_mb: None,
         };
@@ -401,11 +436,14 @@ impl SweepConfig {
         if self.planners.is_empty() {
             return Err(Error::config("planners", "at least one planner is needed"));
         }
-        if self.families.is_empty() && self.movingai.is_empty() {
+        if self.families.is_empty() && self.movingai.is_empty() && self.map_files.is_empty() {
             return Err(Error::config(
                 "families",
-                "at least one family (or a movingai entry) is needed",
+                "at least one family (or a movingai or maps entry) is needed",
             ));
+        }
+        for spec in &self.map_files {
+            limits::check_count("maps.queries", spec.queries, MAX_QUERIES)?;
         }
         if !self.families.is_empty() && (self.obstacles.is_empty() || self.maps == 0) {
             return Err(Error::config(
@@ -520,7 +558,11 @@ impl ConfigFile {
         set(&mut cfg.name, self.name);
         set(&mut cfg.families, self.families);
         set(&mut cfg.obstacles, self.obstacles);
-        set(&mut cfg.maps, self.maps);
+        match self.maps {
+            Some(MapsField::Count(n)) => cfg.maps = n,
+            Some(MapsField::Files(files)) => cfg.map_files = files,
+            None => {}
+        }
         set(&mut cfg.queries, self.queries);
         set(&mut cfg.repeats, self.repeats);
         set(&mut cfg.seed, self.seed);

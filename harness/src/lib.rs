@@ -8,6 +8,8 @@
 //! - [`commands`]: the subcommands `sweep`, `run`, `gen`, `movingai`.
 //! - [`config`]: presets, TOML configs and their validation.
 //! - [`error`]: [`Error`], why a command failed (file, line, field) and its exit code.
+//! - [`import`]: `import` (ROS maps, images, polygon files as scenario files) and a config's
+//!   `maps` entries.
 //! - [`sweep`]: scenarios of a config, shards, the parallel run with progress and the reports.
 //! - [`runner`]: per scenario, the exact reference, then each planner, each path validated.
 //! - [`execute`]: one planner on one world in its own thread: timing, panics, time limits.
@@ -35,6 +37,7 @@ pub mod config;
 pub mod error;
 pub mod execute;
 pub mod external;
+pub mod import;
 pub mod limits;
 pub mod manifest;
 pub mod merge;

@@ -99,6 +99,7 @@ fn dispatch(command: Option<Command>, stop: Arc<AtomicBool>, line: String) -> Re
         Command::Run(a) => commands::run(&a, stop, line).and_then(report_where),
         Command::Movingai(a) => commands::movingai(&a, stop, line).and_then(report_where),
         Command::Gen(a) => commands::gen_scenario(&a),
+        Command::Import(a) => crate::import::import(&a),
         Command::Merge(a) => {
             crate::merge::merge(&a.dirs, &a.out, a.allow_partial).and_then(report_where)
         }

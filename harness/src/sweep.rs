@@ -198,6 +198,10 @@ pub fn build_items(cfg: &SweepConfig, base: &Path) -> Result<Vec<SweepItem>, Err
             spec.limit,
         )?);
     }
+    for spec in &cfg.map_files {
+        let path = resolve(base, &spec.file);
+        items.push(crate::import::map_item(spec, &path, cfg.seed)?);
+    }
     for it in &items {
         scenarios::check_memory(&it.scenario.world, cfg.max_memory_mb())
             .map_err(|e| Error::usage(format!("{}: {e}", it.scenario.id)))?;

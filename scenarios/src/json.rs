@@ -7,7 +7,10 @@
 //!  "queries": [{"start": [x, y], "goal": [x, y]}, ...]}
 //! ```
 //!
-//! `holes` is optional and omitted when empty. Unknown fields are rejected, so a misspelt key is
+//! `holes` is optional and omitted when empty. `family` and `seed` are optional (a world
+//! imported or written by hand has neither; they read as `file` and 0), and so is `metadata`, a
+//! free-form object of where the world came from (an imported map's source, origin and yaw),
+//! written only when not empty. docs/scenario.schema.json is the JSON Schema. Unknown fields are rejected, so a misspelt key is
 //! an error rather than silently ignored. Reading goes through raw serde structs and then the
 //! validating constructors ([`World::from_rings`], [`Scenario::new`]); syntax and type errors
 //! carry serde_json's line and column (`FILE:LINE: column C: message`), validation errors the
@@ -56,8 +59,14 @@ pub fn parse_scenario(text: &str, file: &str) -> Result<Scenario, LoadError> {
             goal: point(q.goal),
         })
         .collect();
-    Scenario::new(raw.id, raw.family, raw.seed, world, queries).map_err(invalid)
+    let family = raw.family.unwrap_or_else(|| DEFAULT_FAMILY.to_string());
+    Scenario::new(raw.id, family, raw.seed.unwrap_or(0), world, queries)
+        .map(|s| s.with_metadata(raw.metadata))
+        .map_err(invalid)
 }
+
+/// The family of a scenario file that names none.
+pub const DEFAULT_FAMILY: &str = "file";
 
 /// Writes `scenario` as JSON to `path` (created or replaced) through a temporary file and a
 /// rename ([`write_atomic`]), so a reader never sees half a scenario.
@@ -76,6 +85,9 @@ pub fn to_json_string(scenario: &Scenario) -> String {
     out += &format!("  \"width\": {},\n", json(&world.width()));
     out += &format!("  \"height\": {},\n", json(&world.height()));
     out += &format!("  \"cell_size\": {},\n", json(&world.cell_size()));
+    if !scenario.metadata.is_empty() {
+        out += &format!("  \"metadata\": {},\n", json(&scenario.metadata));
+    }
     let obstacles = world.obstacles().iter().map(|ob| RawObstacle {
         vertices: raw_points(ob.outer()),
         holes: ob.holes().iter().map(|h| raw_points(h)).collect(),
@@ -93,11 +105,15 @@ pub fn to_json_string(scenario: &Scenario) -> String {
 #[serde(deny_unknown_fields)]
 struct RawScenario {
     id: String,
-    family: String,
-    seed: u64,
+    #[serde(default)]
+    family: Option<String>,
+    #[serde(default)]
+    seed: Option<u64>,
     width: f64,
     height: f64,
     cell_size: f64,
+    #[serde(default)]
+    metadata: crate::world::Metadata,
     obstacles: Vec<RawObstacle>,
     queries: Vec<RawQuery>,
 }
@@ -199,6 +215,20 @@ mod tests {
         let s = Scenario::new("e", "file", 0, world, vec![]).unwrap();
         let expected = "{\n  \"id\": \"e\",\n  \"family\": \"file\",\n  \"seed\": 0,\n  \"width\": 2.0,\n  \"height\": 3.0,\n  \"cell_size\": 0.5,\n  \"obstacles\": [],\n  \"queries\": []\n}\n";
         assert_eq!(to_json_string(&s), expected);
+    }
+
+    #[test]
+    fn family_and_seed_are_optional_and_metadata_round_trips() {
+        let text = r#"{"id": "m", "width": 2, "height": 2, "cell_size": 1,
+            "metadata": {"yaw": 3.14, "map": "m"}, "obstacles": [], "queries": []}"#;
+        let s = parse_scenario(text, "m.json").unwrap();
+        assert_eq!((s.family.as_str(), s.seed), (DEFAULT_FAMILY, 0));
+        assert_eq!(s.metadata["yaw"], 3.14);
+        let again = parse_scenario(&to_json_string(&s), "m.json").unwrap();
+        assert_eq!(again, s);
+        let bad = text.replace("\"metadata\": {\"yaw\": 3.14, \"map\": \"m\"}", "\"metadata\": 3");
+        let e = parse_scenario(&bad, "m.json").unwrap_err().to_string();
+        assert!(e.starts_with("m.json:2: column"), "{e}");
     }
 
     #[test]

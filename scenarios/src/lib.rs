@@ -14,6 +14,8 @@
 //! - [`json`]: the scenario JSON format of docs/design.md, read and written.
 //! - [`load_error`]: [`LoadError`], the error of every file reader (`FILE:LINE: FIELD: message`).
 //! - [`movingai`]: MovingAI `.map` and `.scen` benchmark files.
+//! - [`import`]: ROS `map_server` maps, plain images and GeoJSON/WKT polygon files as worlds,
+//!   with seeded random queries in one free component.
 //!
 //! World conventions (docs/design.md): y points up; obstacles may overlap one another and reach
 //! past the border; free space is the closed workspace minus the obstacles' interiors, and a path
@@ -23,6 +25,7 @@ pub mod contour;
 pub mod files;
 pub mod generators;
 pub mod grid;
+pub mod import;
 pub mod json;
 pub mod load_error;
 pub mod math;
@@ -37,5 +40,5 @@ pub use math::{Point, Vector};
 pub use obstacle::{Obstacle, PolygonError};
 pub use rasterise::rasterise;
 pub use world::{
-    DEFAULT_MAX_MEMORY_MB, Query, Scenario, World, WorldError, check_memory, memory_estimate,
+    DEFAULT_MAX_MEMORY_MB, Metadata, Query, Scenario, World, WorldError, check_memory, memory_estimate,
 };

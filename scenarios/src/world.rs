@@ -312,6 +312,10 @@ pub struct Query {
     pub goal: Point,
 }
 
+/// Free-form facts about where a scenario came from (an imported map's source file, origin,
+/// yaw...), kept in the scenario file's `metadata` object; planners never read it.
+pub type Metadata = serde_json::Map<String, serde_json::Value>;
+
 /// A world, its queries, and where it came from.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Scenario {
@@ -325,6 +329,8 @@ pub struct Scenario {
     pub world: World,
     /// The queries.
     pub queries: Vec<Query>,
+    /// Where it came from, beyond family and seed (empty for generated scenarios).
+    pub metadata: Metadata,
 }
 
 impl Scenario {
@@ -359,7 +365,14 @@ impl Scenario {
             seed,
             world,
             queries,
+            metadata: Metadata::new(),
         })
+    }
+
+    /// The scenario with `metadata` as its metadata.
+    pub fn with_metadata(mut self, metadata: Metadata) -> Self {
+        self.metadata = metadata;
+        self
     }
 }
 

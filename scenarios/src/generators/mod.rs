@@ -42,7 +42,7 @@ mod place;
 mod queries;
 mod random;
 pub mod rectangles;
-mod rng;
+pub(crate) mod rng;
 pub mod separated_rectangles;
 mod shapes;
 pub mod traps;
