@@ -65,7 +65,11 @@ pub fn import_scenario(
     if queries.file.is_none() {
         metadata.insert("query_seed".into(), json!(queries.seed));
     }
-    let seed = if queries.file.is_some() { 0 } else { queries.seed };
+    let seed = if queries.file.is_some() {
+        0
+    } else {
+        queries.seed
+    };
     let scenario = Scenario::new(&imported.name, imported.format, seed, imported.world, qs)
         .map_err(|e| match (&e, &queries.file) {
             (scenarios::WorldError::Query { .. }, Some(file)) => Error::input(file, e.to_string()),
@@ -93,11 +97,7 @@ fn note_yaw(path: &Path, imported: &Imported, opts: &ImportOptions) {
 
 /// The import options of the `import` flags.
 fn options(args: &ImportArgs) -> Result<ImportOptions, Error> {
-    let workspace = args
-        .workspace
-        .as_deref()
-        .map(parse_workspace)
-        .transpose()?;
+    let workspace = args.workspace.as_deref().map(parse_workspace).transpose()?;
     Ok(ImportOptions {
         unknown: Unknown::from_name(&args.unknown)
             .ok_or_else(|| Error::config("--unknown", "expected free or occupied"))?,
@@ -116,8 +116,12 @@ fn parse_workspace(text: &str) -> Result<[f64; 4], Error> {
         .map(|s| s.trim().parse::<f64>())
         .collect::<Result<_, _>>()
         .map_err(|e| Error::config("--workspace", format!("`{text}`: {e}")))?;
-    <[f64; 4]>::try_from(v)
-        .map_err(|v| Error::config("--workspace", format!("expected x0,y0,x1,y1, got {} numbers", v.len())))
+    <[f64; 4]>::try_from(v).map_err(|v| {
+        Error::config(
+            "--workspace",
+            format!("expected x0,y0,x1,y1, got {} numbers", v.len()),
+        )
+    })
 }
 
 /// `pathbench import FILE`: the scenario JSON, to `--out` or standard output.
@@ -158,8 +162,12 @@ pub fn import(args: &ImportArgs) -> Result<(), Error> {
 pub fn map_item(spec: &MapSpec, path: &Path, default_seed: u64) -> Result<SweepItem, Error> {
     let unknown = match spec.unknown.as_deref() {
         None => Unknown::Occupied,
-        Some(name) => Unknown::from_name(name.trim())
-            .ok_or_else(|| Error::config("maps.unknown", format!("`{name}`: expected free or occupied")))?,
+        Some(name) => Unknown::from_name(name.trim()).ok_or_else(|| {
+            Error::config(
+                "maps.unknown",
+                format!("`{name}`: expected free or occupied"),
+            )
+        })?,
     };
     let opts = ImportOptions {
         unknown,

@@ -226,7 +226,10 @@ mod tests {
         assert_eq!(s.metadata["yaw"], 3.14);
         let again = parse_scenario(&to_json_string(&s), "m.json").unwrap();
         assert_eq!(again, s);
-        let bad = text.replace("\"metadata\": {\"yaw\": 3.14, \"map\": \"m\"}", "\"metadata\": 3");
+        let bad = text.replace(
+            "\"metadata\": {\"yaw\": 3.14, \"map\": \"m\"}",
+            "\"metadata\": 3",
+        );
         let e = parse_scenario(&bad, "m.json").unwrap_err().to_string();
         assert!(e.starts_with("m.json:2: column"), "{e}");
     }

@@ -40,5 +40,6 @@ pub use math::{Point, Vector};
 pub use obstacle::{Obstacle, PolygonError};
 pub use rasterise::rasterise;
 pub use world::{
-    DEFAULT_MAX_MEMORY_MB, Metadata, Query, Scenario, World, WorldError, check_memory, memory_estimate,
+    DEFAULT_MAX_MEMORY_MB, Metadata, Query, Scenario, World, WorldError, check_memory,
+    memory_estimate,
 };

@@ -84,6 +84,7 @@ impl GalleryItem {
     {
         let world = &self.scenario.world;
         let (w, h) = (world.width(), world.height());
+        let (units, offset) = map_frame(&self.scenario.metadata);
         // Keep the aspect ratio: shrink the longer side's margin.
         // Plot area = map area - margins - label areas - caption (about 35 px).
         let side = (MAP_PX - 120) as f64;
@@ -101,14 +102,22 @@ impl GalleryItem {
             .margin_top(10)
             .margin_right((MAP_PX as f64 - 50.0 - pw).max(10.0) as u32)
             .margin_bottom((MAP_PX as f64 - 75.0 - ph).max(10.0) as u32)
-            .x_label_area_size(30)
-            .y_label_area_size(40)
+            .x_label_area_size(if units.is_some() { 45 } else { 30 })
+            .y_label_area_size(if units.is_some() { 60 } else { 40 })
             .build_cartesian_2d(0.0..w, 0.0..h)?;
-        chart
-            .configure_mesh()
-            .disable_mesh()
-            .label_style(text(13))
-            .draw()?;
+        // Axis labels in the map's own frame (world point + offset), with its units.
+        let (ox, oy) = offset;
+        let x_label = |v: &f64| format!("{}", round_label(v + ox));
+        let y_label = |v: &f64| format!("{}", round_label(v + oy));
+        let mut mesh = chart.configure_mesh();
+        mesh.disable_mesh().label_style(text(13));
+        if offset != (0.0, 0.0) {
+            mesh.x_label_formatter(&x_label).y_label_formatter(&y_label);
+        }
+        if let Some(u) = units {
+            mesh.x_desc(format!("x ({u})")).y_desc(format!("y ({u})"));
+        }
+        mesh.draw()?;
         if let Some((cols, rows, heights)) = &self.heights {
             let runs = shading::runs(*cols, *rows, heights, world.cell_size());
             chart.draw_series(runs.iter().map(|r| {
@@ -236,3 +245,22 @@ impl GalleryItem {
 
 const START: RGBColor = RGBColor(0, 150, 0);
 const GOAL: RGBColor = RGBColor(190, 0, 190);
+
+/// The units and the offset to the map's own frame an imported scenario's metadata records
+/// (`units`, `offset`); none and `(0, 0)` for other scenarios.
+fn map_frame(meta: &scenarios::Metadata) -> (Option<&str>, (f64, f64)) {
+    let units = meta.get("units").and_then(|u| u.as_str());
+    let at = |k: usize| {
+        meta.get("offset")
+            .and_then(|o| o.get(k))
+            .and_then(|v| v.as_f64())
+            .unwrap_or(0.0)
+    };
+    (units, (at(0), at(1)))
+}
+
+/// An axis value rounded to 4 significant decimals, so an offset does not print as
+/// `25.900000000000002`.
+fn round_label(v: f64) -> f64 {
+    (v * 1e4).round() / 1e4
+}

@@ -62,7 +62,10 @@ pub fn read_grey(path: &Path) -> Result<GreyImage, LoadError> {
         return Err(bad("width", msg));
     }
     if width == 0 || height == 0 {
-        return Err(bad("width", format!("the image is {width} x {height} pixels")));
+        return Err(bad(
+            "width",
+            format!("the image is {width} x {height} pixels"),
+        ));
     }
     let mut reader = open(path)?;
     let mut limits = Limits::default();
@@ -220,7 +223,11 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let p = write(dir.path(), "b.pgm", b"P5 2 1 255\n\x00\xff");
         assert_eq!(read_grey(&p).unwrap().brightness, vec![0.0, 1.0]);
-        let p = write(dir.path(), "c.pgm", b"P5\n# c\n2 1\n65535\n\x00\x00\xff\xff");
+        let p = write(
+            dir.path(),
+            "c.pgm",
+            b"P5\n# c\n2 1\n65535\n\x00\x00\xff\xff",
+        );
         assert_eq!(read_grey(&p).unwrap().brightness, vec![0.0, 1.0]);
     }
 
@@ -229,7 +236,10 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let p = write(dir.path(), "h.pgm", b"P5\n100000 100000\n255\n\x00");
         let err = read_grey(&p).unwrap_err().to_string();
-        assert!(err.contains("h.pgm: width: 100000 pixels is more than"), "{err}");
+        assert!(
+            err.contains("h.pgm: width: 100000 pixels is more than"),
+            "{err}"
+        );
     }
 
     #[test]
@@ -251,6 +261,9 @@ mod tests {
         let imp = import_plain(&p, &opts).unwrap();
         assert_eq!((imp.world.width(), imp.world.height()), (1.0, 1.0));
         assert_eq!(imp.world.obstacles().len(), 1);
-        assert_eq!(imp.world.obstacles()[0].bbox().0, crate::Point::new(0.0, 0.5));
+        assert_eq!(
+            imp.world.obstacles()[0].bbox().0,
+            crate::Point::new(0.0, 0.5)
+        );
     }
 }

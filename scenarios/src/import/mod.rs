@@ -199,11 +199,18 @@ pub(crate) fn rotate_world(world: &World, yaw: f64) -> Result<(World, [f64; 2]),
         corners.iter().map(|p| p.y).fold(f64::INFINITY, f64::min),
     );
     let hi = Point::new(
-        corners.iter().map(|p| p.x).fold(f64::NEG_INFINITY, f64::max),
-        corners.iter().map(|p| p.y).fold(f64::NEG_INFINITY, f64::max),
+        corners
+            .iter()
+            .map(|p| p.x)
+            .fold(f64::NEG_INFINITY, f64::max),
+        corners
+            .iter()
+            .map(|p| p.y)
+            .fold(f64::NEG_INFINITY, f64::max),
     );
     let shift = |p: Point| Point::new(p.x - lo.x, p.y - lo.y);
-    let move_ring = |ring: &[Point]| -> Vec<Point> { ring.iter().map(|&p| shift(rot(p))).collect() };
+    let move_ring =
+        |ring: &[Point]| -> Vec<Point> { ring.iter().map(|&p| shift(rot(p))).collect() };
     let mut obstacles = Vec::with_capacity(world.obstacles().len() + 4);
     for ob in world.obstacles() {
         let holes = ob.holes().iter().map(|h| move_ring(h)).collect();

@@ -47,7 +47,10 @@ pub fn import(path: &Path, opts: &ImportOptions) -> Result<Imported, LoadError> 
         flatten(geometry, &label, &mut polygons).map_err(|(l, m)| invalid(&l, m))?;
     }
     if polygons.is_empty() {
-        return Err(invalid("geometry", "holds no Polygon or MultiPolygon".into()));
+        return Err(invalid(
+            "geometry",
+            "holds no Polygon or MultiPolygon".into(),
+        ));
     }
     let mut rings = Vec::with_capacity(polygons.len());
     for (label, polygon) in &polygons {
@@ -78,7 +81,8 @@ pub fn import(path: &Path, opts: &ImportOptions) -> Result<Imported, LoadError> 
             .map_err(|e| invalid(&label, e.to_string()))?;
         obstacles.push(ob);
     }
-    let world = World::new(w, h, cell, obstacles).map_err(|e| invalid("--resolution", e.to_string()))?;
+    let world =
+        World::new(w, h, cell, obstacles).map_err(|e| invalid("--resolution", e.to_string()))?;
     world
         .check_obstacle_sizes()
         .map_err(|e| invalid("geometry", e.to_string()))?;
@@ -97,7 +101,12 @@ pub fn import(path: &Path, opts: &ImportOptions) -> Result<Imported, LoadError> 
 /// The geometries of a GeoJSON text, each with the JSON path that names it in errors.
 fn read_geojson(text: &str, file: &str) -> Result<Vec<(String, Geometry)>, LoadError> {
     let doc: geojson::GeoJson = serde_json::from_str(text).map_err(|e| {
-        LoadError::parse(file, e.line(), format!("column {}", e.column()), strip_position(&e))
+        LoadError::parse(
+            file,
+            e.line(),
+            format!("column {}", e.column()),
+            strip_position(&e),
+        )
     })?;
     let convert = |label: String, g: geojson::Geometry| {
         Geometry::<f64>::try_from(g)
@@ -185,7 +194,12 @@ fn points(ring: &LineString) -> Vec<Point> {
 
 /// The bounding box of the rings' vertices plus `margin` (5% of its longer side by default).
 fn bounding_box(rings: &[(String, Vec<Point>, Vec<Vec<Point>>)], margin: Option<f64>) -> [f64; 4] {
-    let mut b = [f64::INFINITY, f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY];
+    let mut b = [
+        f64::INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::NEG_INFINITY,
+    ];
     for (_, outer, _) in rings {
         for p in outer {
             b = [b[0].min(p.x), b[1].min(p.y), b[2].max(p.x), b[3].max(p.y)];
@@ -210,7 +224,10 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let p = dir.path().join(name);
         std::fs::write(&p, text).unwrap();
-        import(&p, opts).map_err(|e| e.to_string().replace(&dir.path().display().to_string(), "D"))
+        import(&p, opts).map_err(|e| {
+            e.to_string()
+                .replace(&dir.path().display().to_string(), "D")
+        })
     }
 
     const SQUARE_WITH_HOLE: &str = r#"{"type": "FeatureCollection", "features": [
@@ -253,7 +270,10 @@ mod tests {
     fn bad_polygon_files_name_the_feature() {
         let line = r#"{"type": "Feature", "properties": {}, "geometry": {"type": "LineString", "coordinates": [[0, 0], [1, 1]]}}"#;
         let e = import_text("l.geojson", line, &ImportOptions::default()).unwrap_err();
-        assert_eq!(e, "D/l.geojson: geometry: is a LineString; only Polygon and MultiPolygon become obstacles");
+        assert_eq!(
+            e,
+            "D/l.geojson: geometry: is a LineString; only Polygon and MultiPolygon become obstacles"
+        );
         let bow = "POLYGON((0 0,2 2,2 0,0 2,0 0))";
         let e = import_text("b.wkt", bow, &ImportOptions::default()).unwrap_err();
         assert!(e.starts_with("D/b.wkt: geometry: "), "{e}");

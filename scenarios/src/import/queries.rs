@@ -110,7 +110,10 @@ pub fn default_min_distance(world: &World) -> f64 {
     if lo.0 > hi.0 {
         return 0.0;
     }
-    let (dx, dy) = (f64::from(hi.0 - lo.0 + 1) * c, f64::from(hi.1 - lo.1 + 1) * c);
+    let (dx, dy) = (
+        f64::from(hi.0 - lo.0 + 1) * c,
+        f64::from(hi.1 - lo.1 + 1) * c,
+    );
     0.25 * dx.hypot(dy)
 }
 
@@ -187,10 +190,14 @@ pub fn read_queries_file(path: &Path, offset: [f64; 2]) -> Result<Vec<Query>, Lo
         }
         let mut v = [0.0; 4];
         for (n, w) in words.iter().enumerate() {
-            v[n] = w.parse::<f64>().ok().filter(|x| x.is_finite()).ok_or_else(|| {
-                let names = ["sx", "sy", "gx", "gy"];
-                LoadError::parse(&file, k + 1, names[n], format!("\"{w}\" is not a number"))
-            })?;
+            v[n] = w
+                .parse::<f64>()
+                .ok()
+                .filter(|x| x.is_finite())
+                .ok_or_else(|| {
+                    let names = ["sx", "sy", "gx", "gy"];
+                    LoadError::parse(&file, k + 1, names[n], format!("\"{w}\" is not a number"))
+                })?;
         }
         queries.push(Query {
             start: Point::new(v[0] - offset[0], v[1] - offset[1]),
@@ -198,7 +205,12 @@ pub fn read_queries_file(path: &Path, offset: [f64; 2]) -> Result<Vec<Query>, Lo
         });
     }
     if queries.is_empty() {
-        return Err(LoadError::parse(&file, 1, "query", "the file holds no query"));
+        return Err(LoadError::parse(
+            &file,
+            1,
+            "query",
+            "the file holds no query",
+        ));
     }
     Ok(queries)
 }
@@ -228,7 +240,10 @@ mod tests {
     fn an_impossible_distance_is_an_error() {
         let world = World::new(4.0, 4.0, 1.0, vec![]).unwrap();
         let e = random_queries(&world, 3, 1, 100.0).unwrap_err();
-        assert!(e.starts_with("found 0 of 3 pairs at least 100 apart"), "{e}");
+        assert!(
+            e.starts_with("found 0 of 3 pairs at least 100 apart"),
+            "{e}"
+        );
     }
 
     #[test]

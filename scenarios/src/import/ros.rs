@@ -95,16 +95,23 @@ impl MapYaml {
             let line = e.location().map_or(1, |l| l.line());
             LoadError::parse(&file, line, "yaml", e.to_string())
         })?;
-        let err = |field: &str, msg: String| LoadError::parse(&file, line_of(text, field), field, msg);
+        let err =
+            |field: &str, msg: String| LoadError::parse(&file, line_of(text, field), field, msg);
         let missing = |field: &str| err(field, "missing (map_server requires it)".into());
         let image = raw.image.ok_or_else(|| missing("image"))?;
         let resolution = raw.resolution.ok_or_else(|| missing("resolution"))?;
         if !(resolution.is_finite() && resolution > 0.0) {
-            return Err(err("resolution", format!("{resolution} is not a positive number")));
+            return Err(err(
+                "resolution",
+                format!("{resolution} is not a positive number"),
+            ));
         }
         let origin = raw.origin.ok_or_else(|| missing("origin"))?;
         let [x, y, yaw] = origin[..] else {
-            return Err(err("origin", format!("expected [x, y, yaw], got {} numbers", origin.len())));
+            return Err(err(
+                "origin",
+                format!("expected [x, y, yaw], got {} numbers", origin.len()),
+            ));
         };
         if ![x, y, yaw].iter().all(|v| v.is_finite()) {
             return Err(err("origin", "holds a number that is not finite".into()));
@@ -116,7 +123,10 @@ impl MapYaml {
         };
         let occupied_thresh = raw.occupied_thresh.unwrap_or(0.65);
         let free_thresh = raw.free_thresh.unwrap_or(0.196);
-        for (field, v) in [("occupied_thresh", occupied_thresh), ("free_thresh", free_thresh)] {
+        for (field, v) in [
+            ("occupied_thresh", occupied_thresh),
+            ("free_thresh", free_thresh),
+        ] {
             if !(0.0..=1.0).contains(&v) {
                 return Err(err(field, format!("{v} is not in [0, 1]")));
             }
@@ -227,7 +237,13 @@ pub fn import(path: &Path, opts: &ImportOptions) -> Result<Imported, LoadError> 
         })
         .collect();
     let image_file = yaml.image.display().to_string();
-    let world = raster_world(&occupied, img.width, img.height, yaml.resolution, &image_file)?;
+    let world = raster_world(
+        &occupied,
+        img.width,
+        img.height,
+        yaml.resolution,
+        &image_file,
+    )?;
     let [ox, oy, yaw] = yaml.origin;
     let (world, offset) = if opts.apply_yaw && yaw != 0.0 {
         let (rotated, shift) = rotate_world(&world, yaw).map_err(|message| LoadError::Invalid {
@@ -290,7 +306,10 @@ mod tests {
         let e = parse(&GOOD.replace("0.196", "-0.1")).unwrap_err();
         assert_eq!(e, "dir/m.yaml:6: free_thresh: -0.1 is not in [0, 1]");
         let e = parse(&GOOD.replace("0.65", "0.1")).unwrap_err();
-        assert_eq!(e, "dir/m.yaml:5: occupied_thresh: 0.1 is below free_thresh 0.196");
+        assert_eq!(
+            e,
+            "dir/m.yaml:5: occupied_thresh: 0.1 is below free_thresh 0.196"
+        );
     }
 
     #[test]
@@ -298,9 +317,15 @@ mod tests {
         let e = parse("resolution: 0.05\norigin: [0, 0, 0]\n").unwrap_err();
         assert!(e.starts_with("dir/m.yaml:1: image: missing"), "{e}");
         let e = parse(&GOOD.replace("[-1.0, 2.0, 0.0]", "[1, 2]")).unwrap_err();
-        assert_eq!(e, "dir/m.yaml:3: origin: expected [x, y, yaw], got 2 numbers");
+        assert_eq!(
+            e,
+            "dir/m.yaml:3: origin: expected [x, y, yaw], got 2 numbers"
+        );
         let e = parse(&format!("{GOOD}mode: fancy\n")).unwrap_err();
-        assert_eq!(e, "dir/m.yaml:7: mode: `fancy` is not trinary, scale or raw");
+        assert_eq!(
+            e,
+            "dir/m.yaml:7: mode: `fancy` is not trinary, scale or raw"
+        );
         let e = parse("image: [\n").unwrap_err();
         assert!(e.starts_with("dir/m.yaml:"), "{e}");
     }
@@ -311,13 +336,22 @@ mod tests {
         assert_eq!(y.classify(0.0, false), Cell::Occupied);
         assert_eq!(y.classify(254.0 / 255.0, false), Cell::Free);
         assert_eq!(y.classify(205.0 / 255.0, false), Cell::Unknown);
-        let n = MapYaml { negate: true, ..y.clone() };
+        let n = MapYaml {
+            negate: true,
+            ..y.clone()
+        };
         assert_eq!(n.classify(1.0, false), Cell::Occupied);
-        let r = MapYaml { mode: Mode::Raw, ..y.clone() };
+        let r = MapYaml {
+            mode: Mode::Raw,
+            ..y.clone()
+        };
         assert_eq!(r.classify(0.0, false), Cell::Free);
         assert_eq!(r.classify(100.0 / 255.0, false), Cell::Occupied);
         assert_eq!(r.classify(1.0, false), Cell::Unknown);
-        let s = MapYaml { mode: Mode::Scale, ..y };
+        let s = MapYaml {
+            mode: Mode::Scale,
+            ..y
+        };
         assert_eq!(s.classify(1.0, true), Cell::Unknown);
         assert_eq!(s.classify(1.0, false), Cell::Free);
     }
