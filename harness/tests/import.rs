@@ -118,7 +118,7 @@ fn a_yaw_is_kept_and_reported_and_applied_on_request() {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(stderr.contains("origin yaw 3.14 rad"), "{stderr}");
     let s: serde_json::Value = serde_json::from_slice(&out.stdout).unwrap();
-    assert_eq!(s["metadata"]["yaw"], 3.14);
+    assert_eq!(s["metadata"]["yaw"].to_string(), "3.14");
     assert_eq!(s["metadata"]["yaw_applied"], false);
     assert_eq!(s["metadata"]["offset"], serde_json::json!([25.9, 48.5]));
     let r = import_json(&[&map, "--queries", "2", "--apply-yaw"]);

@@ -220,14 +220,14 @@ mod tests {
     #[test]
     fn family_and_seed_are_optional_and_metadata_round_trips() {
         let text = r#"{"id": "m", "width": 2, "height": 2, "cell_size": 1,
-            "metadata": {"yaw": 3.14, "map": "m"}, "obstacles": [], "queries": []}"#;
+            "metadata": {"yaw": 2.5, "map": "m"}, "obstacles": [], "queries": []}"#;
         let s = parse_scenario(text, "m.json").unwrap();
         assert_eq!((s.family.as_str(), s.seed), (DEFAULT_FAMILY, 0));
-        assert_eq!(s.metadata["yaw"], 3.14);
+        assert_eq!(s.metadata["yaw"], 2.5);
         let again = parse_scenario(&to_json_string(&s), "m.json").unwrap();
         assert_eq!(again, s);
         let bad = text.replace(
-            "\"metadata\": {\"yaw\": 3.14, \"map\": \"m\"}",
+            "\"metadata\": {\"yaw\": 2.5, \"map\": \"m\"}",
             "\"metadata\": 3",
         );
         let e = parse_scenario(&bad, "m.json").unwrap_err().to_string();

@@ -83,10 +83,8 @@ pub fn read_grey(path: &Path) -> Result<GreyImage, LoadError> {
 fn open(path: &Path) -> Result<Reader<BufReader<std::fs::File>>, LoadError> {
     let io = |e: std::io::Error| LoadError::io(path.display(), &e);
     let mut reader = Reader::open(path).map_err(io)?;
-    if let Some(ext) = path.extension().and_then(|e| e.to_str()) {
-        if let Some(format) = ImageFormat::from_extension(ext) {
-            reader.set_format(format);
-        }
+    if let Some(format) = path.extension().and_then(ImageFormat::from_extension) {
+        reader.set_format(format);
     }
     reader.with_guessed_format().map_err(io)
 }

@@ -22,6 +22,9 @@ use crate::math::Point;
 use crate::obstacle::Obstacle;
 use crate::world::{Metadata, World};
 
+/// A polygon's label (its path in the file), outer ring and holes.
+type LabelledRings = (String, Vec<Point>, Vec<Vec<Point>>);
+
 /// Grid cells along the longer workspace side when no resolution is given.
 pub const DEFAULT_CELLS: f64 = 200.0;
 
@@ -193,7 +196,7 @@ fn points(ring: &LineString) -> Vec<Point> {
 }
 
 /// The bounding box of the rings' vertices plus `margin` (5% of its longer side by default).
-fn bounding_box(rings: &[(String, Vec<Point>, Vec<Vec<Point>>)], margin: Option<f64>) -> [f64; 4] {
+fn bounding_box(rings: &[LabelledRings], margin: Option<f64>) -> [f64; 4] {
     let mut b = [
         f64::INFINITY,
         f64::INFINITY,
