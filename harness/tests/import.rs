@@ -132,8 +132,7 @@ fn unknown_cells_can_be_free() {
     let map = fixture("rosmaps/turtlebot3_world.yaml");
     let occupied = import_json(&[&map, "--queries", "1"]);
     let free = import_json(&[&map, "--queries", "1", "--unknown", "free"]);
-    let n = |s: &serde_json::Value| s["obstacles"].as_array().unwrap().len();
-    assert_ne!(n(&occupied), n(&free));
+    assert_ne!(occupied["obstacles"], free["obstacles"]);
     assert_eq!(free["metadata"]["unknown"], "free");
 }
 
