@@ -108,6 +108,7 @@ impl GalleryItem {
     {
         let world = &self.scenario.world;
         let (w, h) = (world.width(), world.height());
+        let (units, (ox, oy)) = map_frame(&self.scenario.metadata);
         // Keep the aspect ratio: shrink the longer side's margin.
         // Plot area = map area - margins - label areas (45 and 55 px) - caption (about 35 px).
         let side = (MAP_PX - 135) as f64;
@@ -128,19 +129,21 @@ impl GalleryItem {
             .x_label_area_size(45)
             .y_label_area_size(55)
             .build_cartesian_2d(
-                ticks::linear(0.0..w, ticks::round_ticks(0.0, w, 8)),
-                ticks::linear(0.0..h, ticks::round_ticks(0.0, h, 8)),
+                ticks::linear(0.0..w, frame_ticks(ox, w)),
+                ticks::linear(0.0..h, frame_ticks(oy, h)),
             )?;
-        let x_format = AxisFormat::of(&ticks::round_ticks(0.0, w, 8));
-        let y_format = AxisFormat::of(&ticks::round_ticks(0.0, h, 8));
+        // Tick labels in the map's own frame (world point + offset), on round values there.
+        let x_format = AxisFormat::of(&ticks::round_ticks(ox, ox + w, 8));
+        let y_format = AxisFormat::of(&ticks::round_ticks(oy, oy + h, 8));
+        let unit = units.unwrap_or("world units");
         chart
             .configure_mesh()
             .disable_mesh()
-            .x_desc("x (world units)")
-            .y_desc("y (world units)")
+            .x_desc(format!("x ({unit})"))
+            .y_desc(format!("y ({unit})"))
             .axis_desc_style(text(14))
-            .x_label_formatter(&|v| x_format.label(*v))
-            .y_label_formatter(&|v| y_format.label(*v))
+            .x_label_formatter(&|v| x_format.label(round_label(*v + ox)))
+            .y_label_formatter(&|v| y_format.label(round_label(*v + oy)))
             .label_style(text(13))
             .draw()?;
         if let Some((cols, rows, heights)) = &self.heights {
@@ -284,3 +287,30 @@ impl GalleryItem {
 
 const START: RGBColor = RGBColor(0, 150, 0);
 const GOAL: RGBColor = RGBColor(190, 0, 190);
+
+/// The units and the offset to the map's own frame an imported scenario's metadata records
+/// (`units`, `offset`); none and `(0, 0)` for other scenarios.
+fn map_frame(meta: &scenarios::Metadata) -> (Option<&str>, (f64, f64)) {
+    let units = meta.get("units").and_then(|u| u.as_str());
+    let at = |k: usize| {
+        meta.get("offset")
+            .and_then(|o| o.get(k))
+            .and_then(|v| v.as_f64())
+            .unwrap_or(0.0)
+    };
+    (units, (at(0), at(1)))
+}
+
+/// Round ticks over the map frame's `offset..offset + size`, as world coordinates.
+fn frame_ticks(offset: f64, size: f64) -> Vec<f64> {
+    ticks::round_ticks(offset, offset + size, 8)
+        .into_iter()
+        .map(|t| t - offset)
+        .collect()
+}
+
+/// An axis value rounded to 4 significant decimals, so an offset does not print as
+/// `25.900000000000002`.
+fn round_label(v: f64) -> f64 {
+    (v * 1e4).round() / 1e4
+}
