@@ -11,6 +11,10 @@ pub struct Cli {
     /// What to do (without one, pathbench prints this help and exits 2).
     #[command(subcommand)]
     pub command: Option<Command>,
+    /// The OMPL driver that runs the ompl-* planners (built by `bash peers/ompl/build.sh` as
+    /// peers/ompl/build/pathbench-ompl) [default: $PATHBENCH_OMPL].
+    #[arg(long, global = true, value_name = "PATH")]
+    pub ompl_driver: Option<PathBuf>,
 }
 
 /// The subcommands.

@@ -167,10 +167,12 @@ pub fn our_planners() -> Vec<&'static str> {
 
 /// "unknown planner `name`", with a did-you-mean hint and the built-in names.
 pub fn unknown_planner(name: &str) -> String {
+    let mut known = all_planners();
+    known.extend(planners::ompl::names());
     format!(
         "unknown planner `{name}`{} (known: {})",
-        crate::suggest::hint(name, all_planners()),
-        all_planners().join(", ")
+        crate::suggest::hint(name, known.clone()),
+        known.join(", ")
     )
 }
 

@@ -51,6 +51,8 @@ pub enum Event {
         timing: Timing,
         /// Peak heap above the start of the call, bytes.
         peak_bytes: Option<u64>,
+        /// What an anytime planner reported of its last call ([`planners::Prepared::own_anytime`]).
+        anytime: Option<planners::Anytime>,
     },
 }
 
@@ -133,12 +135,14 @@ impl Job {
                             result: Ok(result),
                             timing,
                             peak_bytes,
+                            anytime: prepared.own_anytime(),
                         },
                         Err(payload) => Event::Queried {
                             index,
                             result: Err(panic_message(&payload)),
                             timing: Timing::default(),
                             peak_bytes: None,
+                            anytime: None,
                         },
                     };
                     if cancel::requested() || tx.send(event).is_err() {

@@ -39,6 +39,7 @@ pub mod limits;
 pub mod manifest;
 pub mod merge;
 pub mod metrics;
+pub mod ompl;
 pub mod output;
 pub mod pathbench;
 pub mod registry;

@@ -18,8 +18,9 @@ pub use scenarios::files::write_atomic;
 
 /// The files and folders a run folder holds besides `manifest.json`; finding one of them in a
 /// folder without a manifest means the folder is not pathbench's, and nothing is written there.
-const OUTPUT_NAMES: [&str; 6] = [
+const OUTPUT_NAMES: [&str; 7] = [
     "runs.csv",
+    "progress.csv",
     "paths.jsonl",
     "summary.csv",
     "index.html",
@@ -83,7 +84,14 @@ pub struct RecordSink<W: Write = File> {
     runs: W,
     paths: W,
     broken: bool,
+    /// The folder, where `progress.csv` is opened at the first run that has progress.
+    dir: PathBuf,
+    progress: Option<File>,
 }
+
+/// The header of `progress.csv`: an anytime planner's best cost over time, one line per
+/// improvement, keyed like its `runs.csv` row (with the run's seed).
+pub const PROGRESS_HEADER: &str = "scenario,query,planner,seed_run,time_s,best_cost";
 
 impl RecordSink<File> {
     /// Opens (appending) the two files in `dir`, repaired first ([`repair`]); the header is
@@ -105,6 +113,8 @@ impl<W: Write> RecordSink<W> {
             runs: wrap(append(runs_path)?),
             paths: wrap(append(dir.join("paths.jsonl"))?),
             broken: false,
+            dir: dir.to_path_buf(),
+            progress: None,
         };
         if fresh {
             let header = format!("{}\n", COLUMNS.join(","));
@@ -122,6 +132,57 @@ impl<W: Write> RecordSink<W> {
         let result = self.write_both(record, path);
         self.broken = result.is_err();
         result
+    }
+
+    /// Writes the `progress.csv` lines of one run (none when `progress` is empty), before its
+    /// record: [`repair`] drops the lines of a run that has no `runs.csv` row.
+    pub fn write_progress(
+        &mut self,
+        record: &RunRecord,
+        progress: &[(f64, f64)],
+    ) -> std::io::Result<()> {
+        if progress.is_empty() {
+            return Ok(());
+        }
+        if self.broken {
+            return Err(std::io::Error::other("an earlier write failed"));
+        }
+        let result = self.write_progress_lines(record, progress);
+        self.broken = result.is_err();
+        result
+    }
+
+    fn write_progress_lines(
+        &mut self,
+        record: &RunRecord,
+        progress: &[(f64, f64)],
+    ) -> std::io::Result<()> {
+        if self.progress.is_none() {
+            let path = self.dir.join("progress.csv");
+            let fresh = std::fs::metadata(&path).map_or(true, |m| m.len() == 0);
+            let mut f = OpenOptions::new().create(true).append(true).open(path)?;
+            if fresh {
+                f.write_all(format!("{PROGRESS_HEADER}\n").as_bytes())?;
+            }
+            self.progress = Some(f);
+        }
+        let mut w = csv::WriterBuilder::new()
+            .has_headers(false)
+            .from_writer(Vec::new());
+        let seed = record.seed_run.map(|s| s.to_string()).unwrap_or_default();
+        for (t, cost) in progress {
+            let (q, t, c) = (record.query.to_string(), t.to_string(), cost.to_string());
+            w.write_record([&record.scenario, &q, &record.planner, &seed, &t, &c])?;
+        }
+        let bytes = w
+            .into_inner()
+            .map_err(|e| std::io::Error::other(e.to_string()))?;
+        let f = self
+            .progress
+            .as_mut()
+            .ok_or_else(|| std::io::Error::other("no progress file"))?;
+        f.write_all(&bytes)?;
+        f.flush()
     }
 
     fn write_both(&mut self, record: &RunRecord, path: Option<&[Point]>) -> std::io::Result<()> {
@@ -176,6 +237,7 @@ pub fn repair(dir: &Path) -> std::io::Result<()> {
     let (runs, paths) = (dir.join("runs.csv"), dir.join("paths.jsonl"));
     truncate_partial_line(&runs)?;
     truncate_partial_line(&paths)?;
+    repair_progress(dir)?;
     if !paths.exists() {
         return Ok(());
     }
@@ -188,6 +250,61 @@ pub fn repair(dir: &Path) -> std::io::Result<()> {
     }
     let text: String = kept.into_iter().map(|(_, l)| l + "\n").collect();
     write_atomic(&paths, text.as_bytes())
+}
+
+/// Cuts `progress.csv`'s partial line and drops the lines of runs without a `runs.csv` row
+/// (written before an interruption cut the run short).
+fn repair_progress(dir: &Path) -> std::io::Result<()> {
+    let path = dir.join("progress.csv");
+    if !path.exists() {
+        return Ok(());
+    }
+    truncate_partial_line(&path)?;
+    let runs = dir.join("runs.csv");
+    let records = if std::fs::metadata(&runs).map_or(true, |m| m.len() == 0) {
+        Vec::new()
+    } else {
+        reports::read_runs(&runs).map_err(|e| std::io::Error::other(e.to_string()))?
+    };
+    let keys: HashSet<[String; 4]> = records.iter().map(progress_key).collect();
+    let mut reader = csv::ReaderBuilder::new()
+        .has_headers(true)
+        .from_path(&path)
+        .map_err(std::io::Error::other)?;
+    let mut all = 0;
+    let mut kept = Vec::new();
+    for row in reader.records() {
+        all += 1;
+        let Ok(row) = row else { continue };
+        let key = [0, 1, 2, 3].map(|k| row.get(k).unwrap_or_default().to_string());
+        if row.len() == 6 && keys.contains(&key) {
+            kept.push(row);
+        }
+    }
+    if kept.len() == all {
+        return Ok(());
+    }
+    let mut w = csv::WriterBuilder::new()
+        .has_headers(false)
+        .from_writer(format!("{PROGRESS_HEADER}\n").into_bytes());
+    for row in &kept {
+        w.write_record(row)?;
+    }
+    let bytes = w
+        .into_inner()
+        .map_err(|e| std::io::Error::other(e.to_string()))?;
+    write_atomic(&path, &bytes)
+}
+
+/// `scenario, query, planner, seed_run` of a record, as its `progress.csv` lines start.
+fn progress_key(r: &RunRecord) -> [String; 4] {
+    let seed = r.seed_run.map(|s| s.to_string()).unwrap_or_default();
+    [
+        r.scenario.clone(),
+        r.query.to_string(),
+        r.planner.clone(),
+        seed,
+    ]
 }
 
 /// Cuts a file back to its last complete line (a run killed mid-write leaves at most one).

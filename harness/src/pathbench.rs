@@ -65,6 +65,9 @@ impl Pathbench {
         quiet_planner_panics();
         let args: Vec<OsString> = args.into_iter().map(Into::into).collect();
         let cli = Cli::parse_from(args.iter().cloned());
+        if let Some(driver) = cli.ompl_driver {
+            crate::ompl::set_driver(driver);
+        }
         let stop = stop_on_ctrl_c();
         let command = args
             .iter()

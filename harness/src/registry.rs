@@ -76,10 +76,15 @@ fn added_planner(name: &str) -> Option<&'static Arc<dyn Planner>> {
     added().iter().find(|p| p.name() == name)
 }
 
-/// Whether `name` is a built-in or an added planner.
+/// Whether `name` is a built-in, an OMPL ([`crate::ompl`]) or an added planner.
 pub fn is_known(name: &str) -> bool {
-    planners::catalogue::find(name).is_some() || added_planner(name).is_some()
+    planners::catalogue::find(name).is_some()
+        || crate::ompl::is_ompl(name)
+        || added_planner(name).is_some()
 }
+
+/// How long an OMPL driver may take to answer `hello` when a spec is resolved outside a run.
+const OMPL_HELLO_LIMIT: Duration = Duration::from_secs(10);
 
 /// The planner a spec names (`astar`, `potential:k_rep=2,influence=4`), built-in or added,
 /// with its resolved settings; `None` for an unknown name, `Err` for keys it does not take or
@@ -89,6 +94,9 @@ pub fn resolve(spec: &str) -> Option<Result<Arc<dyn Planner>, String>> {
         Ok(parts) => parts,
         Err(why) => return Some(Err(format!("planner `{spec}`: {why}"))),
     };
+    if let Some(ompl) = crate::ompl::planner(spec, OMPL_HELLO_LIMIT) {
+        return Some(ompl.map(|p| Arc::new(p) as Arc<dyn Planner>));
+    }
     if let Some(p) = added_planner(name) {
         if given.is_empty() {
             return Some(Ok(p.clone()));
@@ -166,6 +174,11 @@ pub fn planners(
             if let Some(entry) = external.iter().find(|e| &e.name == n) {
                 let planner = ExternalPlanner::probe(&entry.spec()?, reply_limit)?;
                 return Ok(Arc::new(planner) as Arc<dyn Planner>);
+            }
+            if let Some(ompl) = crate::ompl::planner(n, reply_limit) {
+                return ompl
+                    .map(|p| Arc::new(p) as Arc<dyn Planner>)
+                    .map_err(|why| Error::config("planners", why));
             }
             resolve(n)
                 .unwrap_or_else(|| Err(crate::config::unknown_planner(n)))

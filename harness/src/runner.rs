@@ -38,6 +38,9 @@ pub struct RunOutput {
     pub record: RunRecord,
     /// The path returned (valid or not).
     pub path: Option<Vec<Point>>,
+    /// An anytime planner's best cost over time: `(seconds, best cost)` at each improvement
+    /// (`progress.csv`); empty for the others.
+    pub progress: Vec<(f64, f64)>,
 }
 
 /// What the exact reference says about a query.
@@ -93,8 +96,17 @@ impl Runner {
     pub fn pending(&self, item: &SweepItem) -> usize {
         self.planners
             .iter()
-            .map(|p| self.pending_queries(item, p.name()).len())
+            .map(|p| self.pending_queries(item, p.name()).len() * self.runs_of(p.as_ref()))
             .sum()
+    }
+
+    /// Rows per query of `planner`: `repeats` seeded runs (at least one) for a randomised
+    /// planner ([`Planner::seeded`]), one row of timed repeats for a deterministic one.
+    fn runs_of(&self, planner: &dyn Planner) -> usize {
+        match planner.seeded(0) {
+            Some(_) => self.repeats.max(1) as usize,
+            None => 1,
+        }
     }
 
     fn pending_queries(&self, item: &SweepItem, planner: &str) -> Vec<usize> {
@@ -131,7 +143,7 @@ impl Runner {
                     Validator::with_precision(&item.scenario.world, Precision::F32)
                 }),
             };
-            let ctx = Context {
+            let mut ctx = Context {
                 item,
                 planner: planner.name(),
                 config: planner.config(),
@@ -139,8 +151,25 @@ impl Runner {
                 references: &references,
                 repeats: self.repeats,
                 calibration_ns,
+                seed_run: None,
             };
-            self.run_planner(&ctx, planner, &world, &pending, sink);
+            if planner.seeded(0).is_none() {
+                self.run_planner(&ctx, planner, &world, &pending, sink);
+                continue;
+            }
+            // A randomised planner: each repeat is an independent seeded run and a row of its
+            // own, timed by its single call.
+            ctx.repeats = 0;
+            for run in 0..self.repeats.max(1) {
+                if self.stop.load(Ordering::SeqCst) {
+                    return;
+                }
+                let Some((seed, seeded)) = planner.seeded(run) else {
+                    break;
+                };
+                ctx.seed_run = Some(seed);
+                self.run_planner(&ctx, &seeded, &world, &pending, sink);
+            }
         }
     }
 
@@ -293,7 +322,7 @@ impl Runner {
             planner.clone(),
             world.clone(),
             queries,
-            self.repeats,
+            ctx.repeats,
             self.limit,
         );
         let limit_ns = job.limit().as_nanos() as u64;
@@ -335,9 +364,12 @@ impl Runner {
                     result: Ok(r),
                     timing,
                     peak_bytes,
+                    anytime,
                     ..
                 }) if timing.warmup_ns <= limit_ns => {
-                    ctx.with_result(q, r, model, timing, peak_bytes)
+                    let mut out = ctx.with_result(q, r, model, timing, peak_bytes);
+                    ctx.set_anytime(&mut out, anytime);
+                    out
                 }
                 Ok(Event::Queried {
                     result: Ok(_),
@@ -395,9 +427,23 @@ struct Context<'a> {
     references: &'a [Reference],
     repeats: u32,
     calibration_ns: u64,
+    /// The seed of this run of a randomised planner; `None` for a deterministic one.
+    seed_run: Option<u64>,
 }
 
 impl Context<'_> {
+    /// Records what an anytime planner reported: its time to first solution on a run that
+    /// ended `ok`, and its best cost over time (`progress.csv`).
+    fn set_anytime(&self, out: &mut RunOutput, anytime: Option<planners::Anytime>) {
+        let Some(a) = anytime else {
+            return;
+        };
+        if out.record.status == Status::Ok {
+            out.record.time_first_s = a.first_ns.map(|ns| ns as f64 * 1e-9);
+        }
+        out.progress = a.progress;
+    }
+
     fn optimal(&self, q: usize) -> Option<f64> {
         match self.references[q] {
             Reference::Optimal(l) => Some(l),
@@ -450,8 +496,14 @@ impl Context<'_> {
             clearance_mean: None,
             turn_total_rad: None,
             turn_max_rad: None,
+            seed_run: self.seed_run,
+            time_first_s: None,
         };
-        RunOutput { record, path: None }
+        RunOutput {
+            record,
+            path: None,
+            progress: Vec::new(),
+        }
     }
 
     fn with_result(

@@ -396,7 +396,10 @@ pub fn run_sweep(
                     *m.entry(s).or_insert(0) += 1;
                 }
                 let mut guard = sink.lock().unwrap_or_else(|p| p.into_inner());
-                if let Err(e) = guard.write(&out.record, out.path.as_deref()) {
+                let written = guard
+                    .write_progress(&out.record, &out.progress)
+                    .and_then(|()| guard.write(&out.record, out.path.as_deref()));
+                if let Err(e) = written {
                     *write_error.lock().unwrap_or_else(|p| p.into_inner()) = Some(e);
                     stop.store(true, Ordering::SeqCst);
                 }

@@ -43,6 +43,7 @@ pub mod cancel;
 pub mod catalogue;
 pub mod grid;
 pub mod heightmap;
+pub mod ompl;
 pub mod params;
 #[cfg(feature = "peers")]
 pub mod peers;
@@ -73,5 +74,5 @@ pub use params::Settings;
 pub use peers::pathfinding_astar::PathfindingAStar;
 #[cfg(feature = "peers")]
 pub use peers::polyanya::Polyanya;
-pub use planner::{Counters, Outcome, Planner, Precision, Prepared, QueryResult};
+pub use planner::{Anytime, Counters, Outcome, Planner, Precision, Prepared, QueryResult};
 pub use visgraph::VisGraph;

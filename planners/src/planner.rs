@@ -1,5 +1,7 @@
 //! The [`Planner`] trait every planner implements, and what a query returns.
 
+use std::sync::Arc;
+
 use scenarios::{Point, World};
 
 /// Deterministic work counters of one query. Each planner documents what its counters mean;
@@ -39,6 +41,17 @@ pub struct QueryResult {
     pub counters: Counters,
 }
 
+/// What an anytime planner reports of its last query besides the path: when it first had a
+/// solution and how its best cost fell.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Anytime {
+    /// Time from the start of the query to its first solution, ns (`None`: it had none).
+    pub first_ns: Option<u64>,
+    /// `(seconds since the query started, best cost)` at each improvement, in time order; empty
+    /// for a planner that stops at its first solution.
+    pub progress: Vec<(f64, f64)>,
+}
+
 /// The floating-point precision a planner computes its paths in. The validator judges a path
 /// at a tolerance scaled to it: a planner that rounds its geometry to `f32` moves corners by up
 /// to half an `f32` ulp, which is not a collision.
@@ -72,6 +85,14 @@ pub trait Planner: Send + Sync {
 
     /// Builds whatever the planner needs for `world` (grid, height map, graph, field).
     fn prepare(&self, world: &World) -> Box<dyn Prepared>;
+
+    /// For a randomised planner, the seed of independent run `run` (0, 1, ...) and a copy of
+    /// the planner that runs with it; `None` (the default) for a deterministic planner, whose
+    /// repeats are timing repeats of one run.
+    fn seeded(&self, run: u32) -> Option<(u64, Arc<dyn Planner>)> {
+        let _ = run;
+        None
+    }
 }
 
 /// A planner prepared for one world. `query` may reuse internal buffers, hence `&mut self`.
@@ -88,6 +109,11 @@ pub trait Prepared: Send {
 
     /// The planner's own measurement of its last query, ns (see [`Prepared::own_prepare_ns`]).
     fn own_query_ns(&self) -> Option<u64> {
+        None
+    }
+
+    /// What an anytime planner reported of its last query ([`Anytime`]); `None` for the others.
+    fn own_anytime(&self) -> Option<Anytime> {
         None
     }
 }

@@ -197,6 +197,15 @@ pub struct RunRecord {
     /// The sharpest single turn (radians).
     #[serde(default)]
     pub turn_max_rad: Option<f64>,
+    /// The seed of this run of a randomised planner (an OMPL planner): each of `--repeats`
+    /// is an independent seeded run and a row of its own. Empty for deterministic planners,
+    /// whose row is the median of `repeats` timed repeats.
+    #[serde(default)]
+    pub seed_run: Option<u64>,
+    /// Seconds from the start of the query to the planner's first solution, as the planner
+    /// measured it (anytime planners); empty for the others and for runs that did not end `ok`.
+    #[serde(default)]
+    pub time_first_s: Option<f64>,
 }
 
 impl RunRecord {
@@ -207,7 +216,7 @@ impl RunRecord {
 }
 
 /// The `runs.csv` column names, in order.
-pub const COLUMNS: [&str; 37] = [
+pub const COLUMNS: [&str; 39] = [
     "scenario",
     "family",
     "obstacles",
@@ -245,6 +254,8 @@ pub const COLUMNS: [&str; 37] = [
     "clearance_mean",
     "turn_total_rad",
     "turn_max_rad",
+    "seed_run",
+    "time_first_s",
 ];
 
 /// Columns that a `runs.csv` written by an earlier version may lack: each is a trailing field
@@ -259,6 +270,8 @@ pub const ADDED_COLUMNS: &[&str] = &[
     "clearance_mean",
     "turn_total_rad",
     "turn_max_rad",
+    "seed_run",
+    "time_first_s",
 ];
 
 /// True when `header` is [`COLUMNS`] in order, with at most the [`ADDED_COLUMNS`] left out.
@@ -452,6 +465,8 @@ mod tests {
             clearance_mean: Some(1.5),
             turn_total_rad: Some(0.25),
             turn_max_rad: Some(0.25),
+            seed_run: Some(7),
+            time_first_s: Some(0.125),
         }
     }
 
@@ -501,7 +516,7 @@ mod tests {
         std::fs::create_dir_all(&dir).unwrap();
         let path = dir.join("runs.csv");
         let mut text = COLUMNS.join(",") + "\n";
-        text += "s,f,5,1,1,0,astar,flying,,1,1,1,2,0,0,1,1,1,1,1,0,0,0,0,0,0,,0,,,ok,,,,,,\n";
+        text += "s,f,5,1,1,0,astar,flying,,1,1,1,2,0,0,1,1,1,1,1,0,0,0,0,0,0,,0,,,ok,,,,,,,,\n";
         std::fs::write(&path, text).unwrap();
         let err = read_runs(&path).unwrap_err().to_string();
         assert!(err.contains("runs.csv:2: status:"), "{err}");

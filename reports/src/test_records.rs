@@ -54,5 +54,7 @@ pub fn record(
         clearance_mean: None,
         turn_total_rad: None,
         turn_max_rad: None,
+        seed_run: None,
+        time_first_s: None,
     }
 }

@@ -59,6 +59,8 @@ fn record(scenario: &str, family: &str, n: usize, seed: u64, planner: &str) -> R
         clearance_mean: None,
         turn_total_rad: None,
         turn_max_rad: None,
+        seed_run: None,
+        time_first_s: None,
     }
 }
 

@@ -11,7 +11,7 @@ use std::collections::HashSet;
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 
-use planners::{Counters, Outcome, Planner, Precision, Prepared, QueryResult};
+use planners::{Anytime, Counters, Outcome, Planner, Precision, Prepared, QueryResult};
 use scenarios::{Point, World};
 use serde_json::{Value, json};
 
@@ -74,6 +74,8 @@ pub struct ExternalPlanner {
     argv: Arc<[String]>,
     hello: Hello,
     reply_limit: Duration,
+    config: String,
+    base_seed: Option<u64>,
 }
 
 impl ExternalPlanner {
@@ -101,7 +103,22 @@ impl ExternalPlanner {
             argv: spec.argv.clone().into(),
             hello,
             reply_limit,
+            config: String::new(),
+            base_seed: None,
         })
+    }
+
+    /// The planner with `config` as its recorded settings (`planner_config`).
+    pub fn with_config(mut self, config: String) -> ExternalPlanner {
+        self.config = config;
+        self
+    }
+
+    /// The planner as a randomised one: run `k` of a sweep's repeats starts its command with
+    /// the extra argument `seed=S`, S = `base_seed + k` ([`Planner::seeded`]).
+    pub fn randomised(mut self, base_seed: u64) -> ExternalPlanner {
+        self.base_seed = Some(base_seed);
+        self
     }
 
     /// What the planner said of itself.
@@ -122,11 +139,30 @@ impl Planner for ExternalPlanner {
         }
     }
 
+    fn config(&self) -> String {
+        self.config.clone()
+    }
+
     fn prepare(&self, world: &World) -> Box<dyn Prepared> {
         match Session::start(&self.argv, world, self.reply_limit) {
             Ok(session) => Box::new(session),
             Err(fault) => Box::new(Broken(fault_reason(&fault))),
         }
+    }
+
+    fn seeded(&self, run: u32) -> Option<(u64, Arc<dyn Planner>)> {
+        let seed = self.base_seed?.saturating_add(u64::from(run));
+        let mut argv = self.argv.to_vec();
+        argv.push(format!("seed={seed}"));
+        let copy = ExternalPlanner {
+            name: self.name,
+            argv: argv.into(),
+            hello: self.hello.clone(),
+            reply_limit: self.reply_limit,
+            config: self.config.clone(),
+            base_seed: None,
+        };
+        Some((seed, Arc::new(copy)))
     }
 }
 
@@ -139,6 +175,7 @@ struct Session {
     reply_limit: Duration,
     prepare_ns: Option<u64>,
     query_ns: Option<u64>,
+    anytime: Option<Anytime>,
 }
 
 impl Session {
@@ -150,6 +187,7 @@ impl Session {
             reply_limit,
             prepare_ns: None,
             query_ns: None,
+            anytime: None,
         };
         session.restart()?;
         Ok(session)
@@ -181,6 +219,7 @@ impl Session {
         }))?;
         let reply = child.receive(self.reply_limit)?;
         self.query_ns = optional_ns(&reply, "query_ns")?;
+        self.anytime = anytime(&reply)?;
         let outcome = match reply_type(&reply)? {
             "path" => Outcome::Path(waypoints(&reply)?),
             "no_path" => Outcome::NoPath,
@@ -205,6 +244,7 @@ impl Prepared for Session {
             Err(fault) => {
                 self.child = None;
                 self.query_ns = None;
+                self.anytime = None;
                 failed(fault_reason(&fault))
             }
         }
@@ -216,6 +256,10 @@ impl Prepared for Session {
 
     fn own_query_ns(&self) -> Option<u64> {
         self.query_ns
+    }
+
+    fn own_anytime(&self) -> Option<Anytime> {
+        self.anytime.clone()
     }
 }
 
@@ -337,6 +381,37 @@ fn reason(reply: &Value) -> Result<&'static str, Fault> {
     Ok(intern(text))
 }
 
+/// The optional anytime keys of a reply: `time_first_ns` (a non-negative integer) and
+/// `progress` (`[[seconds, best cost], ...]`, finite numbers, times not decreasing); `None`
+/// when it has neither.
+fn anytime(reply: &Value) -> Result<Option<Anytime>, Fault> {
+    let first_ns = optional_ns(reply, "time_first_ns")?;
+    let bad = || Fault::Protocol("`progress` must be an array of [seconds, cost] numbers".into());
+    let progress = match reply.get("progress") {
+        None | Some(Value::Null) => Vec::new(),
+        Some(v) => {
+            let list = v.as_array().ok_or_else(bad)?;
+            let mut out: Vec<(f64, f64)> = Vec::with_capacity(list.len());
+            for p in list {
+                let (t, c) = match p.as_array().map(Vec::as_slice) {
+                    Some([t, c]) => (t.as_f64().ok_or_else(bad)?, c.as_f64().ok_or_else(bad)?),
+                    _ => return Err(bad()),
+                };
+                let earlier = out.last().is_some_and(|&(t0, _)| t < t0);
+                if !t.is_finite() || !c.is_finite() || t < 0.0 || earlier {
+                    return Err(bad());
+                }
+                out.push((t, c));
+            }
+            out
+        }
+    };
+    if first_ns.is_none() && progress.is_empty() {
+        return Ok(None);
+    }
+    Ok(Some(Anytime { first_ns, progress }))
+}
+
 /// The counters a reply names; unknown names are ignored, a non-integer value is a fault.
 fn counters(reply: &Value) -> Result<Counters, Fault> {
     let mut c = Counters::default();
@@ -430,6 +505,23 @@ mod tests {
         let c = counters(&json!({"counters": {"expansions": 7, "other": 1}})).unwrap();
         assert_eq!(c.expansions, 7);
         assert!(counters(&json!({"counters": {"expansions": -1}})).is_err());
+    }
+
+    #[test]
+    fn anytime_keys_are_read_and_checked() {
+        let reply = json!({"time_first_ns": 5, "progress": [[0.1, 3.0], [0.2, 2.5]]});
+        let a = anytime(&reply).unwrap().unwrap();
+        assert_eq!(a.first_ns, Some(5));
+        assert_eq!(a.progress, [(0.1, 3.0), (0.2, 2.5)]);
+        assert_eq!(anytime(&json!({})).unwrap(), None);
+        for bad in [
+            json!({"progress": [[0.2, 1.0], [0.1, 1.0]]}),
+            json!({"progress": [[0.1]]}),
+            json!({"progress": 3}),
+            json!({"time_first_ns": -1}),
+        ] {
+            assert!(anytime(&bad).is_err(), "{bad}");
+        }
     }
 
     #[test]
