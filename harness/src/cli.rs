@@ -37,6 +37,21 @@ pub enum Command {
     /// Run a sweep on a Slurm cluster as a job array of shards and a merge job.
     #[command(subcommand)]
     Slurm(SlurmCommand),
+    /// Write a run folder in OMPL's formats: `ompl-log` (OMPL's benchmark log, one experiment
+    /// per scenario) or `planner-arena` (the SQLite database Planner Arena reads).
+    Export(ExportArgs),
+}
+
+/// `pathbench export`.
+#[derive(Debug, Args)]
+pub struct ExportArgs {
+    /// `ompl-log` or `planner-arena`.
+    pub format: String,
+    /// The run folder (holding manifest.json and runs.csv).
+    pub dir: PathBuf,
+    /// The file to write (FILE.log or FILE.db); replaced whole.
+    #[arg(long)]
+    pub out: PathBuf,
 }
 
 /// `pathbench slurm`.

@@ -34,6 +34,7 @@ pub mod commands;
 pub mod config;
 pub mod error;
 pub mod execute;
+pub mod export;
 pub mod external;
 pub mod limits;
 pub mod manifest;

@@ -108,6 +108,12 @@ fn dispatch(command: Option<Command>, stop: Arc<AtomicBool>, line: String) -> Re
         Command::Compare(a) => commands::compare(&a),
         Command::Slurm(c) => crate::slurm::run(&c),
         Command::Report(a) => crate::report::draw_dir(&a.dir).and_then(|_| report_where(a.dir)),
+        Command::Export(a) => crate::export::Format::parse(&a.format)
+            .and_then(|f| crate::export::export(f, &a.dir, &a.out))
+            .and_then(|files| {
+                let names: Vec<String> = files.iter().map(|f| f.display().to_string()).collect();
+                crate::stdout::print(&format!("{}\n", names.join("\n")))
+            }),
     }
 }
 

@@ -716,6 +716,63 @@ mod tests {
         assert!(notes[0].starts_with("open query 1: timeout:"), "{notes:?}");
     }
 
+    /// A randomised planner: run k has seed 10 + k; every query gets the straight segment and
+    /// reports the seed as its first-solution time and a two-step best cost.
+    struct Dice(Option<u64>);
+
+    impl Planner for Dice {
+        fn name(&self) -> &'static str {
+            "dice"
+        }
+        fn prepare(&self, _world: &scenarios::World) -> Box<dyn Prepared> {
+            Box::new(Dice(self.0))
+        }
+        fn seeded(&self, run: u32) -> Option<(u64, Arc<dyn Planner>)> {
+            let seed = 10 + u64::from(run);
+            Some((seed, Arc::new(Dice(Some(seed)))))
+        }
+    }
+
+    impl Prepared for Dice {
+        fn query(&mut self, start: Point, goal: Point) -> QueryResult {
+            QueryResult {
+                outcome: Outcome::Path(vec![start, goal]),
+                counters: Counters::default(),
+            }
+        }
+        fn own_anytime(&self) -> Option<planners::Anytime> {
+            Some(planners::Anytime {
+                first_ns: self.0,
+                progress: vec![(0.5, 2.0), (1.0, 1.0)],
+            })
+        }
+    }
+
+    #[test]
+    fn a_randomised_planner_records_one_row_per_seeded_run() {
+        let mut runner = runner(Some(Duration::from_secs(5)));
+        runner.reference = Arc::new(VisGraph);
+        runner.planners = vec![Arc::new(Dice(None))];
+        runner.repeats = 3;
+        assert_eq!(runner.pending(&item()), 12);
+        let out = Mutex::new(Vec::new());
+        runner.run_item(&item(), &|o| out.lock().unwrap().push(o));
+        let out = out.into_inner().unwrap();
+        assert_eq!(out.len(), 12);
+        let mut seeds: Vec<_> = out
+            .iter()
+            .map(|o| (o.record.query, o.record.seed_run))
+            .collect();
+        seeds.sort();
+        assert_eq!(&seeds[..3], [(0, Some(10)), (0, Some(11)), (0, Some(12))]);
+        for o in &out {
+            assert_eq!(o.record.repeats, 0, "one call per seeded run");
+            let seed = o.record.seed_run.unwrap();
+            assert_eq!(o.record.time_first_s, Some(seed as f64 * 1e-9));
+            assert_eq!(o.progress, [(0.5, 2.0), (1.0, 1.0)]);
+        }
+    }
+
     #[test]
     fn a_zero_reference_limit_skips_the_reference() {
         let recs = records(&runner(None));
