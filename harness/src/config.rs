@@ -154,10 +154,18 @@ pub use scenarios::generators::MAX_OBSTACLES;
 
 /// The preset names, in `--help` order.
 #[cfg(feature = "peers")]
-pub const PRESETS: [&str; 6] = ["fig14", "typical", "optimality", "smoke", "ci", "peers"];
+pub const PRESETS: [&str; 7] = [
+    "fig14",
+    "typical",
+    "optimality",
+    "smoke",
+    "ci",
+    "ompl",
+    "peers",
+];
 /// The preset names, in `--help` order.
 #[cfg(not(feature = "peers"))]
-pub const PRESETS: [&str; 5] = ["fig14", "typical", "optimality", "smoke", "ci"];
+pub const PRESETS: [&str; 6] = ["fig14", "typical", "optimality", "smoke", "ci", "ompl"];
 
 /// Our planners, the default of every preset but `peers` (from [`planners::catalogue`]), and
 /// the planners a program linking the harness added ([`crate::registry::add`]).
@@ -188,6 +196,14 @@ pub fn all_planners() -> Vec<&'static str> {
 /// planners.
 pub fn peers_preset_planners() -> Vec<&'static str> {
     crate::registry::names(|e| e.peer_comparison)
+}
+
+/// The `ompl` preset's planners: the exact reference, the paper's methods and the grid A*
+/// beside every OMPL planner ([`planners::ompl`]) at its default budget.
+pub fn ompl_preset_planners() -> Vec<&'static str> {
+    let mut names = planners::catalogue::names(|e| e.reference || e.paper_method || e.scen_checked);
+    names.extend(planners::ompl::names());
+    names
 }
 
 /// Every generator family, from [`scenarios::generators::FAMILIES`].
@@ -300,6 +316,17 @@ impl SweepConfig {
                     scen: "fixtures/movingai/arena.map.scen".into(),
                     limit: Some(20),
                 }],
+                ..base
+            }),
+            // The sampling-based planners of OMPL beside ours: fig14's counts on the optimality
+            // families (mixed among them), every OMPL planner at its 1 s budget, 3 seeded runs.
+            "ompl" => Some(SweepConfig {
+                families: strings(&["rectangles", "convex", "circles", "mixed", "irregular"]),
+                maps: 2,
+                queries: 1,
+                repeats: 3,
+                planners: strings(&ompl_preset_planners()),
+                timeout_s: 20.0,
                 ..base
             }),
             // Ours beside the peers on the reference map, 200 separated rectangles
@@ -718,6 +745,9 @@ mod tests {
         for name in PRESETS {
             let cfg = SweepConfig::preset(name).unwrap();
             assert_eq!(cfg.name, name);
+            if name == "ompl" && crate::ompl::driver().is_none() {
+                continue;
+            }
             cfg.validate().unwrap();
         }
         assert!(SweepConfig::preset("nope").is_none());

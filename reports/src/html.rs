@@ -83,6 +83,7 @@ pub fn write_index(
         "summary.csv",
         "paired.csv",
         "reasons.csv",
+        "progress.csv",
         "paths.jsonl",
         "manifest.json",
     ] {

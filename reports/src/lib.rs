@@ -32,6 +32,7 @@ pub mod html;
 pub mod paired;
 pub mod paths;
 pub mod plots;
+pub mod progress;
 pub mod record;
 pub mod report;
 pub mod run_folder;

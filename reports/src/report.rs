@@ -70,7 +70,17 @@ pub fn report_dir_with(dir: &Path, shade: Shading<'_>) -> Result<(), ReportError
     let reasons_path = dir.join("reasons.csv");
     failures::write_reasons(&failures::reason_counts(&records), &reasons_path)
         .map_err(|e| ReportError::io(&reasons_path, "cannot write", e))?;
-    let failure_html = failures::failure_section(&records, dir);
+    let anytime = crate::progress::read_progress(dir)?;
+    if let Some(panel) = plots::progress::progress_panel(&records, &anytime, &order) {
+        files.extend(plots::render(
+            &plots::Single(panel),
+            &dir.join("plots/progress"),
+        )?);
+    }
+    let anytime_rows = crate::progress::anytime_rows(&records, &anytime, &order);
+    // The anytime table stands just after the charts, before the failure table.
+    let failure_html =
+        crate::progress::anytime_section(&anytime_rows) + &failures::failure_section(&records, dir);
     let index = dir.join("index.html");
     html::write_index(
         dir,

@@ -8,7 +8,9 @@
 //!   with the diagonal "every obstacle" for reference;
 //! - `quality`: median mean clearance and median total turning of successful paths;
 //! - `profile`: the performance profile (share of decided queries within tau of the optimum);
-//! - `query_box`: box plot of query time per planner over all runs (log y).
+//! - `query_box`: box plot of query time per planner over all runs (log y);
+//! - `progress` (only for a run with `progress.csv`): anytime planners' best cost / optimal
+//!   against time ([`progress`]).
 //!
 //! Decisions: curves pool every family ([`crate::summary::pooled`]); times are medians over all
 //! runs of a count (failures included); ratios are over successful runs only.
@@ -17,6 +19,7 @@ pub mod boxplot;
 pub mod hover;
 pub mod lines;
 pub mod markers;
+pub mod progress;
 mod quality;
 pub mod render;
 pub mod ticks;
