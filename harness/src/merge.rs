@@ -38,7 +38,9 @@ pub fn merge(dirs: &[PathBuf], out: &Path, allow_partial: bool) -> Result<PathBu
         .enumerate()
         .map(|(k, p)| (p.as_str(), k))
         .collect();
-    let mut records: BTreeMap<(String, usize, usize, String), RunRecord> = BTreeMap::new();
+    // The seed of a randomised planner's run is part of its key: its repeats are rows.
+    type Key = (String, usize, usize, String, Option<u64>);
+    let mut records: BTreeMap<Key, RunRecord> = BTreeMap::new();
     for (d, m) in dirs.iter().zip(&manifests) {
         for r in read_runs(&d.join("runs.csv")).map_err(|e| Error::usage(e.to_string()))? {
             if !m.scenarios.contains(&r.scenario) {
@@ -55,6 +57,7 @@ pub fn merge(dirs: &[PathBuf], out: &Path, allow_partial: bool) -> Result<PathBu
                 r.query,
                 order.get(r.planner.as_str()).copied().unwrap_or(usize::MAX),
                 r.planner.clone(),
+                r.seed_run,
             );
             if records.insert(key, r.clone()).is_some() {
                 return Err(Error::usage(format!(
@@ -72,6 +75,7 @@ pub fn merge(dirs: &[PathBuf], out: &Path, allow_partial: bool) -> Result<PathBu
         .map_err(|e| Error::io(out.join("runs.csv"), "cannot write", e))?;
     let keys = records.values().map(RunRecord::key).collect();
     merge_paths(dirs, out, &order, &keys)?;
+    merge_progress(dirs, out)?;
     copy_scenarios(dirs, out)?;
     let mut manifest = first.clone();
     manifest.shard = None;
@@ -270,6 +274,32 @@ fn merge_paths(
     lines.sort();
     let text: String = lines.into_iter().map(|(_, l)| l + "\n").collect();
     let path = out.join("paths.jsonl");
+    write_atomic(&path, text.as_bytes()).map_err(|e| Error::io(&path, "cannot write", e))
+}
+
+/// Joins the shards' `progress.csv` lines (shards hold distinct scenarios) into
+/// `out/progress.csv`, written whole; nothing when no shard has one.
+fn merge_progress(dirs: &[PathBuf], out: &Path) -> Result<(), Error> {
+    let mut text = String::new();
+    for d in dirs {
+        let path = d.join("progress.csv");
+        let Ok(body) = std::fs::read_to_string(&path) else {
+            continue;
+        };
+        let mut lines = body.lines();
+        let header = lines.next().unwrap_or(crate::output::PROGRESS_HEADER);
+        if text.is_empty() {
+            text = format!("{header}\n");
+        }
+        for l in lines {
+            text.push_str(l);
+            text.push('\n');
+        }
+    }
+    if text.is_empty() {
+        return Ok(());
+    }
+    let path = out.join("progress.csv");
     write_atomic(&path, text.as_bytes()).map_err(|e| Error::io(&path, "cannot write", e))
 }
 

@@ -432,6 +432,44 @@ mod tests {
     }
 
     #[test]
+    fn progress_lines_without_a_row_are_dropped_on_repair() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut sink = RecordSink::open(dir.path()).unwrap();
+        let mut rec: RunRecord = serde_json::from_value(serde_json::json!({
+            "scenario": "s", "family": "f", "obstacles": 1, "cell_size": 1.0, "seed": 1,
+            "query": 0, "planner": "p:time=0.1,seed=1", "status": "ok", "reason": "",
+            "length": null, "optimal": null, "ratio": null, "waypoints": 0, "turning": null,
+            "clearance": null, "model_ns": 0, "query_ns": 0, "model_mean_ns": 0,
+            "query_mean_ns": 0, "repeats": 0, "expansions": 0, "segment_checks": 0,
+            "obstacles_handled": 0, "corner_points": 0, "cells_walked": 0, "peak_bytes": null,
+            "scen_optimal": null, "calibration_ns": 0, "seed_run": 1
+        }))
+        .unwrap();
+        sink.write_progress(&rec, &[(0.1, 3.0), (0.2, 2.0)])
+            .unwrap();
+        sink.write(&rec, None).unwrap();
+        rec.seed_run = Some(2);
+        sink.write_progress(&rec, &[(0.1, 4.0)]).unwrap();
+        drop(sink);
+        let path = dir.path().join("progress.csv");
+        let mut text = std::fs::read_to_string(&path).unwrap();
+        assert_eq!(text.lines().count(), 4, "{text}");
+        text.push_str("s,0,p,3,0.");
+        std::fs::write(&path, &text).unwrap();
+        repair(dir.path()).unwrap();
+        let text = std::fs::read_to_string(&path).unwrap();
+        let lines: Vec<&str> = text.lines().collect();
+        assert_eq!(lines[0], PROGRESS_HEADER);
+        assert_eq!(lines.len(), 3, "{text}");
+        assert!(
+            lines[1..]
+                .iter()
+                .all(|l| l.contains("\"p:time=0.1,seed=1\",1,")),
+            "{text}"
+        );
+    }
+
+    #[test]
     fn escaping_ids_stay_inside_the_folder() {
         let dir = Path::new("out");
         for id in ["/some/dir/package", "../../x", "..", "."] {

@@ -10,6 +10,9 @@ use crate::stats::{median, quartiles};
 /// Time points each curve is evaluated at.
 const STEPS: usize = 60;
 
+/// A run's curve: `(seconds, best cost / optimal)` at each improvement.
+type Curve = Vec<(f64, f64)>;
+
 /// The value of a step curve at time `t`: its last sample at or before `t`.
 fn at(curve: &[(f64, f64)], t: f64) -> Option<f64> {
     curve.iter().take_while(|p| p.0 <= t).last().map(|p| p.1)
@@ -23,10 +26,10 @@ pub fn progress_panel(
 ) -> Option<Panel> {
     let mut series = Vec::new();
     let mut end: f64 = 0.0;
-    let curves: Vec<(String, Vec<Vec<(f64, f64)>>)> = planners
+    let curves: Vec<(String, Vec<Curve>)> = planners
         .iter()
         .map(|p| {
-            let mine: Vec<Vec<(f64, f64)>> = records
+            let mine: Vec<Curve> = records
                 .iter()
                 .filter(|r| &r.planner == p)
                 .filter_map(|r| curve(r, progress))
