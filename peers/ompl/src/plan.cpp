@@ -9,7 +9,6 @@
 #include <thread>
 
 #include <ompl/base/MotionValidator.h>
-#include <ompl/base/PlannerData.h>
 #include <ompl/base/StateValidityChecker.h>
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -41,10 +40,16 @@ world::Point point_of(const ob::State *s) {
 class Validity : public ob::StateValidityChecker {
 public:
     Validity(const ob::SpaceInformationPtr &si, const world::World &w) : ob::StateValidityChecker(si), w_(w) {}
-    bool isValid(const ob::State *s) const override { return w_.point_free(point_of(s)); }
+    bool isValid(const ob::State *s) const override {
+        checked_.fetch_add(1, std::memory_order_relaxed);
+        return w_.point_free(point_of(s));
+    }
+    /// States tested so far.
+    std::uint64_t checked() const { return checked_.load(); }
 
 private:
     const world::World &w_;
+    mutable std::atomic<std::uint64_t> checked_{0};
 };
 
 /// The exact segment test in place of OMPL's resolution-based discrete checks.
@@ -123,7 +128,8 @@ Result solve(const world::World &w, const Settings &s, world::Point start, world
     space->setBounds(bounds);
     og::SimpleSetup ss(space);
     auto si = ss.getSpaceInformation();
-    ss.setStateValidityChecker(std::make_shared<Validity>(si, w));
+    auto validity = std::make_shared<Validity>(si, w);
+    ss.setStateValidityChecker(validity);
     si->setMotionValidator(std::make_shared<Motion>(si, w));
     ss.setOptimizationObjective(std::make_shared<ob::PathLengthOptimizationObjective>(si));
     ob::ScopedState<> from(space), to(space);
@@ -164,9 +170,7 @@ Result solve(const world::World &w, const Settings &s, world::Point start, world
     if (sampler.joinable()) sampler.join();
     r.solve_ns = std::uint64_t(std::chrono::duration_cast<std::chrono::nanoseconds>(t1 - t0).count());
 
-    ob::PlannerData data(si);
-    planner->getPlannerData(data);
-    r.vertices = data.numVertices();
+    r.vertices = validity->checked();
     if (status == ob::PlannerStatus::EXACT_SOLUTION && ss.haveExactSolutionPath()) {
         og::PathGeometric raw = ss.getSolutionPath();
         std::vector<world::Point> pts;

@@ -46,7 +46,7 @@ struct Result {
     std::uint64_t first_ns = 0;
     /// (seconds since the solve started, best cost) at each improvement of the best cost.
     std::vector<std::pair<double, double>> progress;
-    /// Vertices in the planner's graph after solving.
+    /// States the planner had checked for validity (samples and the query's endpoints).
     std::uint64_t vertices = 0;
     /// Motion checks made.
     std::uint64_t segment_checks = 0;
