@@ -11,6 +11,10 @@ pub struct Cli {
     /// What to do (without one, pathbench prints this help and exits 2).
     #[command(subcommand)]
     pub command: Option<Command>,
+    /// The OMPL driver that runs the ompl-* planners (built by `bash peers/ompl/build.sh` as
+    /// peers/ompl/build/pathbench-ompl) [default: $PATHBENCH_OMPL].
+    #[arg(long, global = true, value_name = "PATH")]
+    pub ompl_driver: Option<PathBuf>,
 }
 
 /// The subcommands.
@@ -36,6 +40,21 @@ pub enum Command {
     /// Run a sweep on a Slurm cluster as a job array of shards and a merge job.
     #[command(subcommand)]
     Slurm(SlurmCommand),
+    /// Write a run folder in OMPL's formats: `ompl-log` (OMPL's benchmark log, one experiment
+    /// per scenario) or `planner-arena` (the SQLite database Planner Arena reads).
+    Export(ExportArgs),
+}
+
+/// `pathbench export`.
+#[derive(Debug, Args)]
+pub struct ExportArgs {
+    /// `ompl-log` or `planner-arena`.
+    pub format: String,
+    /// The run folder (holding manifest.json and runs.csv).
+    pub dir: PathBuf,
+    /// The file to write (FILE.log or FILE.db); replaced whole.
+    #[arg(long)]
+    pub out: PathBuf,
 }
 
 /// `pathbench slurm`.

@@ -68,6 +68,9 @@ pub struct RunOutput {
     pub record: RunRecord,
     /// The path returned (valid or not).
     pub path: Option<Vec<Point>>,
+    /// An anytime planner's best cost over time: `(seconds, best cost)` at each improvement
+    /// (`progress.csv`); empty for the others.
+    pub progress: Vec<(f64, f64)>,
 }
 
 /// What the exact reference says about a query.
@@ -126,8 +129,17 @@ impl Runner {
     pub fn pending(&self, item: &SweepItem) -> usize {
         self.planners
             .iter()
-            .map(|p| self.pending_queries(item, p.name()).len())
+            .map(|p| self.pending_queries(item, p.name()).len() * self.runs_of(p.as_ref()))
             .sum()
+    }
+
+    /// Rows per query of `planner`: `repeats` seeded runs (at least one) for a randomised
+    /// planner ([`Planner::seeded`]), one row of timed repeats for a deterministic one.
+    fn runs_of(&self, planner: &dyn Planner) -> usize {
+        match planner.seeded(0) {
+            Some(_) => self.repeats.max(1) as usize,
+            None => 1,
+        }
     }
 
     fn pending_queries(&self, item: &SweepItem, planner: &str) -> Vec<usize> {
@@ -165,7 +177,7 @@ impl Runner {
                     Validator::with_precision(&item.scenario.world, Precision::F32)
                 }),
             };
-            let ctx = Context {
+            let mut ctx = Context {
                 item,
                 planner: planner.name(),
                 config: planner.config(),
@@ -177,6 +189,7 @@ impl Runner {
                 // A `.scen` length is a point robot's: a disc robot's paths are not held to it.
                 scen_checked: self.robot_radius == 0.0
                     && scen_checked(item, planner.name(), self.reference.name()),
+                seed_run: None,
             };
             let (runnable, unreachable): (Vec<usize>, Vec<usize>) =
                 pending.iter().partition(|&&q| blocked[q].is_none());
@@ -184,8 +197,25 @@ impl Runner {
                 let why = blocked[q].as_deref().unwrap_or_default();
                 sink(ctx.bare(q, Status::Unsolvable, why, Timing::default()));
             }
-            if !runnable.is_empty() {
+            if runnable.is_empty() {
+                continue;
+            }
+            if planner.seeded(0).is_none() {
                 self.run_planner(&ctx, planner, &world, &runnable, sink);
+                continue;
+            }
+            // A randomised planner: each repeat is an independent seeded run and a row of its
+            // own, timed by its single call.
+            ctx.repeats = 0;
+            for run in 0..self.repeats.max(1) {
+                if self.stop.load(Ordering::SeqCst) {
+                    return;
+                }
+                let Some((seed, seeded)) = planner.seeded(run) else {
+                    break;
+                };
+                ctx.seed_run = Some(seed);
+                self.run_planner(&ctx, &seeded, &world, &runnable, sink);
             }
         }
     }
@@ -349,7 +379,7 @@ impl Runner {
             planner.clone(),
             world.clone(),
             queries,
-            self.repeats,
+            ctx.repeats,
             self.limit,
         );
         let limit_ns = job.limit().as_nanos() as u64;
@@ -391,9 +421,12 @@ impl Runner {
                     result: Ok(r),
                     timing,
                     peak_bytes,
+                    anytime,
                     ..
                 }) if timing.warmup_ns <= limit_ns => {
-                    ctx.with_result(q, r, model, timing, peak_bytes)
+                    let mut out = ctx.with_result(q, r, model, timing, peak_bytes);
+                    ctx.set_anytime(&mut out, anytime);
+                    out
                 }
                 Ok(Event::Queried {
                     result: Ok(_),
@@ -454,9 +487,23 @@ struct Context<'a> {
     robot_radius: f64,
     /// True when this planner's lengths are checked against a `.scen` file's.
     scen_checked: bool,
+    /// The seed of this run of a randomised planner; `None` for a deterministic one.
+    seed_run: Option<u64>,
 }
 
 impl Context<'_> {
+    /// Records what an anytime planner reported: its time to first solution on a run that
+    /// ended `ok`, and its best cost over time (`progress.csv`).
+    fn set_anytime(&self, out: &mut RunOutput, anytime: Option<planners::Anytime>) {
+        let Some(a) = anytime else {
+            return;
+        };
+        if out.record.status == Status::Ok {
+            out.record.time_first_s = a.first_ns.map(|ns| ns as f64 * 1e-9);
+        }
+        out.progress = a.progress;
+    }
+
     fn optimal(&self, q: usize) -> Option<f64> {
         match self.references[q] {
             Reference::Optimal(l) => Some(l),
@@ -512,8 +559,14 @@ impl Context<'_> {
             fallbacks: 0,
             robot_radius: self.robot_radius,
             scen_bucket: self.item.scen_bucket.get(q).copied().flatten(),
+            seed_run: self.seed_run,
+            time_first_s: None,
         };
-        RunOutput { record, path: None }
+        RunOutput {
+            record,
+            path: None,
+            progress: Vec::new(),
+        }
     }
 
     fn with_result(
@@ -781,6 +834,63 @@ mod tests {
         let notes = runner.reference_notes.lock().unwrap();
         assert_eq!(notes.len(), 1);
         assert!(notes[0].starts_with("open query 1: timeout:"), "{notes:?}");
+    }
+
+    /// A randomised planner: run k has seed 10 + k; every query gets the straight segment and
+    /// reports the seed as its first-solution time and a two-step best cost.
+    struct Dice(Option<u64>);
+
+    impl Planner for Dice {
+        fn name(&self) -> &'static str {
+            "dice"
+        }
+        fn prepare(&self, _world: &scenarios::World) -> Box<dyn Prepared> {
+            Box::new(Dice(self.0))
+        }
+        fn seeded(&self, run: u32) -> Option<(u64, Arc<dyn Planner>)> {
+            let seed = 10 + u64::from(run);
+            Some((seed, Arc::new(Dice(Some(seed)))))
+        }
+    }
+
+    impl Prepared for Dice {
+        fn query(&mut self, start: Point, goal: Point) -> QueryResult {
+            QueryResult {
+                outcome: Outcome::Path(vec![start, goal]),
+                counters: Counters::default(),
+            }
+        }
+        fn own_anytime(&self) -> Option<planners::Anytime> {
+            Some(planners::Anytime {
+                first_ns: self.0,
+                progress: vec![(0.5, 2.0), (1.0, 1.0)],
+            })
+        }
+    }
+
+    #[test]
+    fn a_randomised_planner_records_one_row_per_seeded_run() {
+        let mut runner = runner(Some(Duration::from_secs(5)));
+        runner.reference = Arc::new(VisGraph);
+        runner.planners = vec![Arc::new(Dice(None))];
+        runner.repeats = 3;
+        assert_eq!(runner.pending(&item()), 12);
+        let out = Mutex::new(Vec::new());
+        runner.run_item(&item(), &|o| out.lock().unwrap().push(o));
+        let out = out.into_inner().unwrap();
+        assert_eq!(out.len(), 12);
+        let mut seeds: Vec<_> = out
+            .iter()
+            .map(|o| (o.record.query, o.record.seed_run))
+            .collect();
+        seeds.sort();
+        assert_eq!(&seeds[..3], [(0, Some(10)), (0, Some(11)), (0, Some(12))]);
+        for o in &out {
+            assert_eq!(o.record.repeats, 0, "one call per seeded run");
+            let seed = o.record.seed_run.unwrap();
+            assert_eq!(o.record.time_first_s, Some(seed as f64 * 1e-9));
+            assert_eq!(o.progress, [(0.5, 2.0), (1.0, 1.0)]);
+        }
     }
 
     #[test]

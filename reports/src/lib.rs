@@ -34,6 +34,7 @@ pub mod maps;
 pub mod paired;
 pub mod paths;
 pub mod plots;
+pub mod progress;
 pub mod record;
 pub mod report;
 pub mod run_folder;

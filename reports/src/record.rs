@@ -208,6 +208,15 @@ pub struct RunRecord {
     /// queries not read from a `.scen` file, and in older files.
     #[serde(default)]
     pub scen_bucket: Option<u32>,
+    /// The seed of this run of a randomised planner (an OMPL planner): each of `--repeats`
+    /// is an independent seeded run and a row of its own. Empty for deterministic planners,
+    /// whose row is the median of `repeats` timed repeats.
+    #[serde(default)]
+    pub seed_run: Option<u64>,
+    /// Seconds from the start of the query to the planner's first solution, as the planner
+    /// measured it (anytime planners); empty for the others and for runs that did not end `ok`.
+    #[serde(default)]
+    pub time_first_s: Option<f64>,
 }
 
 /// Reads a counter that may be left empty: empty is 0.
@@ -227,7 +236,7 @@ impl RunRecord {
 }
 
 /// The `runs.csv` column names, in order.
-pub const COLUMNS: [&str; 40] = [
+pub const COLUMNS: [&str; 42] = [
     "scenario",
     "family",
     "obstacles",
@@ -268,6 +277,8 @@ pub const COLUMNS: [&str; 40] = [
     "fallbacks",
     "robot_radius",
     "scen_bucket",
+    "seed_run",
+    "time_first_s",
 ];
 
 /// Columns that a `runs.csv` written by an earlier version may lack: each is a trailing field
@@ -285,6 +296,8 @@ pub const ADDED_COLUMNS: &[&str] = &[
     "fallbacks",
     "robot_radius",
     "scen_bucket",
+    "seed_run",
+    "time_first_s",
 ];
 
 /// True when `header` is [`COLUMNS`] in order, with at most the [`ADDED_COLUMNS`] left out.
@@ -481,6 +494,8 @@ mod tests {
             fallbacks: 0,
             robot_radius: 0.0,
             scen_bucket: Some(3),
+            seed_run: Some(7),
+            time_first_s: Some(0.125),
         }
     }
 

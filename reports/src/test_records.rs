@@ -57,5 +57,7 @@ pub fn record(
         fallbacks: 0,
         robot_radius: 0.0,
         scen_bucket: None,
+        seed_run: None,
+        time_first_s: None,
     }
 }

@@ -62,6 +62,8 @@ fn record(scenario: &str, family: &str, n: usize, seed: u64, planner: &str) -> R
         fallbacks: 0,
         robot_radius: 0.0,
         scen_bucket: None,
+        seed_run: None,
+        time_first_s: None,
     }
 }
 

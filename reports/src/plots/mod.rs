@@ -8,7 +8,9 @@
 //!   with the diagonal "every obstacle" for reference;
 //! - `quality`: median mean clearance and median total turning of successful paths;
 //! - `profile`: the performance profile (share of decided queries within tau of the optimum);
-//! - `query_box`: box plot of query time per planner over all runs (log y).
+//! - `query_box`: box plot of query time per planner over all runs (log y);
+//! - `progress` (only for a run with `progress.csv`): anytime planners' best cost / optimal
+//!   against time ([`progress`]).
 //!
 //! - `maps/<map>`: a MovingAI (or imported) map's `.scen` buckets against median and worst
 //!   ratio, success and median time ([`buckets`]).
@@ -24,6 +26,7 @@ pub mod grid;
 pub mod hover;
 pub mod lines;
 pub mod markers;
+pub mod progress;
 mod quality;
 pub mod render;
 pub mod ticks;
