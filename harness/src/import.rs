@@ -7,7 +7,6 @@
 //! source file, offset to the map frame and, for ROS maps, origin and yaw.
 
 use std::path::{Path, PathBuf};
-use std::sync::Arc;
 
 use scenarios::Scenario;
 use scenarios::import::queries::{default_min_distance, random_queries, read_queries_file};
@@ -181,9 +180,6 @@ pub fn map_item(spec: &MapSpec, path: &Path, default_seed: u64) -> Result<SweepI
         file: None,
     };
     let scenario = import_scenario(path, &opts, &source, "maps.queries")?;
-    Ok(SweepItem {
-        obstacles: scenario.world.obstacles().len(),
-        scen_optimal: vec![None; scenario.queries.len()],
-        scenario: Arc::new(scenario),
-    })
+    let obstacles = scenario.world.obstacles().len();
+    Ok(SweepItem::new(scenario, obstacles))
 }

@@ -59,8 +59,12 @@ pub fn progress_panel(
             band.push((t, q1, q3));
             samples.push(values.len() as u64);
         }
+        // About ten markers a curve, each with its n as hover text.
+        let marker_every = (points.len() / 10).max(1);
         series.push(Series {
             name: format!("{name} ({} runs)", runs.len()),
+            x_text: "{} s".into(),
+            marker_every,
             colour: planner_colour(name, k),
             points,
             samples,
