@@ -173,9 +173,9 @@ impl Runner {
             }
             let validator = match planner.precision() {
                 Precision::F64 => &validator,
-                Precision::F32 => f32_validator.get_or_init(|| {
-                    Validator::with_precision(&item.scenario.world, Precision::F32)
-                }),
+                Precision::F32 => {
+                    f32_validator.get_or_init(|| validator.at_precision(Precision::F32))
+                }
             };
             let mut ctx = Context {
                 item,

@@ -22,20 +22,28 @@
 //! obstacle, so sampling it decides; at each contact (and at each waypoint) the angular sectors
 //! of material around the point decide the zero-width-gap rule.
 //!
-//! Budget: checking a path, and measuring its clearance, visit every obstacle vertex for each
-//! path segment, so a long grid path on a huge map could take minutes. [`Validator::work`]
-//! counts that work up front (segments x obstacle vertices); over [`WORK_BUDGET`] the path is
-//! neither checked ([`Validator::check_within_budget`] says so) nor measured.
+//! Spatial filter: the validator of a world indexes its obstacle edges once in a uniform grid
+//! ([`edge_index`]); each test visits only the edges listed near the point or segment it
+//! asks about, then applies the same exact predicates as it would to every edge, so the filter
+//! changes no verdict, contact or distance, only the work.
+//!
+//! Budget: [`Validator::work`] bounds the work of a check up front as segments x obstacle
+//! vertices (what an unfiltered check visits); over [`WORK_BUDGET`] the path is neither checked
+//! ([`Validator::check_within_budget`] says so) nor measured.
+
+mod edge_index;
 
 use std::f64::consts::{PI, TAU};
+use std::sync::Arc;
 
 use parry2d_f64::math::{Pose, Vector};
 use parry2d_f64::query::PointQuery;
 use parry2d_f64::shape::{Polyline, SegmentPointLocation};
 use parry2d_f64::utils::{SegmentsIntersection, segments_intersection2d};
 use planners::Precision;
-use scenarios::math::Location;
 use scenarios::{Obstacle, Point, World};
+
+use edge_index::{EdgeIndex, box_of};
 
 /// How many (path segment, obstacle vertex) pairs one path check or clearance measurement may
 /// visit: about a few seconds of work. A path over it is recorded as `timeout`, not checked.
@@ -53,8 +61,10 @@ pub enum Checked {
 /// The exact validator of one world, built once and used for every path in it.
 pub struct Validator<'w> {
     world: &'w World,
-    outlines: Vec<Polyline>,
-    boxes: Vec<(Point, Point)>,
+    outlines: Arc<Vec<Polyline>>,
+    boxes: Arc<Vec<(Point, Point)>>,
+    /// The obstacle edges by place, shared by the validators of one world.
+    index: Arc<EdgeIndex>,
     tol: f64,
     /// The obstacle vertices, all rings.
     vertices: u64,
@@ -90,10 +100,18 @@ impl<'w> Validator<'w> {
     pub fn with_precision(world: &'w World, precision: Precision) -> Self {
         let outlines = world.obstacles().iter().map(outline).collect();
         let boxes = world.obstacles().iter().map(Obstacle::bbox).collect();
+        let corner = Point::new(world.width(), world.height());
+        let index = EdgeIndex::new(
+            world.obstacles(),
+            Point::origin(),
+            corner,
+            world.cell_size() / 3.0,
+        );
         Validator {
             world,
-            outlines,
-            boxes,
+            outlines: Arc::new(outlines),
+            boxes: Arc::new(boxes),
+            index: Arc::new(index),
             tol: tolerance_for(world, precision),
             precision,
             vertices: world
@@ -101,6 +119,20 @@ impl<'w> Validator<'w> {
                 .iter()
                 .map(|ob| ob.rings().map(|r| r.len() as u64).sum::<u64>())
                 .sum(),
+        }
+    }
+
+    /// The validator of the same world judging at `precision`, sharing this one's outlines and
+    /// edge index (built once per world).
+    pub fn at_precision(&self, precision: Precision) -> Validator<'w> {
+        Validator {
+            world: self.world,
+            outlines: self.outlines.clone(),
+            boxes: self.boxes.clone(),
+            index: self.index.clone(),
+            tol: tolerance_for(self.world, precision),
+            vertices: self.vertices,
+            precision,
         }
     }
 
@@ -216,9 +248,13 @@ impl<'w> Validator<'w> {
             return None;
         }
         let mut params = vec![0.0, 1.0];
-        for (k, ob) in self.world.obstacles().iter().enumerate() {
-            if self.segment_near_box(a, b, k) {
-                contacts(ob, a, b, self.tol, &mut params);
+        let (lo, hi) = box_of(a, b, self.margin());
+        let mut ids = Vec::new();
+        self.index.near(lo, hi, &mut ids);
+        for &id in &ids {
+            let e = self.index.edge(id);
+            if self.segment_near_box(a, b, e.obstacle) {
+                edge_contacts(a, b, e.a, e.b, self.tol, &mut params);
             }
         }
         params.sort_by(f64::total_cmp);
@@ -265,12 +301,9 @@ impl<'w> Validator<'w> {
         let at = |s: f64| a + (b - a) * s;
         let mid = at(0.5 * (s0 + s1));
         let mut depth: f64 = 0.0;
-        for (k, ob) in self.world.obstacles().iter().enumerate() {
+        for k in self.holding(mid) {
             let (lo, hi) = self.boxes[k];
             if mid.x < lo.x || mid.x > hi.x || mid.y < lo.y || mid.y > hi.y {
-                continue;
-            }
-            if ob.locate(mid) != Location::Inside {
                 continue;
             }
             let inside = |s: f64| {
@@ -280,6 +313,20 @@ impl<'w> Validator<'w> {
             depth = depth.max(max_on(inside, s0, s1));
         }
         depth
+    }
+
+    /// The obstacles, ascending, whose interior holds `p` ([`Obstacle::locate`] says
+    /// [`scenarios::math::Location::Inside`]).
+    fn holding(&self, p: Point) -> Vec<usize> {
+        let mut out = Vec::new();
+        self.index.inside(p, &mut out);
+        out
+    }
+
+    /// How far beyond the tolerance an edge index query reaches: twice the tolerance, so an
+    /// edge a rounding away from the tolerance is still tested (the exact test decides).
+    fn margin(&self) -> f64 {
+        2.0 * self.tol
     }
 
     fn segment_near_box(&self, a: Point, b: Point, k: usize) -> bool {
@@ -296,16 +343,13 @@ impl<'w> Validator<'w> {
     fn check_piece(&self, a: Point, b: Point, s0: f64, s1: f64) -> Result<(), String> {
         for f in [0.5, 0.25, 0.75] {
             let m = a + (b - a) * (s0 + f * (s1 - s0));
-            for (k, ob) in self.world.obstacles().iter().enumerate() {
-                if ob.locate(m) == Location::Inside {
-                    let depth =
-                        self.outlines[k].distance_to_local_point(Vector::new(m.x, m.y), false);
-                    if depth > self.tol {
-                        return Err(format!(
-                            "enters obstacle {k} at {} (depth {depth:.3e})",
-                            fmt(m)
-                        ));
-                    }
+            for k in self.holding(m) {
+                let depth = self.outlines[k].distance_to_local_point(Vector::new(m.x, m.y), false);
+                if depth > self.tol {
+                    return Err(format!(
+                        "enters obstacle {k} at {} (depth {depth:.3e})",
+                        fmt(m)
+                    ));
                 }
             }
         }
@@ -345,8 +389,12 @@ impl<'w> Validator<'w> {
     /// boundary passes within the tolerance of `x`, and the outside of the workspace.
     fn material_sectors(&self, x: Point) -> Vec<(f64, f64)> {
         let mut sectors = Vec::new();
-        for (k, ob) in self.world.obstacles().iter().enumerate() {
-            let (lo, hi) = self.boxes[k];
+        let (near_lo, near_hi) = box_of(x, x, self.margin());
+        let mut ids = Vec::new();
+        self.index.near(near_lo, near_hi, &mut ids);
+        for &id in &ids {
+            let e = self.index.edge(id);
+            let (lo, hi) = self.boxes[e.obstacle];
             if x.x < lo.x - self.tol
                 || x.x > hi.x + self.tol
                 || x.y < lo.y - self.tol
@@ -354,7 +402,7 @@ impl<'w> Validator<'w> {
             {
                 continue;
             }
-            obstacle_sectors(ob, x, self.tol, &mut sectors);
+            vertex_sectors(e.prev, e.a, e.b, x, self.tol, &mut sectors);
         }
         let (w, h) = (self.world.width(), self.world.height());
         if x.x <= self.tol {
@@ -418,32 +466,30 @@ fn outline(ob: &Obstacle) -> Polyline {
     Polyline::new(vertices, Some(indices))
 }
 
-/// Appends the parameters along `a -> b` where it meets the obstacle's boundary.
-fn contacts(ob: &Obstacle, a: Point, b: Point, tol: f64, params: &mut Vec<f64>) {
+/// Appends the parameters along `a -> b` where it meets the obstacle edge `c d`.
+fn edge_contacts(a: Point, b: Point, c: Point, d: Point, tol: f64, params: &mut Vec<f64>) {
     let v = |p: Point| Vector::new(p.x, p.y);
     let param = |loc: SegmentPointLocation| match loc {
         SegmentPointLocation::OnVertex(0) => 0.0,
         SegmentPointLocation::OnVertex(_) => 1.0,
         SegmentPointLocation::OnEdge([_, s]) => s,
     };
-    for (c, d) in ob.edges() {
-        match segments_intersection2d(v(a), v(b), v(c), v(d), tol * 1e-3) {
-            Some(SegmentsIntersection::Point { loc1, .. }) => params.push(param(loc1)),
-            Some(SegmentsIntersection::Segment {
-                first_loc1,
-                second_loc1,
-                ..
-            }) => {
-                params.push(param(first_loc1));
-                params.push(param(second_loc1));
-            }
-            None => {}
+    match segments_intersection2d(v(a), v(b), v(c), v(d), tol * 1e-3) {
+        Some(SegmentsIntersection::Point { loc1, .. }) => params.push(param(loc1)),
+        Some(SegmentsIntersection::Segment {
+            first_loc1,
+            second_loc1,
+            ..
+        }) => {
+            params.push(param(first_loc1));
+            params.push(param(second_loc1));
         }
-        // Vertices grazing the segment within the tolerance are contacts too.
-        for p in [c, d] {
-            if let Some(s) = near_param(a, b, p, tol) {
-                params.push(s);
-            }
+        None => {}
+    }
+    // Vertices grazing the segment within the tolerance are contacts too.
+    for p in [c, d] {
+        if let Some(s) = near_param(a, b, p, tol) {
+            params.push(s);
         }
     }
 }
@@ -454,26 +500,25 @@ fn near_param(a: Point, b: Point, p: Point, tol: f64) -> Option<f64> {
     ((a + ab * s - p).norm() <= tol).then_some(s)
 }
 
-/// The interior sectors of `ob` around `x`: at a vertex, the sector left of its two edges; on an
-/// edge, the half-plane to its left.
-fn obstacle_sectors(ob: &Obstacle, x: Point, tol: f64, out: &mut Vec<(f64, f64)>) {
-    for ring in ob.rings() {
-        let n = ring.len();
-        for k in 0..n {
-            let (prev, v, next) = (ring[(k + n - 1) % n], ring[k], ring[(k + 1) % n]);
-            if (v - x).norm() <= tol {
-                let start = angle(next - v);
-                out.push((start, ccw_span(start, angle(prev - v))));
-            } else {
-                let (a, b) = (v, next);
-                if (a - x).norm() > tol
-                    && (b - x).norm() > tol
-                    && near_param(a, b, x, tol).is_some()
-                {
-                    let start = angle(b - a);
-                    out.push((start, PI));
-                }
-            }
+/// The interior sectors around `x` of the ring vertex `v` (between `prev` and `next`) and its
+/// edge `v -> next`: at the vertex, the sector left of its two edges; on the edge, the
+/// half-plane to its left.
+fn vertex_sectors(
+    prev: Point,
+    v: Point,
+    next: Point,
+    x: Point,
+    tol: f64,
+    out: &mut Vec<(f64, f64)>,
+) {
+    if (v - x).norm() <= tol {
+        let start = angle(next - v);
+        out.push((start, ccw_span(start, angle(prev - v))));
+    } else {
+        let (a, b) = (v, next);
+        if (a - x).norm() > tol && (b - x).norm() > tol && near_param(a, b, x, tol).is_some() {
+            let start = angle(b - a);
+            out.push((start, PI));
         }
     }
 }
@@ -524,8 +569,16 @@ pub fn clearance(world: &World, validator: &Validator<'_>, path: &[Point]) -> Op
         best = best
             .min(border_distance(world, a))
             .min(border_distance(world, b));
-        let seg = parry2d_f64::shape::Segment::new(Vector::new(a.x, a.y), Vector::new(b.x, b.y));
-        for outline in &validator.outlines {
+        let seg = segment(a, b);
+        let (seg_lo, seg_hi) = box_of(a, b, 0.0);
+        for (outline, (lo, hi)) in validator.outlines.iter().zip(validator.boxes.iter()) {
+            // The gap between the two boxes bounds the distance from below; the margin covers
+            // the rounding of the exact distance, so a skipped outline could not lower `best`.
+            let dx = (lo.x - seg_hi.x).max(seg_lo.x - hi.x).max(0.0);
+            let dy = (lo.y - seg_hi.y).max(seg_lo.y - hi.y).max(0.0);
+            if dx.hypot(dy) > best + validator.margin() {
+                continue;
+            }
             if let Ok(d) =
                 parry2d_f64::query::distance(&Pose::IDENTITY, &seg, &Pose::IDENTITY, outline)
             {
@@ -534,7 +587,7 @@ pub fn clearance(world: &World, validator: &Validator<'_>, path: &[Point]) -> Op
         }
     }
     if path.len() == 1 {
-        for outline in &validator.outlines {
+        for outline in validator.outlines.iter() {
             best = best.min(outline.distance_to_local_point(Vector::new(first.x, first.y), false));
         }
     }
@@ -604,7 +657,7 @@ pub fn mean_clearance(world: &World, validator: &Validator<'_>, path: &[Point]) 
 /// The distance from `p` to the nearest obstacle outline or the workspace border.
 fn point_clearance(world: &World, validator: &Validator<'_>, p: Point) -> f64 {
     let mut best = border_distance(world, p);
-    for (outline, (lo, hi)) in validator.outlines.iter().zip(&validator.boxes) {
+    for (outline, (lo, hi)) in validator.outlines.iter().zip(validator.boxes.iter()) {
         let dx = (lo.x - p.x).max(p.x - hi.x).max(0.0);
         let dy = (lo.y - p.y).max(p.y - hi.y).max(0.0);
         if dx.hypot(dy) >= best {
@@ -613,6 +666,10 @@ fn point_clearance(world: &World, validator: &Validator<'_>, p: Point) -> f64 {
         best = best.min(outline.distance_to_local_point(Vector::new(p.x, p.y), false));
     }
     best
+}
+
+fn segment(a: Point, b: Point) -> parry2d_f64::shape::Segment {
+    parry2d_f64::shape::Segment::new(Vector::new(a.x, a.y), Vector::new(b.x, b.y))
 }
 
 fn border_distance(world: &World, p: Point) -> f64 {
