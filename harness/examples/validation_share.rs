@@ -17,8 +17,13 @@ fn main() {
         std::process::exit(2);
     };
     let name = rest.first().map_or("astar", String::as_str);
-    let item = harness::sweep::movingai_item(map.as_ref(), scen.as_ref(), None)
-        .unwrap_or_else(|e| panic!("{e}"));
+    let item = harness::sweep::movingai_item(
+        map.as_ref(),
+        scen.as_ref(),
+        None,
+        harness::config::Endpoints::Centres,
+    )
+    .unwrap_or_else(|e| panic!("{e}"));
     let planner = match harness::registry::resolve(name) {
         Some(Ok(p)) => p,
         _ => panic!("unknown planner {name}"),
