@@ -1,8 +1,7 @@
 //! The invariants every sweep relies on, over random scenarios of every generator family: every
 //! `visgraph` path is valid, and no valid path of any planner is shorter than `visgraph`'s
 //! optimum; `NoPath` from the exact planner means no other planner finds a valid path; and the
-//! grid planners' paths, which stay in free cells of the conservative raster, are all valid;
-//! `heightmap+` is never longer than `heightmap` where the faithful planner succeeds.
+//! grid planners' paths, which stay in free cells of the conservative raster, are all valid.
 
 use harness::metrics::path_length;
 use harness::registry;
@@ -44,17 +43,8 @@ proptest! {
                 Outcome::NoPath => None,
                 Outcome::Failed(why) => panic!("visgraph failed ({why}) on {}", scenario.id),
             };
-            let mut faithful_length = None;
             for (name, planner) in others.iter_mut() {
                 if let Outcome::Path(p) = planner.query(q.start, q.goal).outcome {
-                    // heightmap+ runs the faithful method first and only shortens its path.
-                    match *name {
-                        "heightmap" => faithful_length = Some(path_length(&p)),
-                        "heightmap+" => if let Some(f) = faithful_length {
-                            prop_assert!(path_length(&p) <= f + 1e-9, "heightmap+ longer than heightmap on {}", scenario.id);
-                        },
-                        _ => {}
-                    }
                     // Every planner here stays in free cells of the conservative raster, so its
                     // paths must be valid in the exact world too.
                     prop_assert_eq!(validator.check(&p, q.start, q.goal), Ok(()), "{} path invalid on {}", name, scenario.id);

@@ -201,8 +201,9 @@ pub struct RunRecord {
     /// 0 for the others, and when empty or missing (files written before the column existed).
     #[serde(default, deserialize_with = "empty_is_zero")]
     pub fallbacks: u64,
-    /// The radius of the disc robot planned for (0: a point robot, and in older files).
-    #[serde(default)]
+    /// The radius of the disc robot planned for (0: a point robot, and when empty or in older
+    /// files).
+    #[serde(default, deserialize_with = "empty_is_zero")]
     pub robot_radius: f64,
     /// The difficulty bucket of the query's MovingAI `.scen` row (its first column); empty for
     /// queries not read from a `.scen` file, and in older files.
@@ -219,11 +220,16 @@ pub struct RunRecord {
     pub time_first_s: Option<f64>,
 }
 
-/// Reads a counter that may be left empty: empty is 0.
-fn empty_is_zero<'de, D: serde::Deserializer<'de>>(d: D) -> Result<u64, D::Error> {
+/// Reads a number that may be left empty: empty is the type's default, 0.
+fn empty_is_zero<'de, D, T>(d: D) -> Result<T, D::Error>
+where
+    D: serde::Deserializer<'de>,
+    T: std::str::FromStr + Default,
+    T::Err: std::fmt::Display,
+{
     let text: String = serde::Deserialize::deserialize(d)?;
     if text.is_empty() {
-        return Ok(0);
+        return Ok(T::default());
     }
     text.parse().map_err(serde::de::Error::custom)
 }
@@ -545,7 +551,8 @@ mod tests {
         std::fs::create_dir_all(&dir).unwrap();
         let path = dir.join("runs.csv");
         let mut text = COLUMNS.join(",") + "\n";
-        text += "s,f,5,1,1,0,astar,flying,,1,1,1,2,0,0,1,1,1,1,1,0,0,0,0,0,0,,0,,,ok,,,,,,,0\n";
+        text +=
+            "s,f,5,1,1,0,astar,flying,,1,1,1,2,0,0,1,1,1,1,1,0,0,0,0,0,0,,0,,,ok,,,,,,,0,0,,,\n";
         std::fs::write(&path, text).unwrap();
         let err = read_runs(&path).unwrap_err().to_string();
         assert!(err.contains("runs.csv:2: status:"), "{err}");

@@ -111,8 +111,8 @@ fn the_base_document_is_valid() {
 fn bad_documents_name_file_line_and_field() {
     let cases = [
         (
-            OK.replace("\"seed\": 1, ", ""),
-            "bad.json:3: column 47: missing field `seed`",
+            OK.replace("\"width\": 10, ", ""),
+            "bad.json:3: column 47: missing field `width`",
         ),
         (
             OK.replace("\"seed\": 1", "\"seed\": \"one\""),
@@ -128,7 +128,7 @@ fn bad_documents_name_file_line_and_field() {
         ),
         (
             OK.replace("\"seed\"", "\"sead\""),
-            "bad.json:1: column 33: unknown field `sead`, expected one of `id`, `family`, `seed`, `width`, `height`, `cell_size`, `obstacles`, `queries`",
+            "bad.json:1: column 33: unknown field `sead`, expected one of `id`, `family`, `seed`, `width`, `height`, `cell_size`, `metadata`, `obstacles`, `queries`",
         ),
         (
             OK.replace("]]}]", "]], \"hole\": []}]"),
