@@ -145,8 +145,9 @@ pub fn import(args: &ImportArgs) -> Result<(), Error> {
                 "pathbench: {}: {} obstacles, {} x {}, {} queries -> {}",
                 args.file.display(),
                 scenario.world.obstacles().len(),
-                scenario.world.width(),
-                scenario.world.height(),
+                // Sizes to 1e-6, so 384 x 0.05 prints as 19.2, not 19.200000000000003.
+                (scenario.world.width() * 1e6).round() / 1e6,
+                (scenario.world.height() * 1e6).round() / 1e6,
                 scenario.queries.len(),
                 path.display()
             );

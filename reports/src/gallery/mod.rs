@@ -203,9 +203,9 @@ impl GalleryItem {
         line(
             format!(
                 "{n} obstacles, {} x {} world units (cell {})",
-                world.width(),
-                world.height(),
-                world.cell_size()
+                round_label(world.width()),
+                round_label(world.height()),
+                round_label(world.cell_size())
             ),
             &mut y,
             16,
