@@ -14,7 +14,7 @@ use crate::config::{
 };
 use crate::manifest::utc_now;
 use crate::runner::SweepItem;
-use crate::sweep::{Shard, SweepOptions, build_items, movingai_item, run_sweep};
+use crate::sweep::{ItemSource, Shard, SweepOptions, build_items, movingai_item, run_sweep};
 
 /// `pathbench sweep`: the preset or config, overridden by flags, validated, then run.
 pub fn sweep(args: &SweepArgs, stop: Arc<AtomicBool>, command: String) -> Result<PathBuf, Error> {
@@ -205,7 +205,7 @@ pub fn run(args: &RunArgs, stop: Arc<AtomicBool>, command: String) -> Result<Pat
         threads: 1,
         command,
     };
-    run_sweep(&cfg, vec![item], &opts, stop)?;
+    run_sweep(&cfg, vec![ItemSource::ready(item)], &opts, stop)?;
     print_table(&out)?;
     Ok(out)
 }
@@ -262,7 +262,7 @@ pub fn movingai(
         threads: args.threads,
         command,
     };
-    run_sweep(&cfg, vec![item], &opts, stop)?;
+    run_sweep(&cfg, vec![ItemSource::ready(item)], &opts, stop)?;
     let failed: Vec<reports::RunRecord> = read_runs(&out.join("runs.csv"))?
         .into_iter()
         .filter(|r| r.status == reports::Status::Invalid)

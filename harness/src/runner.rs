@@ -127,9 +127,14 @@ pub struct Runner {
 impl Runner {
     /// How many runs `item` still owes.
     pub fn pending(&self, item: &SweepItem) -> usize {
+        self.pending_of(&item.scenario.id, item.scenario.queries.len())
+    }
+
+    /// How many runs the scenario `id` of `queries` queries still owes.
+    pub fn pending_of(&self, id: &str, queries: usize) -> usize {
         self.planners
             .iter()
-            .map(|p| self.pending_queries(item, p.name()).len() * self.runs_of(p.as_ref()))
+            .map(|p| self.pending_in(id, queries, p.name()).len() * self.runs_of(p.as_ref()))
             .sum()
     }
 
@@ -143,11 +148,19 @@ impl Runner {
     }
 
     fn pending_queries(&self, item: &SweepItem, planner: &str) -> Vec<usize> {
-        (0..item.scenario.queries.len())
+        self.pending_in(&item.scenario.id, item.scenario.queries.len(), planner)
+    }
+
+    /// The queries of scenario `id` (of `queries`) that `planner` has not recorded.
+    fn pending_in(&self, id: &str, queries: usize, planner: &str) -> Vec<usize> {
+        if self.done.is_empty() {
+            return (0..queries).collect();
+        }
+        (0..queries)
             .filter(|&q| {
                 !self
                     .done
-                    .contains(&(item.scenario.id.clone(), q, planner.to_string()))
+                    .contains(&(id.to_string(), q, planner.to_string()))
             })
             .collect()
     }
@@ -941,9 +954,7 @@ mod tests {
         let queries = vec![q(1.0, 4.1, 9.0, 4.1), q(5.0, 4.2, 9.0, 8.0)];
         let scenario = Scenario::new("box", "file", 0, world, queries).unwrap();
         let mut item = SweepItem::new(scenario, 1);
-        item = crate::sweep::with_robot_radius(vec![item], r)
-            .unwrap()
-            .remove(0);
+        crate::sweep::grow_for_robot(&mut item, r).unwrap();
         let mut runner = runner(Some(Duration::from_secs(5)));
         runner.reference = Arc::new(VisGraph);
         runner.planners = vec![Arc::new(VisGraph), Arc::new(Straight)];

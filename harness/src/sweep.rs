@@ -159,10 +159,82 @@ fn splitmix(x: u64) -> u64 {
     z ^ (z >> 31)
 }
 
+/// One scenario of a sweep before it is run: a generated map is kept as its parameters and
+/// generated again by the worker that runs it (generation is deterministic), so a sweep holds
+/// one world per worker, not one per map; a scenario read from files is held whole.
+#[derive(Debug, Clone)]
+pub struct ItemSource {
+    /// The scenario id.
+    pub id: String,
+    /// How many queries the scenario has.
+    pub queries: usize,
+    kind: SourceKind,
+}
+
+#[derive(Debug, Clone)]
+enum SourceKind {
+    /// A generated map: its parameters and its index among the maps of its count.
+    Generated { params: GenParams, map: usize },
+    /// A scenario read from files (MovingAI, an imported map) or given whole.
+    Ready(SweepItem),
+}
+
+impl ItemSource {
+    /// The source of an item already built.
+    pub fn ready(item: SweepItem) -> ItemSource {
+        ItemSource {
+            id: item.scenario.id.clone(),
+            queries: item.scenario.queries.len(),
+            kind: SourceKind::Ready(item),
+        }
+    }
+
+    /// The source of the generated map `params` describe (`map`: its index, for messages),
+    /// checked by generating it once: an error names the family, count and map.
+    fn generated(params: GenParams, map: usize, max_memory_mb: u64) -> Result<ItemSource, Error> {
+        let item = generated_item(&params, map)?;
+        check_memory(&item, max_memory_mb)?;
+        Ok(ItemSource {
+            id: item.scenario.id.clone(),
+            queries: item.scenario.queries.len(),
+            kind: SourceKind::Generated { params, map },
+        })
+    }
+
+    /// The sweep item: the generated map (generated now) or the one held.
+    pub fn build(&self) -> Result<SweepItem, Error> {
+        match &self.kind {
+            SourceKind::Generated { params, map } => generated_item(params, *map),
+            SourceKind::Ready(item) => Ok(item.clone()),
+        }
+    }
+}
+
+/// The item of the generated map `params` describe; an error names the family, count and
+/// `map` index.
+fn generated_item(params: &GenParams, map: usize) -> Result<SweepItem, Error> {
+    let scenario = generate(params).map_err(|e| {
+        Error::usage(format!(
+            "{} with {} obstacles, map {map}: {e}",
+            params.family.name(),
+            params.obstacles
+        ))
+    })?;
+    Ok(SweepItem::new(scenario, params.obstacles))
+}
+
+/// `Err` naming the scenario when its world's grid would take more than `max_memory_mb`.
+fn check_memory(item: &SweepItem, max_memory_mb: u64) -> Result<(), Error> {
+    scenarios::check_memory(&item.scenario.world, max_memory_mb)
+        .map_err(|e| Error::usage(format!("{}: {e}", item.scenario.id)))
+}
+
 /// Every scenario the config asks for, in sweep order; relative MovingAI paths are resolved
 /// against `base` (the config file's folder, or [`crate::config::preset_base`] for a preset).
-pub fn build_items(cfg: &SweepConfig, base: &Path) -> Result<Vec<SweepItem>, Error> {
-    let mut items = Vec::new();
+/// Every generated map is generated once here (in parallel) so that a map that cannot be
+/// generated is an error before anything is written; only its parameters are kept.
+pub fn build_items(cfg: &SweepConfig, base: &Path) -> Result<Vec<ItemSource>, Error> {
+    let mut generated = Vec::new();
     for name in &cfg.families {
         let family = Family::from_name(name)
             .ok_or_else(|| Error::config("families", format!("unknown family `{name}`")))?;
@@ -180,15 +252,20 @@ pub fn build_items(cfg: &SweepConfig, base: &Path) -> Result<Vec<SweepItem>, Err
                 if let Some(s) = cfg.min_separation {
                     params.min_separation = s;
                 }
-                let scenario = generate(&params).map_err(|e| {
-                    Error::usage(format!("{name} with {count} obstacles, map {map}: {e}"))
-                })?;
-                items.push(SweepItem::new(scenario, count));
+                generated.push((params, map));
             }
         }
     }
+    let max_memory_mb = cfg.max_memory_mb();
+    let mut items = generated
+        .into_par_iter()
+        .map(|(params, map)| ItemSource::generated(params, map, max_memory_mb))
+        .collect::<Vec<_>>()
+        .into_iter()
+        .collect::<Result<Vec<_>, _>>()?;
+    let mut files = Vec::new();
     for spec in &cfg.movingai {
-        items.push(movingai_item(
+        files.push(movingai_item(
             &resolve(base, &spec.map),
             &resolve(base, &spec.scen),
             spec.limit,
@@ -197,11 +274,11 @@ pub fn build_items(cfg: &SweepConfig, base: &Path) -> Result<Vec<SweepItem>, Err
     }
     for spec in &cfg.map_files {
         let path = resolve(base, &spec.file);
-        items.push(crate::import::map_item(spec, &path, cfg.seed)?);
+        files.push(crate::import::map_item(spec, &path, cfg.seed)?);
     }
-    for it in &items {
-        scenarios::check_memory(&it.scenario.world, cfg.max_memory_mb())
-            .map_err(|e| Error::usage(format!("{}: {e}", it.scenario.id)))?;
+    for it in files {
+        check_memory(&it, max_memory_mb)?;
+        items.push(ItemSource::ready(it));
     }
     Ok(items)
 }
@@ -300,21 +377,20 @@ fn row_query(map: &MovingAiMap, r: &ScenEntry, endpoints: Endpoints) -> Query {
     }
 }
 
-/// `items` with each world grown for a disc robot of radius `r` (none grown for `r = 0`).
-pub fn with_robot_radius(mut items: Vec<SweepItem>, r: f64) -> Result<Vec<SweepItem>, Error> {
+/// Grows `item`'s world for a disc robot of radius `r` (nothing for `r = 0`): the planners
+/// then plan in [`SweepItem::planning_world`].
+pub fn grow_for_robot(item: &mut SweepItem, r: f64) -> Result<(), Error> {
     if r <= 0.0 {
-        return Ok(items);
+        return Ok(());
     }
-    for it in &mut items {
-        let grown = it.scenario.world.grown(r).map_err(|e| {
-            Error::usage(format!(
-                "{}: cannot grow the obstacles by {r}: {e}",
-                it.scenario.id
-            ))
-        })?;
-        it.planning_world = Some(Arc::new(grown));
-    }
-    Ok(items)
+    let grown = item.scenario.world.grown(r).map_err(|e| {
+        Error::usage(format!(
+            "{}: cannot grow the obstacles by {r}: {e}",
+            item.scenario.id
+        ))
+    })?;
+    item.planning_world = Some(Arc::new(grown));
+    Ok(())
 }
 
 /// How much longer than the run's time limit an external planner may stay silent before its
@@ -363,28 +439,29 @@ pub struct SweepOptions {
     pub command: String,
 }
 
-/// Runs a sweep into `opts.out`: records stream as runs finish; reports are drawn at the end.
+/// Runs a sweep into `opts.out`: each worker builds the items it takes (a generated map is
+/// generated there, and dropped when its runs are done), records stream as runs finish, and
+/// the reports are drawn at the end.
 pub fn run_sweep(
     cfg: &SweepConfig,
-    items: Vec<SweepItem>,
+    items: Vec<ItemSource>,
     opts: &SweepOptions,
     stop: Arc<AtomicBool>,
 ) -> Result<(), Error> {
     prepare_dir(&opts.out, opts.resume, true)?;
     let reply_limit = time_limit(cfg.timeout_s).saturating_add(EXTERNAL_REPLY_SLACK);
     let planners = registry::planners(&cfg.planners, &cfg.external, reply_limit)?;
-    check_unique_ids(items.iter().map(|i| i.scenario.id.as_str()))?;
-    let items: Vec<SweepItem> = items
+    check_unique_ids(items.iter().map(|i| i.id.as_str()))?;
+    let items: Vec<ItemSource> = items
         .into_iter()
         .enumerate()
         .filter(|(k, _)| opts.shard.is_none_or(|s| s.owns(*k)))
         .map(|(_, it)| it)
         .collect();
-    let items = with_robot_radius(items, cfg.robot_radius())?;
-    let ids: Vec<String> = items.iter().map(|i| i.scenario.id.clone()).collect();
-    let files = items
+    let ids: Vec<String> = items.iter().map(|i| i.id.clone()).collect();
+    let files = ids
         .iter()
-        .map(|it| scenario_path(&opts.out, &it.scenario.id))
+        .map(|id| scenario_path(&opts.out, id))
         .collect::<Result<Vec<_>, _>>()?;
     let done = if opts.resume {
         check_resume(&opts.out, cfg, opts.shard, &ids)?;
@@ -404,10 +481,6 @@ pub fn run_sweep(
         .map(|p| (p.name().to_string(), p.config()))
         .collect();
     manifest.write(&opts.out)?;
-    for (it, file) in items.iter().zip(&files) {
-        let text = scenarios::json::to_json_string(&it.scenario);
-        write_atomic(file, text.as_bytes()).map_err(|e| Error::io(file, "cannot write", e))?;
-    }
     let runner = Runner {
         planners,
         reference: registry::reference(),
@@ -419,21 +492,38 @@ pub fn run_sweep(
         stop: stop.clone(),
         robot_radius: cfg.robot_radius(),
     };
-    let total: usize = items.iter().map(|it| runner.pending(it)).sum();
+    let total: usize = items
+        .iter()
+        .map(|it| runner.pending_of(&it.id, it.queries))
+        .sum();
     let sink = Mutex::new(
         RecordSink::open(&opts.out)
             .map_err(|e| Error::io(&opts.out, "cannot open runs.csv and paths.jsonl", e))?,
     );
     let bar = progress_bar(total as u64);
-    let write_error: Mutex<Option<std::io::Error>> = Mutex::new(None);
+    let failure: Mutex<Option<Error>> = Mutex::new(None);
+    let fail = |e: Error| {
+        failure
+            .lock()
+            .unwrap_or_else(|p| p.into_inner())
+            .get_or_insert(e);
+        stop.store(true, Ordering::SeqCst);
+    };
     let missing: Mutex<BTreeMap<OptimalStatus, usize>> = Mutex::new(BTreeMap::new());
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
         .map_err(|e| Error::usage(format!("--threads: cannot start {threads} threads: {e}")))?;
     pool.install(|| {
-        items.par_iter().for_each(|item| {
-            runner.run_item(item, &|out| {
+        items.par_iter().zip(&files).for_each(|(source, file)| {
+            if stop.load(Ordering::SeqCst) {
+                return;
+            }
+            let item = match prepare_item(source, file, cfg.robot_radius()) {
+                Ok(item) => item,
+                Err(e) => return fail(e),
+            };
+            runner.run_item(&item, &|out| {
                 if let Some(s) = out.record.optimal_status.filter(|s| !s.decided()) {
                     let mut m = missing.lock().unwrap_or_else(|p| p.into_inner());
                     *m.entry(s).or_insert(0) += 1;
@@ -443,8 +533,7 @@ pub fn run_sweep(
                     .write_progress(&out.record, &out.progress)
                     .and_then(|()| guard.write(&out.record, out.path.as_deref()));
                 if let Err(e) = written {
-                    *write_error.lock().unwrap_or_else(|p| p.into_inner()) = Some(e);
-                    stop.store(true, Ordering::SeqCst);
+                    fail(Error::io(&opts.out, "writing records", e));
                 }
                 bar.inc(1);
             });
@@ -455,8 +544,8 @@ pub fn run_sweep(
         &runner,
         &missing.into_inner().unwrap_or_else(|p| p.into_inner()),
     );
-    if let Some(e) = write_error.into_inner().unwrap_or_else(|p| p.into_inner()) {
-        return Err(Error::io(&opts.out, "writing records", e));
+    if let Some(e) = failure.into_inner().unwrap_or_else(|p| p.into_inner()) {
+        return Err(e);
     }
     let interrupted = stop.load(Ordering::SeqCst);
     manifest.calibration_ns = (calibration_start + crate::calibrate::calibrate(5)) / 2;
@@ -467,6 +556,16 @@ pub fn run_sweep(
     }
     crate::report::draw_dir(&opts.out)?;
     Ok(())
+}
+
+/// The item of `source`, built, its scenario written to `file` (atomically, so a reader never
+/// sees half a file) and its world grown for a robot of radius `r`.
+fn prepare_item(source: &ItemSource, file: &Path, r: f64) -> Result<SweepItem, Error> {
+    let mut item = source.build()?;
+    let text = scenarios::json::to_json_string(&item.scenario);
+    write_atomic(file, text.as_bytes()).map_err(|e| Error::io(file, "cannot write", e))?;
+    grow_for_robot(&mut item, r)?;
+    Ok(item)
 }
 
 /// Says on stderr how many rows written lack an optimum, by `optimal_status`, with the first
@@ -587,6 +686,23 @@ mod tests {
             resolve("1/2", None, &vars),
             Ok(Shard { index: 1, count: 2 })
         );
+    }
+
+    #[test]
+    fn generated_maps_are_kept_as_parameters_and_build_alike_each_time() {
+        let mut cfg = SweepConfig::preset("smoke").unwrap();
+        cfg.families = vec!["mixed".into()];
+        cfg.obstacles = vec![4, 8];
+        cfg.maps = 2;
+        let sources = build_items(&cfg, Path::new(".")).unwrap();
+        assert_eq!(sources.len(), 4);
+        for source in &sources {
+            assert!(matches!(source.kind, SourceKind::Generated { .. }));
+            let (a, b) = (source.build().unwrap(), source.build().unwrap());
+            assert_eq!(a.scenario, b.scenario);
+            assert_eq!(a.scenario.id, source.id);
+            assert_eq!(a.scenario.queries.len(), source.queries);
+        }
     }
 
     #[test]

@@ -627,3 +627,72 @@ fn a_sweep_ends_with_a_table_per_planner() {
     );
     assert!(lines[3].starts_with("pathbench: records in"), "{text}");
 }
+
+#[test]
+fn a_map_that_cannot_be_generated_is_refused_before_anything_is_written() {
+    let dir = tempfile::tempdir().unwrap();
+    let config = dir.path().join("far.toml");
+    std::fs::write(
+        &config,
+        "preset = \"smoke\"\nname = \"far\"\nfamilies = [\"rectangles\"]\nobstacles = [5]\n\
+         maps = 3\nplanners = [\"astar\"]\nmin_separation = 1000.0\n",
+    )
+    .unwrap();
+    let out = dir.path().join("o");
+    bad(
+        &[
+            "sweep",
+            "--config",
+            config.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ],
+        "rectangles with 5 obstacles, map 0:",
+    );
+    assert!(!out.exists(), "a refused sweep wrote {}", out.display());
+}
+
+/// A sweep generates each map where it runs it: the records and scenario files are the same
+/// whatever the number of workers, and every scenario of the run has its file.
+#[test]
+fn maps_generated_by_the_workers_give_the_same_records_as_one_worker() {
+    let dir = tempfile::tempdir().unwrap();
+    let folder = |threads: &str| {
+        let out = dir.path().join(format!("t{threads}"));
+        run_ok(&[
+            "sweep",
+            "--families",
+            "rectangles,mixed",
+            "--obstacles",
+            "3,6",
+            "--maps",
+            "4",
+            "--queries",
+            "3",
+            "--planners",
+            "astar,visgraph",
+            "--threads",
+            threads,
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        out
+    };
+    let (one, two) = (folder("1"), folder("2"));
+    assert_eq!(keyed(&one).len(), 2 * 2 * 4 * 3 * 2);
+    assert_eq!(keyed(&one), keyed(&two));
+    let files = |d: &Path| {
+        let mut names: Vec<_> = std::fs::read_dir(d.join("scenarios"))
+            .unwrap()
+            .map(|e| e.unwrap().file_name())
+            .collect();
+        names.sort();
+        names
+    };
+    assert_eq!(files(&one).len(), 16);
+    assert_eq!(files(&one), files(&two));
+    for name in files(&one) {
+        let a = std::fs::read(one.join("scenarios").join(&name)).unwrap();
+        assert_eq!(a, std::fs::read(two.join("scenarios").join(&name)).unwrap());
+    }
+}

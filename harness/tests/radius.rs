@@ -263,7 +263,11 @@ fn exact_length(world: &World, a: Point, b: Point) -> Option<f64> {
 fn visgraph_in_the_grown_world_is_within_one_percent_of_the_disc_optimum() {
     let r = 0.2;
     let cfg = SweepConfig::preset("smoke").unwrap();
-    let mut items = build_items(&cfg, &preset_base()).unwrap();
+    let mut items: Vec<_> = build_items(&cfg, &preset_base())
+        .unwrap()
+        .iter()
+        .map(|source| source.build().unwrap())
+        .collect();
     items.push(
         movingai_item(
             Path::new(&fixture("arena.map")),

@@ -90,9 +90,38 @@ pub fn parse_paths(text: &str, file: &str) -> Result<Vec<PathLine>, ReportError>
 
 /// Reads and parses `path`.
 pub fn read_paths(path: &Path) -> Result<Vec<PathLine>, ReportError> {
-    let text =
-        std::fs::read_to_string(path).map_err(|e| ReportError::io(path, "cannot read", e))?;
-    parse_paths(&text, &path.display().to_string())
+    let mut out = Vec::new();
+    for_each_path(path, |line| out.push(line))?;
+    Ok(out)
+}
+
+/// Parses `path` a line at a time, handing each [`PathLine`] to `visit`, so a reader that keeps
+/// a few lines holds only those; blank lines are skipped, and a bad line is an error naming the
+/// file and its 1-based line.
+pub fn for_each_path(path: &Path, mut visit: impl FnMut(PathLine)) -> Result<(), ReportError> {
+    use std::io::BufRead;
+    let file = std::fs::File::open(path).map_err(|e| ReportError::io(path, "cannot read", e))?;
+    let mut reader = std::io::BufReader::new(file);
+    let mut text = String::new();
+    for k in 1.. {
+        text.clear();
+        let read = reader
+            .read_line(&mut text)
+            .map_err(|e| ReportError::io(path, "cannot read", e))?;
+        if read == 0 {
+            return Ok(());
+        }
+        if text.trim().is_empty() {
+            continue;
+        }
+        let line = PathLine::parse(text.trim_end()).map_err(|e| ReportError::Parse {
+            file: path.display().to_string(),
+            line: k,
+            message: e.to_string(),
+        })?;
+        visit(line);
+    }
+    Ok(())
 }
 
 #[cfg(test)]

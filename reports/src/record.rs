@@ -378,6 +378,7 @@ pub fn read_runs(path: &std::path::Path) -> Result<Vec<RunRecord>, RecordError> 
             .map_err(|e| locate_field(io_or_row(&file, &header, e), &header, &row))?;
         out.push(record);
     }
+    out.shrink_to_fit();
     Ok(out)
 }
 

@@ -10,12 +10,12 @@
 //! ([`select_gallery`]).
 //! Within a map the height-map planners' paths come first (drawn on top of the legend list).
 
-use std::collections::BTreeMap;
+use std::collections::{BTreeMap, BTreeSet};
 use std::path::Path;
 
 use crate::error::ReportError;
 use crate::gallery::{GalleryItem, draw_gallery};
-use crate::paths::{PathLine, read_paths};
+use crate::paths::{PathLine, for_each_path};
 use crate::record::{RunRecord, read_runs};
 use crate::run_folder::{Manifest, manifest_file, scenario_file};
 use crate::{failures, html, maps, paired, plots, summary};
@@ -54,8 +54,7 @@ pub fn report_dir_with(dir: &Path, shade: Shading<'_>) -> Result<(), ReportError
     let mut files = plots::draw_all(&records, dir)?;
     let paths_file = dir.join("paths.jsonl");
     if paths_file.exists() && dir.join("scenarios").is_dir() {
-        let lines = read_paths(&paths_file)?;
-        let items = gallery_items(dir, &records, lines, shade)?;
+        let items = gallery_items(dir, &records, &paths_file, shade)?;
         files.extend(draw_gallery(&items, dir)?);
     }
     let mut order = plots::planner_names(&records);
@@ -115,10 +114,7 @@ struct PairFacts {
 /// pair with the longest optimum (the hardest query of the stratum, which for a MovingAI map is
 /// its hardest `.scen` row), then the [`GALLERY_WORST`] pairs with the worst length ratio and
 /// the [`GALLERY_FAILED`] first pairs some planner failed, each drawn once.
-fn select_gallery(
-    records: &[RunRecord],
-    groups: &BTreeMap<(String, usize), Vec<PathLine>>,
-) -> Vec<(String, usize)> {
+fn select_gallery(records: &[RunRecord], groups: &BTreeSet<PairKey>) -> Vec<PairKey> {
     let mut facts: BTreeMap<(String, usize), PairFacts> = BTreeMap::new();
     for r in records {
         let f = facts.entry((r.scenario.clone(), r.query)).or_default();
@@ -132,7 +128,7 @@ fn select_gallery(
         }
     }
     let drawn: Vec<(&(String, usize), PairFacts)> = groups
-        .keys()
+        .iter()
         .map(|k| (k, facts.get(k).cloned().unwrap_or_default()))
         .collect();
     let stratum = |f: &PairFacts| (f.family.clone(), f.obstacles);
@@ -173,21 +169,28 @@ fn select_gallery(
 }
 
 /// The gallery's map-query pairs (selected as [`select_gallery`] says), each scenario read from
-/// `dir/scenarios/<id stem>.json`.
+/// `dir/scenarios/<id stem>.json`. `paths_file` is read twice, a line at a time: once for the
+/// pairs that have paths, once for the chosen pairs' paths, so only those are held.
 fn gallery_items(
     dir: &Path,
     records: &[RunRecord],
-    lines: Vec<PathLine>,
+    paths_file: &Path,
     shade: Shading<'_>,
 ) -> Result<Vec<GalleryItem>, ReportError> {
-    let mut groups: BTreeMap<(String, usize), Vec<PathLine>> = BTreeMap::new();
-    for l in lines {
-        groups
-            .entry((l.scenario.clone(), l.query))
-            .or_default()
-            .push(l);
-    }
-    let chosen = select_gallery(records, &groups);
+    let mut with_paths: BTreeSet<PairKey> = BTreeSet::new();
+    for_each_path(paths_file, |l| {
+        with_paths.insert((l.scenario, l.query));
+    })?;
+    let chosen = select_gallery(records, &with_paths);
+    drop(with_paths);
+    let wanted: BTreeSet<&PairKey> = chosen.iter().collect();
+    let mut groups: BTreeMap<PairKey, Vec<PathLine>> = BTreeMap::new();
+    for_each_path(paths_file, |l| {
+        let key = (l.scenario.clone(), l.query);
+        if wanted.contains(&key) {
+            groups.entry(key).or_default().push(l);
+        }
+    })?;
     let planners = plots::planner_names(records);
     let mut items = Vec::new();
     for key in chosen {

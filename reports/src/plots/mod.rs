@@ -104,11 +104,17 @@ impl Chart for Pair {
 pub fn draw_all(records: &[RunRecord], out_dir: &Path) -> Result<Vec<PathBuf>, ReportError> {
     let dir = out_dir.join("plots");
     let planners = planner_names(records);
-    let generated: Vec<RunRecord> = records
-        .iter()
-        .filter(|r| crate::maps::generated(&r.family))
-        .cloned()
-        .collect();
+    // Most runs are all of generated families: borrow them rather than copy every record.
+    let generated: std::borrow::Cow<'_, [RunRecord]> =
+        if records.iter().all(|r| crate::maps::generated(&r.family)) {
+            std::borrow::Cow::Borrowed(records)
+        } else {
+            records
+                .iter()
+                .filter(|r| crate::maps::generated(&r.family))
+                .cloned()
+                .collect()
+        };
     let mut files = Vec::new();
     if !generated.is_empty() || records.is_empty() {
         files.extend(count_charts(&generated, &planners, &dir)?);
