@@ -44,6 +44,8 @@ pub struct OpenList {
     waiting: usize,
     /// True before the first push after a clear (then `current` is set by that push).
     fresh: bool,
+    /// Scratch space of [`sort_keys`].
+    narrow: Vec<u64>,
 }
 
 impl Default for OpenList {
@@ -55,6 +57,7 @@ impl Default for OpenList {
             occupied: [0; WORDS],
             waiting: 0,
             fresh: true,
+            narrow: Vec::new(),
         }
     }
 }
@@ -133,8 +136,36 @@ impl OpenList {
         // The emptied stack's allocation becomes the bucket's.
         let spare = std::mem::take(&mut self.stack);
         self.stack = std::mem::replace(&mut self.buckets[found], spare);
-        self.stack.sort_unstable();
+        sort_keys(&mut self.stack, &mut self.narrow);
         Some(())
+    }
+}
+
+/// Sorts `keys` ascending. When they share their top 48 bits (one `f`, as a bucket nearly
+/// always holds) and their low 80 bits span less than 2^64, the sort runs on the `u64`
+/// offsets of the low bits from their least value in `narrow` (a scratch buffer): an offset
+/// preserves the order, and the sort moves half the bytes. Otherwise it sorts the `u128`s.
+fn sort_keys(keys: &mut [u128], narrow: &mut Vec<u64>) {
+    const LOW: u128 = (1 << 80) - 1;
+    let Some(&first) = keys.first() else {
+        return;
+    };
+    let (mut lo, mut hi, mut same) = (first & LOW, first & LOW, true);
+    for &k in keys.iter() {
+        same &= (k ^ first) >> 80 == 0;
+        lo = lo.min(k & LOW);
+        hi = hi.max(k & LOW);
+    }
+    if !same || hi - lo > u64::MAX as u128 {
+        keys.sort_unstable();
+        return;
+    }
+    narrow.clear();
+    narrow.extend(keys.iter().map(|&k| ((k & LOW) - lo) as u64));
+    narrow.sort_unstable();
+    let top = first & !LOW;
+    for (k, &offset) in keys.iter_mut().zip(narrow.iter()) {
+        *k = top | (lo + offset as u128);
     }
 }
 
@@ -177,6 +208,35 @@ mod tests {
             open.clear();
             plain.clear();
             assert_eq!(open.pop(), None);
+        }
+    }
+
+    /// The narrow sort of one `f`'s keys, and the wide fallback (two `f`s, or low bits spanning
+    /// more than 2^64), both order keys as a plain sort does.
+    #[test]
+    fn sort_keys_matches_a_plain_sort() {
+        let mut state = 0x2545_F491_4F6C_DD1Du64;
+        let mut rand = |bound: u64| {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state % bound
+        };
+        let mut narrow = Vec::new();
+        for case in 0..400u64 {
+            let len = rand(70) as usize;
+            let h_range = [1 << 20, 1 << 31, 1 << 40][(case % 3) as usize];
+            let f_range = if case % 4 == 0 { 2 } else { 1 };
+            let mut keys: Vec<u128> = (0..len)
+                .map(|_| key(1000 + rand(f_range), rand(h_range), rand(1 << 27) as u32))
+                .collect();
+            if case % 5 == 0 {
+                keys.iter_mut().for_each(|k| *k = !*k);
+            }
+            let mut want = keys.clone();
+            want.sort_unstable();
+            sort_keys(&mut keys, &mut narrow);
+            assert_eq!(keys, want, "case {case}");
         }
     }
 }
