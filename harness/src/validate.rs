@@ -25,16 +25,21 @@
 //! Spatial filter: the validator of a world indexes its obstacle edges once in a uniform grid
 //! ([`edge_index`]); each test visits only the edges listed near the point or segment it
 //! asks about, then applies the same exact predicates as it would to every edge, so the filter
-//! changes no verdict, contact or distance, only the work.
+//! changes no verdict, contact or distance, only the work. The clearances ([`clearance`],
+//! [`mean_clearance`]) take their candidate obstacles from a grid of cells that lists, per
+//! cell, the obstacles that can be nearest to one of its points and a lower bound of the
+//! distance ([`nearest_grid`]); they call the same parry distances on those, so every value is
+//! the one a visit of every obstacle gives.
 //!
 //! Budget: [`Validator::work`] bounds the work of a check up front as segments x obstacle
 //! vertices (what an unfiltered check visits); over [`WORK_BUDGET`] the path is neither checked
 //! ([`Validator::check_within_budget`] says so) nor measured.
 
 mod edge_index;
+mod nearest_grid;
 
 use std::f64::consts::{PI, TAU};
-use std::sync::Arc;
+use std::sync::{Arc, OnceLock};
 
 use parry2d_f64::math::{Pose, Vector};
 use parry2d_f64::query::PointQuery;
@@ -44,6 +49,7 @@ use planners::Precision;
 use scenarios::{Obstacle, Point, World};
 
 use edge_index::{EdgeIndex, box_of};
+use nearest_grid::NearestGrid;
 
 /// How many (path segment, obstacle vertex) pairs one path check or clearance measurement may
 /// visit: about a few seconds of work. A path over it is recorded as `timeout`, not checked.
@@ -65,6 +71,9 @@ pub struct Validator<'w> {
     boxes: Arc<Vec<(Point, Point)>>,
     /// The obstacle edges by place, shared by the validators of one world.
     index: Arc<EdgeIndex>,
+    /// The candidates for the nearest obstacle by place, built on the first clearance asked
+    /// and shared like `index`.
+    nearest: Arc<OnceLock<NearestGrid>>,
     tol: f64,
     /// The obstacle vertices, all rings.
     vertices: u64,
@@ -112,6 +121,7 @@ impl<'w> Validator<'w> {
             outlines: Arc::new(outlines),
             boxes: Arc::new(boxes),
             index: Arc::new(index),
+            nearest: Arc::new(OnceLock::new()),
             tol: tolerance_for(world, precision),
             precision,
             vertices: world
@@ -130,6 +140,7 @@ impl<'w> Validator<'w> {
             outlines: self.outlines.clone(),
             boxes: self.boxes.clone(),
             index: self.index.clone(),
+            nearest: self.nearest.clone(),
             tol: tolerance_for(self.world, precision),
             vertices: self.vertices,
             precision,
@@ -327,6 +338,23 @@ impl<'w> Validator<'w> {
     /// edge a rounding away from the tolerance is still tested (the exact test decides).
     fn margin(&self) -> f64 {
         2.0 * self.tol
+    }
+
+    /// The nearest-obstacle grid of the world ([`nearest_grid`]), built on first use: cells
+    /// twice the raster cell wide, its slack the `f64` margin (whatever this validator's
+    /// precision, so validators sharing it agree).
+    fn nearest(&self) -> &NearestGrid {
+        self.nearest.get_or_init(|| {
+            let corner = Point::new(self.world.width(), self.world.height());
+            let slack = 2.0 * tolerance_for(self.world, Precision::F64);
+            NearestGrid::new(
+                &self.outlines,
+                &self.boxes,
+                (Point::origin(), corner),
+                2.0 * self.world.cell_size(),
+                slack,
+            )
+        })
     }
 
     fn segment_near_box(&self, a: Point, b: Point, k: usize) -> bool {
@@ -564,6 +592,7 @@ fn fmt(p: Point) -> String {
 pub fn clearance(world: &World, validator: &Validator<'_>, path: &[Point]) -> Option<f64> {
     let first = path.first()?;
     let mut best = border_distance(world, *first);
+    let mut candidates = Vec::new();
     for pair in path.windows(2) {
         let (a, b) = (pair[0], pair[1]);
         best = best
@@ -571,18 +600,21 @@ pub fn clearance(world: &World, validator: &Validator<'_>, path: &[Point]) -> Op
             .min(border_distance(world, b));
         let seg = segment(a, b);
         let (seg_lo, seg_hi) = box_of(a, b, 0.0);
-        for (outline, (lo, hi)) in validator.outlines.iter().zip(validator.boxes.iter()) {
-            // The gap between the two boxes bounds the distance from below; the margin covers
-            // the rounding of the exact distance, so a skipped outline could not lower `best`.
-            let dx = (lo.x - seg_hi.x).max(seg_lo.x - hi.x).max(0.0);
-            let dy = (lo.y - seg_hi.y).max(seg_lo.y - hi.y).max(0.0);
-            if dx.hypot(dy) > best + validator.margin() {
-                continue;
+        let near = validator
+            .nearest()
+            .piece(seg_lo, seg_hi, MAX_PIECE_CELLS, &mut candidates);
+        match near {
+            // No point of the segment comes nearer than the cells' floor to an obstacle.
+            Some(floor) if floor > best + validator.margin() => {}
+            Some(_) => {
+                for &k in &candidates {
+                    best = segment_clearance(validator, &seg, (seg_lo, seg_hi), k as usize, best);
+                }
             }
-            if let Ok(d) =
-                parry2d_f64::query::distance(&Pose::IDENTITY, &seg, &Pose::IDENTITY, outline)
-            {
-                best = best.min(d.distance);
+            None => {
+                for k in 0..validator.outlines.len() {
+                    best = segment_clearance(validator, &seg, (seg_lo, seg_hi), k, best);
+                }
             }
         }
     }
@@ -592,6 +624,33 @@ pub fn clearance(world: &World, validator: &Validator<'_>, path: &[Point]) -> Op
         }
     }
     Some(best)
+}
+
+/// The most grid cells a segment's box may overlap for [`clearance`] to take its candidates
+/// from the nearest-obstacle grid; a larger box visits every obstacle.
+const MAX_PIECE_CELLS: usize = 16;
+
+/// The least of `best` and the distance from the segment `seg` (box `seg_box`) to obstacle `k`.
+/// The gap between the two boxes bounds the distance from below; the margin covers the
+/// rounding of the exact distance, so a skipped outline could not lower `best`.
+fn segment_clearance(
+    validator: &Validator<'_>,
+    seg: &parry2d_f64::shape::Segment,
+    (seg_lo, seg_hi): (Point, Point),
+    k: usize,
+    best: f64,
+) -> f64 {
+    let (lo, hi) = validator.boxes[k];
+    let dx = (lo.x - seg_hi.x).max(seg_lo.x - hi.x).max(0.0);
+    let dy = (lo.y - seg_hi.y).max(seg_lo.y - hi.y).max(0.0);
+    if dx.hypot(dy) > best + validator.margin() {
+        return best;
+    }
+    let outline = &validator.outlines[k];
+    match parry2d_f64::query::distance(&Pose::IDENTITY, seg, &Pose::IDENTITY, outline) {
+        Ok(d) => best.min(d.distance),
+        Err(_) => best,
+    }
 }
 
 /// The slack of [`check_radius`], relative to the radius.
@@ -654,16 +713,25 @@ pub fn mean_clearance(world: &World, validator: &Validator<'_>, path: &[Point]) 
     Some(sum / CLEARANCE_SAMPLES as f64)
 }
 
-/// The distance from `p` to the nearest obstacle outline or the workspace border.
+/// The distance from `p` to the nearest obstacle outline or the workspace border. It visits
+/// the candidates of `p`'s cell of the nearest-obstacle grid (every obstacle outside the grid)
+/// in ascending order with the same skipping rule as a visit of every obstacle: the obstacles
+/// left out are farther, by more than the grid's slack, than one visited, so they cannot
+/// change the value.
 fn point_clearance(world: &World, validator: &Validator<'_>, p: Point) -> f64 {
     let mut best = border_distance(world, p);
-    for (outline, (lo, hi)) in validator.outlines.iter().zip(validator.boxes.iter()) {
+    let mut visit = |k: usize| {
+        let (lo, hi) = validator.boxes[k];
         let dx = (lo.x - p.x).max(p.x - hi.x).max(0.0);
         let dy = (lo.y - p.y).max(p.y - hi.y).max(0.0);
-        if dx.hypot(dy) >= best {
-            continue;
+        if dx.hypot(dy) < best {
+            let d = validator.outlines[k].distance_to_local_point(Vector::new(p.x, p.y), false);
+            best = best.min(d);
         }
-        best = best.min(outline.distance_to_local_point(Vector::new(p.x, p.y), false));
+    };
+    match validator.nearest().candidates(p) {
+        Some(ks) => ks.iter().for_each(|&k| visit(k as usize)),
+        None => (0..validator.outlines.len()).for_each(visit),
     }
     best
 }
@@ -899,5 +967,111 @@ mod tests {
         let path = [a, Point::new(1.0, 1.0 + 1e-12), b];
         assert_eq!(v.check(&path, a, b), Ok(()));
         assert_eq!(v.penetration(&path), 0.0);
+    }
+
+    /// Seeded random worlds of rectangles (overlapping, touching and apart) and random paths:
+    /// the clearances through the nearest-obstacle grid equal, bit for bit, a visit of every
+    /// obstacle with the same parry distances.
+    #[test]
+    fn clearances_equal_a_visit_of_every_obstacle() {
+        let mut state = 0x9E37_79B9_7F4A_7C15u64;
+        let mut rand = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for case in 0..40 {
+            let side = [10.0, 37.0, 100.0][case % 3];
+            let mut obstacles = Vec::new();
+            for _ in 0..(case % 13) * 4 {
+                let (x, y) = ((rand() * side).floor(), (rand() * side).floor());
+                let (w, h) = (1.0 + (rand() * 6.0).floor(), 1.0 + (rand() * 6.0).floor());
+                obstacles.push(rect(x, y, (x + w).min(side), (y + h).min(side)));
+            }
+            obstacles.retain(|o| {
+                let (lo, hi) = o.bbox();
+                hi.x > lo.x && hi.y > lo.y
+            });
+            let w = World::new(side, side, 1.0, obstacles).unwrap();
+            let v = Validator::new(&w);
+            for _ in 0..20 {
+                let n = 1 + (rand() * 30.0) as usize;
+                let path: Vec<Point> = (0..n)
+                    .map(|k| match k % 3 {
+                        // Cell centres and corners, as grid planners return, and anywhere.
+                        0 => p((rand() * side).floor() + 0.5, (rand() * side).floor() + 0.5),
+                        1 => p((rand() * side).floor(), (rand() * side).floor()),
+                        _ => p(rand() * side, rand() * side),
+                    })
+                    .collect();
+                let got = clearance(&w, &v, &path).map(f64::to_bits);
+                assert_eq!(got, every_clearance(&w, &v, &path).map(f64::to_bits));
+                let got = mean_clearance(&w, &v, &path).map(f64::to_bits);
+                let want = every_mean_clearance(&w, &v, &path).map(f64::to_bits);
+                assert_eq!(got, want, "case {case}: {path:?}");
+            }
+        }
+    }
+
+    /// [`clearance`] visiting every obstacle of every segment.
+    fn every_clearance(world: &World, v: &Validator<'_>, path: &[Point]) -> Option<f64> {
+        let first = path.first()?;
+        let mut best = border_distance(world, *first);
+        for pair in path.windows(2) {
+            let (a, b) = (pair[0], pair[1]);
+            best = best
+                .min(border_distance(world, a))
+                .min(border_distance(world, b));
+            let seg = segment(a, b);
+            for k in 0..v.outlines.len() {
+                best = segment_clearance(v, &seg, box_of(a, b, 0.0), k, best);
+            }
+        }
+        if path.len() == 1 {
+            return clearance(world, v, path);
+        }
+        Some(best)
+    }
+
+    /// [`mean_clearance`] visiting every obstacle at every sample.
+    fn every_mean_clearance(world: &World, v: &Validator<'_>, path: &[Point]) -> Option<f64> {
+        let first = *path.first()?;
+        let point = |q: Point| {
+            let mut best = border_distance(world, q);
+            for (outline, (lo, hi)) in v.outlines.iter().zip(v.boxes.iter()) {
+                let dx = (lo.x - q.x).max(q.x - hi.x).max(0.0);
+                let dy = (lo.y - q.y).max(q.y - hi.y).max(0.0);
+                if dx.hypot(dy) >= best {
+                    continue;
+                }
+                best = best.min(outline.distance_to_local_point(Vector::new(q.x, q.y), false));
+            }
+            best
+        };
+        let total = crate::metrics::path_length(path);
+        if total == 0.0 {
+            return Some(point(first));
+        }
+        let mut sum = 0.0;
+        let (mut seg, mut start) = (0, 0.0);
+        for k in 0..CLEARANCE_SAMPLES {
+            let at = (k as f64 + 0.5) / CLEARANCE_SAMPLES as f64 * total;
+            loop {
+                let len = (path[seg + 1] - path[seg]).norm();
+                if start + len >= at || seg + 2 == path.len() {
+                    let t = if len > 0.0 {
+                        ((at - start) / len).clamp(0.0, 1.0)
+                    } else {
+                        0.0
+                    };
+                    sum += point(path[seg] + (path[seg + 1] - path[seg]) * t);
+                    break;
+                }
+                start += len;
+                seg += 1;
+            }
+        }
+        Some(sum / CLEARANCE_SAMPLES as f64)
     }
 }

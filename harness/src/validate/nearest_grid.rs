@@ -1,0 +1,148 @@
+//! A uniform grid over the workspace that says, per cell, which obstacles can be the nearest one
+//! to a point of the cell and how near any obstacle can come, so [`super::clearance`] and
+//! [`super::mean_clearance`] measure distances to a few outlines instead of every obstacle.
+//!
+//! Each cell is a square of side `side` with centre `q` and half-diagonal `r`. For a point `p`
+//! of the cell, `|d_k(p) - d_k(q)| <= r` for every obstacle `k` (distance is 1-Lipschitz), so:
+//! - `floor = min_k d_k(q) - r` bounds from below the distance from any point of the cell to any
+//!   obstacle;
+//! - an obstacle with `d_k(q) > min_k d_k(q) + 2 r + slack` is farther than the nearest one from
+//!   every point of the cell, by more than `slack`: it is not a candidate.
+//!
+//! Decisions: the distances are the validator's own (parry's point-to-outline distance), and
+//! the `slack` (the validator's margin, `2e-9 x max(W, H)`) dwarfs their rounding, so a
+//! distance to a non-candidate, or to any obstacle from a piece whose cell floor is above the
+//! best so far plus the slack, can never be the least. The grid is built on first use, in at
+//! most [`MAX_CELLS`] cells.
+
+use parry2d_f64::math::Vector;
+use parry2d_f64::query::PointQuery;
+use parry2d_f64::shape::Polyline;
+use scenarios::Point;
+
+/// The most cells the grid has.
+pub const MAX_CELLS: usize = 1 << 16;
+
+/// See the module doc.
+pub struct NearestGrid {
+    lo: Point,
+    side: f64,
+    cols: usize,
+    rows: usize,
+    /// Per cell, row-major: a lower bound of the distance from its points to every obstacle.
+    floor: Vec<f64>,
+    /// Cell `c`'s candidates, ascending: `items[starts[c]..starts[c + 1]]`.
+    starts: Vec<usize>,
+    items: Vec<u32>,
+}
+
+impl NearestGrid {
+    /// The grid over `lo..hi` (the workspace) of the obstacles with outlines `outlines` and
+    /// bounding boxes `boxes` (in the world's order), in square cells of side at least
+    /// `side`, more when [`MAX_CELLS`] asks; `slack` is the margin of the module doc.
+    pub fn new(
+        outlines: &[Polyline],
+        boxes: &[(Point, Point)],
+        (lo, hi): (Point, Point),
+        side: f64,
+        slack: f64,
+    ) -> NearestGrid {
+        let (w, h) = ((hi.x - lo.x).max(0.0), (hi.y - lo.y).max(0.0));
+        let side = side
+            .max((w * h / MAX_CELLS as f64).sqrt())
+            .max(f64::MIN_POSITIVE);
+        let count = |extent: f64| ((extent / side).ceil() as usize).max(1);
+        let (cols, rows) = (count(w), count(h));
+        let r = side * std::f64::consts::FRAC_1_SQRT_2;
+        let mut grid = NearestGrid {
+            lo,
+            side,
+            cols,
+            rows,
+            floor: Vec::with_capacity(cols * rows),
+            starts: vec![0],
+            items: Vec::new(),
+        };
+        let mut near = Vec::new();
+        for j in 0..rows {
+            for i in 0..cols {
+                let q = Point::new(
+                    lo.x + (i as f64 + 0.5) * side,
+                    lo.y + (j as f64 + 0.5) * side,
+                );
+                let best = distances(outlines, boxes, q, 2.0 * r + slack, &mut near);
+                grid.floor.push(best - r);
+                grid.items.extend(
+                    near.iter()
+                        .filter(|&&(_, d)| d <= best + 2.0 * r + slack)
+                        .map(|&(k, _)| k as u32),
+                );
+                grid.starts.push(grid.items.len());
+            }
+        }
+        grid
+    }
+
+    /// The cell `(i, j)` holding `p`, `None` outside the grid.
+    fn cell(&self, p: Point) -> Option<(usize, usize)> {
+        let (x, y) = ((p.x - self.lo.x) / self.side, (p.y - self.lo.y) / self.side);
+        let inside = x >= 0.0 && y >= 0.0 && x < self.cols as f64 && y < self.rows as f64;
+        inside.then_some((x as usize, y as usize))
+    }
+
+    /// The candidates, ascending, of the cell holding `p`; `None` when `p` is outside the grid.
+    pub fn candidates(&self, p: Point) -> Option<&[u32]> {
+        let (i, j) = self.cell(p)?;
+        let c = j * self.cols + i;
+        Some(&self.items[self.starts[c]..self.starts[c + 1]])
+    }
+
+    /// For the box `lo..hi` of a path piece: the least cell floor over the cells it overlaps,
+    /// and their candidates, ascending and each once, in `out`. `None` when the box leaves the
+    /// grid or overlaps more than `max_cells` cells.
+    pub fn piece(&self, lo: Point, hi: Point, max_cells: usize, out: &mut Vec<u32>) -> Option<f64> {
+        let (i0, j0) = self.cell(lo)?;
+        let (i1, j1) = self.cell(hi)?;
+        if (i1 - i0 + 1) * (j1 - j0 + 1) > max_cells {
+            return None;
+        }
+        out.clear();
+        let mut floor = f64::INFINITY;
+        for j in j0..=j1 {
+            for i in i0..=i1 {
+                let c = j * self.cols + i;
+                floor = floor.min(self.floor[c]);
+                out.extend_from_slice(&self.items[self.starts[c]..self.starts[c + 1]]);
+            }
+        }
+        out.sort_unstable();
+        out.dedup();
+        Some(floor)
+    }
+}
+
+/// The least distance from `q` to an outline (infinite without obstacles), with the distances
+/// of every obstacle whose box lies within that least distance plus `reach` in `near`
+/// (`(index, distance)`, ascending index). An obstacle left out has a box, and so an outline,
+/// farther than the least distance plus `reach`.
+fn distances(
+    outlines: &[Polyline],
+    boxes: &[(Point, Point)],
+    q: Point,
+    reach: f64,
+    near: &mut Vec<(usize, f64)>,
+) -> f64 {
+    near.clear();
+    let mut best = f64::INFINITY;
+    for (k, (outline, (lo, hi))) in outlines.iter().zip(boxes).enumerate() {
+        let dx = (lo.x - q.x).max(q.x - hi.x).max(0.0);
+        let dy = (lo.y - q.y).max(q.y - hi.y).max(0.0);
+        if dx.hypot(dy) > best + reach {
+            continue;
+        }
+        let d = outline.distance_to_local_point(Vector::new(q.x, q.y), false);
+        best = best.min(d);
+        near.push((k, d));
+    }
+    best
+}
