@@ -341,7 +341,7 @@ impl<'w> Validator<'w> {
     }
 
     /// The nearest-obstacle grid of the world ([`nearest_grid`]), built on first use: cells
-    /// twice the raster cell wide, its slack the `f64` margin (whatever this validator's
+    /// as wide as a raster cell, its slack the `f64` margin (whatever this validator's
     /// precision, so validators sharing it agree).
     fn nearest(&self) -> &NearestGrid {
         self.nearest.get_or_init(|| {
@@ -351,7 +351,7 @@ impl<'w> Validator<'w> {
                 &self.outlines,
                 &self.boxes,
                 (Point::origin(), corner),
-                2.0 * self.world.cell_size(),
+                self.world.cell_size(),
                 slack,
             )
         })
