@@ -600,13 +600,12 @@ pub fn clearance(world: &World, validator: &Validator<'_>, path: &[Point]) -> Op
             .min(border_distance(world, b));
         let seg = segment(a, b);
         let (seg_lo, seg_hi) = box_of(a, b, 0.0);
-        let near = validator
-            .nearest()
-            .piece(seg_lo, seg_hi, MAX_PIECE_CELLS, &mut candidates);
-        match near {
+        let grid = validator.nearest();
+        match grid.floor(seg_lo, seg_hi, MAX_PIECE_CELLS) {
             // No point of the segment comes nearer than the cells' floor to an obstacle.
-            Some(floor) if floor > best + validator.margin() => {}
-            Some(_) => {
+            Some((floor, _)) if floor > best + validator.margin() => {}
+            Some((_, cells)) => {
+                grid.candidates_in(cells, &mut candidates);
                 for &k in &candidates {
                     best = segment_clearance(validator, &seg, (seg_lo, seg_hi), k as usize, best);
                 }

@@ -97,27 +97,34 @@ impl NearestGrid {
         Some(&self.items[self.starts[c]..self.starts[c + 1]])
     }
 
-    /// For the box `lo..hi` of a path piece: the least cell floor over the cells it overlaps,
-    /// and their candidates, ascending and each once, in `out`. `None` when the box leaves the
-    /// grid or overlaps more than `max_cells` cells.
-    pub fn piece(&self, lo: Point, hi: Point, max_cells: usize, out: &mut Vec<u32>) -> Option<f64> {
+    /// For the box `lo..hi` of a path piece: the least cell floor over the cells it overlaps
+    /// and those cells `(i0, i1, j0, j1)`, inclusive. `None` when the box leaves the grid or
+    /// overlaps more than `max_cells` cells.
+    pub fn floor(&self, lo: Point, hi: Point, max_cells: usize) -> Option<(f64, [usize; 4])> {
         let (i0, j0) = self.cell(lo)?;
         let (i1, j1) = self.cell(hi)?;
         if (i1 - i0 + 1) * (j1 - j0 + 1) > max_cells {
             return None;
         }
-        out.clear();
         let mut floor = f64::INFINITY;
+        for j in j0..=j1 {
+            floor = (i0..=i1).fold(floor, |f, i| f.min(self.floor[j * self.cols + i]));
+        }
+        Some((floor, [i0, i1, j0, j1]))
+    }
+
+    /// Sets `out` to the candidates, ascending and each once, of the cells `(i0, i1, j0, j1)`
+    /// (inclusive, as [`NearestGrid::floor`] gives them).
+    pub fn candidates_in(&self, [i0, i1, j0, j1]: [usize; 4], out: &mut Vec<u32>) {
+        out.clear();
         for j in j0..=j1 {
             for i in i0..=i1 {
                 let c = j * self.cols + i;
-                floor = floor.min(self.floor[c]);
                 out.extend_from_slice(&self.items[self.starts[c]..self.starts[c + 1]]);
             }
         }
         out.sort_unstable();
         out.dedup();
-        Some(floor)
     }
 }
 
