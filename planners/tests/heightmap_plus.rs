@@ -84,9 +84,9 @@ fn detours_round_a_square_by_its_nearer_corner() {
     let r = pp.query(s, g);
     let path = path_of(&r.outcome).to_vec();
     check(&mut pp, &w, &path, s, g);
-    // The conservative raster blocks cells 10..=20; the shortest raster path bends at the
-    // blocked block's two lower corners.
-    assert_eq!(path, [s, p(10.0, 10.0), p(21.0, 10.0), g]);
+    // The raster blocks cells 10..=20, but the corners are the square's exact vertices: the
+    // path bends at its two lower ones, as the exact optimum does.
+    assert_eq!(path, [s, p(10.5, 10.5), p(20.5, 10.5), g]);
     assert_eq!(r.counters.fallbacks, 0);
 }
 

@@ -2,8 +2,9 @@
 //!
 //! - [`faithful`]: `heightmap`, the paper's planner on the three-dimensional-like map, kept
 //!   faithful ([`HeightMapPlanner`](crate::HeightMapPlanner)).
-//! - [`plus`]: `heightmap+`, our variant: a best-first search over the regions' convex corners
-//!   on the same model, string pulling, and a counted grid-search fallback
+//! - [`plus`]: `heightmap+`, our variant: the same model as the index of the regions a segment
+//!   meets, a best-first search over the exact free-space vertices of those regions with the
+//!   exact segment predicate, string pulling, and a counted grid-search fallback
 //!   ([`HeightMapPlusPlanner`](crate::HeightMapPlusPlanner)).
 //! - [`map`]: the three-dimensional-like map (regions, types, heights, highest points, corner
 //!   points, [`HeightMap`]); `region_hull`: the regions' convex hull corners; `runs`: run-based

@@ -1,11 +1,10 @@
 //! Corner points of the height map's regions: the convex hull of each region's cell corners
-//! (the paper's corner points) and, for `heightmap+`, every convex boundary corner. The hull comes
-//! from the runs of blocked cells (each row's leftmost and rightmost cell of a region are the only
-//! candidates) and Andrew's monotone chain on integer grid vertices.
+//! (the paper's corner points). The hull comes from the runs of blocked cells (each row's
+//! leftmost and rightmost cell of a region are the only candidates) and Andrew's monotone chain
+//! on integer grid vertices.
 
-use crate::heightmap::map::{HeightMap, Region};
+use crate::heightmap::map::Region;
 use crate::heightmap::runs::Run;
-use crate::heightmap::supercover::Occupancy;
 use scenarios::Point;
 
 /// Appends to `out` the strictly convex hull vertices (counter-clockwise, starting from the
@@ -64,34 +63,6 @@ pub fn hull_corners(runs: &[Run], regions: &[Region], out: &mut Vec<Point>) -> V
         ranges.push((a, out.len() as u32));
     }
     ranges
-}
-
-/// Every grid vertex with exactly one blocked cell around it (cells outside the grid count as
-/// blocked), grouped by that cell's region: points in world units and each region's range.
-pub fn boundary_corners(hm: &HeightMap) -> (Vec<Point>, Vec<(u32, u32)>) {
-    let c = hm.cell_size();
-    let mut found: Vec<(u32, Point)> = Vec::new();
-    for y in 0..=hm.rows() as i64 {
-        for x in 0..=hm.cols() as i64 {
-            let around = [(x - 1, y - 1), (x, y - 1), (x - 1, y), (x, y)];
-            let mut blocked = around.iter().filter(|&&(i, j)| hm.blocked(i, j));
-            if let (Some(&(i, j)), None) = (blocked.next(), blocked.next())
-                && let Some(r) = hm.region_at(i, j)
-            {
-                found.push((r as u32, Point::new(x as f64 * c, y as f64 * c)));
-            }
-        }
-    }
-    found.sort_by_key(|e| e.0);
-    let mut ranges = vec![(0u32, 0u32); hm.regions().len()];
-    for (n, &(r, _)) in found.iter().enumerate() {
-        let e = &mut ranges[r as usize];
-        if e.1 == 0 {
-            e.0 = n as u32;
-        }
-        e.1 = n as u32 + 1;
-    }
-    (found.into_iter().map(|e| e.1).collect(), ranges)
 }
 
 fn cross(o: (i64, i64), a: (i64, i64), b: (i64, i64)) -> i64 {
@@ -159,31 +130,5 @@ mod tests {
             out[ranges[1].0 as usize..ranges[1].1 as usize],
             [p(1., 1.), p(3., 1.), p(3., 3.), p(1., 3.)]
         );
-    }
-
-    #[test]
-    fn convex_boundary_corners_of_a_u() {
-        let r = |x0, y0, x1, y1| scenarios::Obstacle::rectangle(x0, y0, x1, y1).unwrap();
-        let u = vec![
-            r(10.0, 10.0, 30.0, 13.0),
-            r(10.0, 13.0, 13.0, 30.0),
-            r(27.0, 13.0, 30.0, 30.0),
-        ];
-        let m = crate::heightmap::model::Model::new(
-            &scenarios::World::new(40.0, 40.0, 1.0, u).unwrap(),
-        );
-        let (pts, ranges) = boundary_corners(&m.hm);
-        assert_eq!(ranges, [(0, 6)]);
-        let p = |x, y| Point::new(x, y);
-        for q in [
-            p(10., 10.),
-            p(30., 10.),
-            p(10., 30.),
-            p(13., 30.),
-            p(27., 30.),
-            p(30., 30.),
-        ] {
-            assert!(pts.contains(&q), "{q:?}");
-        }
     }
 }

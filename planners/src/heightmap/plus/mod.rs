@@ -1,53 +1,61 @@
 //! `heightmap+`: our variant of the height-map method, not the paper's. It keeps the paper's
-//! model (the rasterised three-dimensional-like map, its regions and the segment check of
-//! Operation 1, shared with [`crate::heightmap::faithful`]) and replaces the greedy choice of one
-//! inferior corner per region by a cost-aware search over the same ingredients:
+//! model (the rasterised three-dimensional-like map and its regions, shared with
+//! [`crate::heightmap::faithful`]) as an index, and takes the exact polygon geometry for the rest:
 //!
-//! 1. **Corner search** ([`search`]): a best-first search on `g + h` (`h` the Euclidean distance
-//!    to the goal) whose nodes are the start, the goal and the corner points of the regions met.
-//!    The corner points of a region are its convex boundary corners: the grid vertices with
-//!    exactly one blocked cell around them, that cell in the region. They include the region's
-//!    hull corners (the paper's corner points) and the inner corners of concave regions, the
-//!    only way out of a U-shaped trap. The graph is built lazily: a node's only successor at
-//!    first is the goal; a segment that is found blocked generates, from its first end, the
-//!    corner points of the first region it meets, on both sides of the line. A corner is
-//!    generated only where a shortest path could bend at it (the segment towards it does not
-//!    run on into its blocked cell, and the turn there wraps round that cell), and a segment is
-//!    checked only when the search takes it (lazy edge evaluation), so the first time the goal
-//!    is taken its path is the shortest over the corners generated.
-//! 2. **String pulling** ([`tighten`]): a waypoint whose neighbours see each other is dropped,
+//! 1. **Corners** ([`corners`]): the corner points of a region are the exact vertices of the
+//!    world's obstacles that are convex corners of free space (`visgraph`'s node rule), filed in
+//!    `prepare` under the regions whose cells hold them. They replace the paper's raster hull
+//!    corners, which lie outside the true polygons and lengthen every detour.
+//! 2. **Segment test** ([`segments`]): Operation 1's raster walk first; the raster is
+//!    conservative, so a segment it clears is free. When it finds a segment blocked, the exact
+//!    predicate of [`crate::visgraph::visibility`] decides, and the regions the walk met are the
+//!    ones whose corners may be needed to get round it.
+//! 3. **Corner search** ([`search`]): best-first on `g + h` (`h` the Euclidean distance to the
+//!    goal) whose nodes are the start, the goal and the corners of the regions met. The graph is
+//!    built lazily: a node's only successor at first is the goal; a segment found blocked
+//!    generates, from its first end, the corners of every region it meets, on both sides of the
+//!    line. A corner is generated only where a shortest path could bend at it (the edge is
+//!    tangent to the material at both corner ends and turns round it), and a segment is checked
+//!    only when the search takes it (lazy edge evaluation), so the first time the goal is taken
+//!    its path is the shortest over the corners generated.
+//! 4. **String pulling** ([`tighten`]): a waypoint whose neighbours see each other is dropped,
 //!    and the passes repeat until none can be dropped.
-//! 3. **Local optimisation** ([`tighten`]): each waypoint slides to a convex corner of the cell
-//!    it stands on or beside when that shortens the path and both new segments are clear; then
-//!    string pulling runs again. A corner-search path is already taut, so this mostly acts on
-//!    the fallback's paths, which bend at cell centres.
-//! 4. **Fallback** ([`grid_search`]): when the corner search runs out of candidates or out of
+//! 5. **Fallback** ([`grid_search`]): when the corner search runs out of candidates or out of
 //!    its budget ([`CHECK_BUDGET`] segment checks), an 8-connected A* over the free cells
-//!    (no corner cutting) gives a path through cell centres, which steps 2 and 3 then shorten.
-//!    It is counted in `fallbacks`. Every segment of the result passes the segment check, so a
-//!    fallback path is as valid in the exact world as any other.
+//!    (no corner cutting) gives a path through cell centres; it is string-pulled, each waypoint
+//!    slides to a nearby raster corner where that is shorter, and string pulling runs again.
+//!    It is counted in `fallbacks`. Its segments pass the raster walk, so it is valid in the
+//!    exact world.
 //!
 //! So `heightmap+` is complete on the raster: when start and goal are connected on the grid it
-//! returns a path; otherwise `NoPath` as in `heightmap`. Its only failure is `cancelled` (the
-//! search polls the harness's flag once per node taken from the queue, the fallback once per
-//! cell).
+//! returns a path (the exact free space contains the raster's); otherwise `NoPath` as in
+//! `heightmap`. Its only failure is `cancelled` (the search polls the harness's flag once per
+//! node taken from the queue, the fallback once per cell). It is not exact: a corner of a region
+//! no blocked segment met is never generated, so a path can miss a shorter way round.
 //!
-//! Counters: `segment_checks` (segment checks: search, string pulling, sliding),
-//! `cells_walked` (cells read by them), `obstacles_handled` (distinct regions whose corner
-//! points were generated), `corner_points` (corner points generated), `expansions` (corner
-//! points closed by the corner search, plus cells closed by the fallback), `fallbacks` (1 when the
-//! grid search gave the path, else 0).
+//! `prepare` adds to the faithful model the exact predicate's edge index and the corner table;
+//! both are linear in the number of obstacle vertices (plus the vertices' local ray scans).
+//!
+//! Counters: `segment_checks` (segment tests: search, string pulling, sliding),
+//! `cells_walked` (cells read by their raster walks), `obstacles_handled` (distinct regions whose
+//! corners were generated), `corner_points` (corners considered for generation), `expansions`
+//! (corners closed by the corner search, plus cells closed by the fallback), `fallbacks` (1 when
+//! the grid search gave the path, else 0).
 
+mod corners;
 mod grid_search;
 mod search;
+mod segments;
 mod tighten;
 
 use crate::cancel;
 use crate::heightmap::faithful::PreparedHeightMap;
-use crate::heightmap::model::{Marks, Model, Scan};
-use crate::heightmap::region_hull::boundary_corners;
+use crate::heightmap::model::{Marks, Model};
 use crate::planner::{Counters, Outcome, Planner, Prepared, QueryResult};
 use scenarios::{Point, World};
+
+use corners::Corners;
+use segments::{Ends, Segments};
 
 /// How many segment checks the corner search may make before the fallback takes over.
 pub const CHECK_BUDGET: u64 = 50_000;
@@ -71,25 +79,24 @@ impl Planner for HeightMapPlusPlanner {
 pub struct PreparedHeightMapPlus {
     /// The faithful planner's model (the one both planners use).
     faithful: PreparedHeightMap,
-    /// Convex boundary corners (world units) grouped by region, and each region's range.
-    corners: Vec<Point>,
-    ranges: Vec<(u32, u32)>,
-    scan: Scan,
+    /// The exact free-space vertices, filed by region.
+    corners: Corners,
+    seg: Segments,
     handled: Marks,
     search: search::Search,
     grid: grid_search::GridSearch,
 }
 
 impl PreparedHeightMapPlus {
-    /// Models `world` and lists every region's convex boundary corners.
+    /// Models `world`, indexes its obstacle edges and files its free-space vertices by region.
     pub fn new(world: &World) -> Self {
         let faithful = PreparedHeightMap::new(world);
-        let (corners, ranges) = boundary_corners(&faithful.model().hm);
+        let mut seg = Segments::new(world);
+        let corners = Corners::new(world, faithful.model(), seg.visibility());
         PreparedHeightMapPlus {
             faithful,
             corners,
-            ranges,
-            scan: Scan::default(),
+            seg,
             handled: Marks::default(),
             search: search::Search::default(),
             grid: grid_search::GridSearch::default(),
@@ -100,11 +107,13 @@ impl PreparedHeightMapPlus {
         self.faithful.model()
     }
 
-    /// True when the segment `a -> b` (world units) passes the model's segment check, the test
-    /// every segment of a returned path passes. Counts nothing.
+    /// True when the segment `a -> b` (world units, both free points) passes the segment test
+    /// (raster walk, then the exact predicate), the test every segment of a returned path
+    /// passes. Counts nothing.
     pub fn sees(&mut self, a: Point, b: Point) -> bool {
         let mut k = Counters::default();
-        self.scan.check(self.faithful.model(), a, b, false, &mut k)
+        self.seg
+            .clear(self.faithful.model(), a, b, Ends::default(), &mut k)
     }
 
     /// Plans `start -> goal` (connected on the grid): the corner search, else the fallback,
@@ -115,20 +124,22 @@ impl PreparedHeightMapPlus {
             let ctx = search::Context {
                 model: self.faithful.model(),
                 corners: &self.corners,
-                ranges: &self.ranges,
             };
             self.search
-                .run(&ctx, &mut self.scan, &mut self.handled, start, goal, k)
+                .run(&ctx, &mut self.seg, &mut self.handled, start, goal, k)
         };
+        let model = self.faithful.model();
         let mut path = match found {
             search::Found::Path(path) => path,
             search::Found::Cancelled => return None,
             search::Found::Nothing => {
                 k.fallbacks += 1;
-                self.grid.run(self.faithful.model(), start, goal, k)?
+                let mut path = self.grid.run(model, start, goal, k)?;
+                tighten::tighten(model, &mut self.seg, &mut path, k);
+                path
             }
         };
-        tighten::tighten(self.faithful.model(), &mut self.scan, &mut path, k);
+        tighten::pull(model, &mut self.seg, &mut path, k);
         Some(path)
     }
 }

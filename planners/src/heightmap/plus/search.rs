@@ -1,17 +1,19 @@
 //! The corner search of `heightmap+`: best-first on `g + h` over the start, the goal and the
-//! convex boundary corners of the regions met, generated lazily (see the module doc of
+//! exact free-space vertices of the regions met, generated lazily (see the module doc of
 //! [`crate::heightmap::plus`]).
 
 use std::cmp::Ordering;
 use std::collections::{BinaryHeap, HashSet};
 
 use crate::cancel;
-use crate::heightmap::model::{Marks, Model, Scan};
-use crate::heightmap::supercover::Occupancy;
+use crate::heightmap::model::{Marks, Model};
 use crate::planner::Counters;
+use crate::visgraph::node::Node;
 use scenarios::{Point, Vector};
 
 use super::CHECK_BUDGET;
+use super::corners::Corners;
+use super::segments::{Ends, Segments};
 
 /// Node index of the start; the goal is [`GOAL`]; corner `n` is node `n + 2`.
 const START: u32 = 0;
@@ -22,12 +24,10 @@ const NONE: u32 = u32::MAX;
 
 /// What the search sees of the prepared model.
 pub struct Context<'a> {
-    /// The model whose segment check decides visibility.
+    /// The model whose raster walk lists the regions a segment meets.
     pub model: &'a Model,
-    /// Convex boundary corners, world units, grouped by region.
-    pub corners: &'a [Point],
-    /// Each region's index range in `corners`.
-    pub ranges: &'a [(u32, u32)],
+    /// The free-space vertices, filed by region.
+    pub corners: &'a Corners,
 }
 
 /// How a search ended.
@@ -91,18 +91,18 @@ pub struct Search {
 }
 
 impl Search {
-    /// Runs the corner search from `start` to `goal` on `ctx`, checking segments with `scan`
+    /// Runs the corner search from `start` to `goal` on `ctx`, checking segments with `seg`
     /// and marking in `handled` the regions whose corners it generates; counts its work in `k`.
     pub fn run(
         &mut self,
         ctx: &Context,
-        scan: &mut Scan,
+        seg: &mut Segments,
         handled: &mut Marks,
         start: Point,
         goal: Point,
         k: &mut Counters,
     ) -> Found {
-        self.reset(ctx.corners.len() + 2, start, goal);
+        self.reset(ctx.corners.nodes.len() + 2, start, goal);
         let budget = k.segment_checks + CHECK_BUDGET;
         self.push(START, start, NONE, 0.0);
         while let Some(e) = self.heap.pop() {
@@ -117,11 +117,15 @@ impl Search {
                     return Found::Nothing;
                 }
                 let (a, b) = (self.point(ctx, e.parent), self.point(ctx, e.node));
-                // The segment to the goal lists every region it meets; one to a corner stops
-                // at the first.
-                if !scan.check(ctx.model, a, b, e.node == GOAL, k) {
-                    for n in 0..scan.met.len() {
-                        self.generate(ctx, handled, e.parent, scan.met[n], k);
+                // An edge to a corner is pushed only when tangent there, and at its first end
+                // too when that is a corner; the edges to the goal have no such test.
+                let ends = Ends {
+                    a_tangent: e.parent > GOAL && e.node > GOAL,
+                    b_tangent: e.node > GOAL,
+                };
+                if !seg.clear(ctx.model, a, b, ends, k) {
+                    for n in 0..seg.scan.met.len() {
+                        self.generate(ctx, handled, e.parent, seg.scan.met[n], k);
                     }
                     continue;
                 }
@@ -178,7 +182,7 @@ impl Search {
         match n {
             START => self.start,
             GOAL => self.goal,
-            _ => ctx.corners[n as usize - 2],
+            _ => ctx.corners.nodes[n as usize - 2].pos,
         }
     }
 
@@ -198,8 +202,9 @@ impl Search {
         });
     }
 
-    /// Queues, from node `u`, the corner points of region `r` where a shortest path could bend,
-    /// once per `(u, r)`.
+    /// Queues, from node `u`, the corners of region `r` where a shortest path could bend,
+    /// once per `(u, r)`: the edge must be tangent at the corner (and at `u` when `u` is a
+    /// corner), and at a corner `u` it must turn round `u`'s material.
     fn generate(&mut self, ctx: &Context, handled: &mut Marks, u: u32, r: u32, k: &mut Counters) {
         if !self.generated.insert((u, r)) {
             return;
@@ -208,39 +213,33 @@ impl Search {
         let from = self.point(ctx, u);
         let turn = self.turn_rule(ctx, u);
         let g = self.g[u as usize];
-        let (lo, hi) = ctx.ranges[r as usize];
-        for n in lo..hi {
-            let c = ctx.corners[n as usize];
+        for &n in ctx.corners.of(r) {
+            let c = &ctx.corners.nodes[n as usize];
             k.corner_points += 1;
-            let d = c - from;
-            if d.x == 0.0 && d.y == 0.0 {
+            let d = c.pos - from;
+            if (d.x == 0.0 && d.y == 0.0) || !c.is_tangent(d) {
                 continue;
             }
-            let q = quadrant(ctx.model, c);
-            if d.x * q.0 > 0.0 && d.y * q.1 > 0.0 {
-                continue; // the line runs on into the corner's blocked cell: no bend there
-            }
-            if let Some((dir, side)) = turn
-                && cross(dir, d) * side < 0.0
+            if let Some((node, dir, side)) = turn
+                && (!node.is_tangent(d) || cross(dir, d) * side < 0.0)
             {
-                continue; // turns away from the cell `u` bends round
+                continue;
             }
-            self.push(n + 2, c, u, g + d.norm());
+            self.push(n + 2, c.pos, u, g + d.norm());
         }
     }
 
-    /// For a corner node `u` reached along `dir`: `dir` and the side (sign of the cross
-    /// product) its blocked cell lies on, which is the way a taut path must turn at `u`.
-    fn turn_rule(&self, ctx: &Context, u: u32) -> Option<(Vector, f64)> {
-        if u < 2 {
+    /// For a corner node `u` reached along `dir`: its node, `dir` and the side (sign of the
+    /// cross product) its material lies on, which is the way a taut path must turn at `u`.
+    fn turn_rule<'c>(&self, ctx: &Context<'c>, u: u32) -> Option<(&'c Node, Vector, f64)> {
+        if u <= GOAL {
             return None;
         }
+        let node = &ctx.corners.nodes[u as usize - 2];
         let p = self.parent[u as usize];
-        let c = self.point(ctx, u);
-        let dir = c - self.point(ctx, p);
-        let q = quadrant(ctx.model, c);
-        let side = cross(dir, Vector::new(q.0, q.1));
-        (side != 0.0).then_some((dir, side.signum()))
+        let dir = node.pos - self.point(ctx, p);
+        let side = cross(dir, node.hull.0 + node.hull.1);
+        Some((node, dir, side.signum()))
     }
 
     /// The path from start to goal through the closed nodes' parents.
@@ -258,22 +257,6 @@ impl Search {
         out.reverse();
         out
     }
-}
-
-/// The direction `(sx, sy)` (each +-1) from a convex corner `c` to the centre of its one
-/// blocked cell (cells outside the grid count as blocked).
-fn quadrant(m: &Model, c: Point) -> (f64, f64) {
-    let s = m.hm.cell_size();
-    let (i, j) = ((c.x / s).round() as i64, (c.y / s).round() as i64);
-    for (di, dj) in [(-1, -1), (0, -1), (-1, 0), (0, 0)] {
-        if m.hm.blocked(i + di, j + dj) {
-            return (
-                if di < 0 { -1.0 } else { 1.0 },
-                if dj < 0 { -1.0 } else { 1.0 },
-            );
-        }
-    }
-    (0.0, 0.0)
 }
 
 fn cross(a: Vector, b: Vector) -> f64 {

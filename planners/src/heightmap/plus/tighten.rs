@@ -2,10 +2,12 @@
 //! each other, until none can be dropped) and local optimisation (slide each waypoint to a
 //! nearby convex corner where that is shorter and both new segments are clear).
 
-use crate::heightmap::model::{Model, Scan};
+use crate::heightmap::model::Model;
 use crate::heightmap::supercover::Occupancy;
 use crate::planner::Counters;
 use scenarios::Point;
+
+use super::segments::{Ends, Segments};
 
 /// How many sliding passes a path gets at most.
 const SLIDE_PASSES: usize = 16;
@@ -13,24 +15,25 @@ const SLIDE_PASSES: usize = 16;
 /// Shortens `path` (start first, goal last, every segment clear) in place: string pulling,
 /// then sliding passes while they shorten it, each followed by string pulling. Every segment
 /// stays clear, and when it returns no waypoint can be dropped.
-pub fn tighten(m: &Model, scan: &mut Scan, path: &mut Vec<Point>, k: &mut Counters) {
-    pull(m, scan, path, k);
+pub fn tighten(m: &Model, seg: &mut Segments, path: &mut Vec<Point>, k: &mut Counters) {
+    pull(m, seg, path, k);
     for _ in 0..SLIDE_PASSES {
-        if !slide(m, scan, path, k) {
+        if !slide(m, seg, path, k) {
             break;
         }
-        pull(m, scan, path, k);
+        pull(m, seg, path, k);
     }
 }
 
 /// String pulling: removes every interior waypoint whose neighbours see each other, repeating
 /// passes until one drops nothing.
-pub fn pull(m: &Model, scan: &mut Scan, path: &mut Vec<Point>, k: &mut Counters) {
+pub fn pull(m: &Model, seg: &mut Segments, path: &mut Vec<Point>, k: &mut Counters) {
     loop {
         let before = path.len();
         let mut i = 1;
         while i + 1 < path.len() {
-            if path[i - 1] == path[i] || scan.check(m, path[i - 1], path[i + 1], false, k) {
+            if path[i - 1] == path[i] || seg.clear(m, path[i - 1], path[i + 1], Ends::default(), k)
+            {
                 path.remove(i);
             } else {
                 i += 1;
@@ -44,7 +47,7 @@ pub fn pull(m: &Model, scan: &mut Scan, path: &mut Vec<Point>, k: &mut Counters)
 
 /// One sliding pass: moves each interior waypoint to the convex corner within one cell of it
 /// that shortens the path most while both new segments stay clear. True when one moved.
-fn slide(m: &Model, scan: &mut Scan, path: &mut [Point], k: &mut Counters) -> bool {
+fn slide(m: &Model, seg: &mut Segments, path: &mut [Point], k: &mut Counters) -> bool {
     let mut moved = false;
     for i in 1..path.len().saturating_sub(1) {
         let (a, p, b) = (path[i - 1], path[i], path[i + 1]);
@@ -56,7 +59,7 @@ fn slide(m: &Model, scan: &mut Scan, path: &mut [Point], k: &mut Counters) -> bo
             .collect();
         options.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.x.total_cmp(&y.1.x)));
         for (_, q) in options {
-            if scan.check(m, a, q, false, k) && scan.check(m, q, b, false, k) {
+            if seg.clear(m, a, q, Ends::default(), k) && seg.clear(m, q, b, Ends::default(), k) {
                 path[i] = q;
                 moved = true;
                 break;
