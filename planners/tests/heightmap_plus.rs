@@ -62,9 +62,20 @@ fn check(pp: &mut PreparedHeightMapPlus, w: &World, path: &[Point], s: Point, g:
     assert_eq!((path.first(), path.last()), (Some(&s), Some(&g)));
     for seg in path.windows(2) {
         assert!(pp.sees(seg[0], seg[1]), "blocked segment {seg:?}");
+        // A path may run along an obstacle's edge, where a sample rounds to either side: a
+        // sample counts as free when it, or a point 1e-9 x the workspace to one side of the
+        // segment, is free.
+        let d = seg[1] - seg[0];
+        let eps = 1e-9 * w.width().max(w.height());
+        let n = if d.norm() > 0.0 {
+            scenarios::Vector::new(-d.y, d.x) * (eps / d.norm())
+        } else {
+            d
+        };
         for k in 0..=64 {
-            let q = seg[0] + (seg[1] - seg[0]) * (f64::from(k) / 64.0);
-            assert!(w.is_free(q), "{q:?} on {seg:?} is not free");
+            let q = seg[0] + d * (f64::from(k) / 64.0);
+            let free = w.is_free(q) || w.is_free(q + n) || w.is_free(q - n);
+            assert!(free, "{q:?} on {seg:?} is not free");
         }
     }
     assert_eq!(self_crossing(path), None, "{path:?}");
