@@ -15,9 +15,11 @@
 //!    built lazily: a node's only successor at first is the goal; a segment found blocked
 //!    generates, from its first end, the corners of every region it meets, on both sides of the
 //!    line. A corner is generated only where a shortest path could bend at it (the edge is
-//!    tangent to the material at both corner ends and turns round it), and a segment is checked
-//!    only when the search takes it (lazy edge evaluation), so the first time the goal is taken
-//!    its path is the shortest over the corners generated.
+//!    tangent to the material at both corner ends and turns round it). Each corner is two
+//!    search nodes, one per way round it (material on the left or on the right of the path),
+//!    since that decides where a taut path may turn next. A segment is checked only when the
+//!    search takes it (lazy edge evaluation), so the first time the goal is taken its path is
+//!    the shortest over the corners generated.
 //! 4. **String pulling** ([`tighten`]): a waypoint whose neighbours see each other is dropped,
 //!    and the passes repeat until none can be dropped.
 //! 5. **Fallback** ([`grid_search`]): when the corner search runs out of candidates or out of

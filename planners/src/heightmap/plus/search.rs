@@ -15,7 +15,9 @@ use super::CHECK_BUDGET;
 use super::corners::Corners;
 use super::segments::{Ends, Segments};
 
-/// Node index of the start; the goal is [`GOAL`]; corner `n` is node `n + 2`.
+/// Node index of the start; the goal is [`GOAL`]; corner `n` is two nodes, `2 n + 2` when the
+/// path wraps round it with its material on the left (a left turn) and `2 n + 3` on the right,
+/// since the way a path wraps round a corner decides where it may go next.
 const START: u32 = 0;
 /// Node index of the goal.
 const GOAL: u32 = 1;
@@ -102,7 +104,7 @@ impl Search {
         goal: Point,
         k: &mut Counters,
     ) -> Found {
-        self.reset(ctx.corners.nodes.len() + 2, start, goal);
+        self.reset(2 * ctx.corners.nodes.len() + 2, start, goal);
         let budget = k.segment_checks + CHECK_BUDGET;
         self.push(START, start, NONE, 0.0);
         while let Some(e) = self.heap.pop() {
@@ -182,7 +184,7 @@ impl Search {
         match n {
             START => self.start,
             GOAL => self.goal,
-            _ => ctx.corners.nodes[n as usize - 2].pos,
+            _ => ctx.corners.nodes[(n as usize - 2) / 2].pos,
         }
     }
 
@@ -225,7 +227,8 @@ impl Search {
             {
                 continue;
             }
-            self.push(n + 2, c.pos, u, g + d.norm());
+            let right = cross(d, c.hull.0 + c.hull.1) < 0.0;
+            self.push(2 * n + 2 + u32::from(right), c.pos, u, g + d.norm());
         }
     }
 
@@ -235,11 +238,10 @@ impl Search {
         if u <= GOAL {
             return None;
         }
-        let node = &ctx.corners.nodes[u as usize - 2];
-        let p = self.parent[u as usize];
-        let dir = node.pos - self.point(ctx, p);
-        let side = cross(dir, node.hull.0 + node.hull.1);
-        Some((node, dir, side.signum()))
+        let node = &ctx.corners.nodes[(u as usize - 2) / 2];
+        let dir = node.pos - self.point(ctx, self.parent[u as usize]);
+        let side = if (u - 2) % 2 == 0 { 1.0 } else { -1.0 };
+        Some((node, dir, side))
     }
 
     /// The path from start to goal through the closed nodes' parents.
