@@ -240,7 +240,7 @@ impl Search {
         }
         let node = &ctx.corners.nodes[(u as usize - 2) / 2];
         let dir = node.pos - self.point(ctx, self.parent[u as usize]);
-        let side = if (u - 2) % 2 == 0 { 1.0 } else { -1.0 };
+        let side = if u.is_multiple_of(2) { 1.0 } else { -1.0 };
         Some((node, dir, side))
     }
 
