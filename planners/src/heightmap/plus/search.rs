@@ -88,6 +88,8 @@ pub struct Search {
     now: u32,
     /// `(node, region)` pairs whose corners were generated from that node.
     generated: HashSet<(u32, u32)>,
+    /// Regions every closed node generates (the second pass's).
+    eager: Vec<u32>,
     start: Point,
     goal: Point,
 }
@@ -95,7 +97,49 @@ pub struct Search {
 impl Search {
     /// Runs the corner search from `start` to `goal` on `ctx`, checking segments with `seg`
     /// and marking in `handled` the regions whose corners it generates; counts its work in `k`.
+    ///
+    /// A first pass generates corners lazily. Its path, of length `L`, bounds every shorter
+    /// one to the ellipse of points `x` with `|x - start| + |x - goal| <= L`; when a region
+    /// whose box meets that ellipse was never met, a second pass runs in which every node
+    /// closed generates the corners of every such region, and the shorter path is kept (the
+    /// first when the second spends its budget).
     pub fn run(
+        &mut self,
+        ctx: &Context,
+        seg: &mut Segments,
+        handled: &mut Marks,
+        start: Point,
+        goal: Point,
+        k: &mut Counters,
+    ) -> Found {
+        self.eager.clear();
+        let first = self.pass(ctx, seg, handled, start, goal, k);
+        let Found::Path(path) = first else {
+            return first;
+        };
+        let bound = length(&path) + ctx.model.tol;
+        let c = ctx.model.hm.cell_size();
+        let mut missed = false;
+        for (r, reg) in ctx.model.hm.regions().iter().enumerate() {
+            let lo = Point::new(f64::from(reg.imin) * c, f64::from(reg.jmin) * c);
+            let hi = Point::new(f64::from(reg.imax + 1) * c, f64::from(reg.jmax + 1) * c);
+            if box_distance(start, lo, hi) + box_distance(goal, lo, hi) <= bound {
+                self.eager.push(r as u32);
+                missed |= !handled.is_marked(r);
+            }
+        }
+        if !missed {
+            return Found::Path(path);
+        }
+        match self.pass(ctx, seg, handled, start, goal, k) {
+            Found::Path(second) if length(&second) < length(&path) => Found::Path(second),
+            Found::Cancelled => Found::Cancelled,
+            _ => Found::Path(path),
+        }
+    }
+
+    /// One pass of the search; every node it closes generates the regions of `self.eager`.
+    fn pass(
         &mut self,
         ctx: &Context,
         seg: &mut Segments,
@@ -136,6 +180,9 @@ impl Search {
             k.expansions += u64::from(e.node > GOAL);
             if e.node == GOAL {
                 return Found::Path(self.path(ctx));
+            }
+            for n in 0..self.eager.len() {
+                self.generate(ctx, handled, e.node, self.eager[n], k);
             }
             let p = self.point(ctx, e.node);
             self.push(GOAL, goal, e.node, e.g + (goal - p).norm());
@@ -259,6 +306,17 @@ impl Search {
         out.reverse();
         out
     }
+}
+
+/// The distance from `p` to the box `[lo, hi]` (0 inside).
+fn box_distance(p: Point, lo: Point, hi: Point) -> f64 {
+    let dx = (lo.x - p.x).max(p.x - hi.x).max(0.0);
+    let dy = (lo.y - p.y).max(p.y - hi.y).max(0.0);
+    dx.hypot(dy)
+}
+
+fn length(path: &[Point]) -> f64 {
+    path.windows(2).map(|s| (s[1] - s[0]).norm()).sum()
 }
 
 fn cross(a: Vector, b: Vector) -> f64 {
