@@ -90,6 +90,8 @@ pub struct Search {
     generated: HashSet<(u32, u32)>,
     /// Regions every closed node generates (the second pass's).
     eager: Vec<u32>,
+    /// The nodes that generated corners in this pass, each once.
+    sources: Vec<u32>,
     start: Point,
     goal: Point,
 }
@@ -99,10 +101,11 @@ impl Search {
     /// and marking in `handled` the regions whose corners it generates; counts its work in `k`.
     ///
     /// A first pass generates corners lazily. Its path, of length `L`, bounds every shorter
-    /// one to the ellipse of points `x` with `|x - start| + |x - goal| <= L`; when a region
-    /// whose box meets that ellipse was never met, a second pass runs in which every node
-    /// closed generates the corners of every such region, and the shorter path is kept (the
-    /// first when the second spends its budget).
+    /// one to the ellipse of points `x` with `|x - start| + |x - goal| <= L`; when some node
+    /// that generated corners did not generate those of every region whose box meets that
+    /// ellipse, a second pass runs in which every node closed generates the corners of every
+    /// such region, and the shorter path is kept (the first when the second spends its
+    /// budget).
     pub fn run(
         &mut self,
         ctx: &Context,
@@ -119,15 +122,17 @@ impl Search {
         };
         let bound = length(&path) + ctx.model.tol;
         let c = ctx.model.hm.cell_size();
-        let mut missed = false;
         for (r, reg) in ctx.model.hm.regions().iter().enumerate() {
             let lo = Point::new(f64::from(reg.imin) * c, f64::from(reg.jmin) * c);
             let hi = Point::new(f64::from(reg.imax + 1) * c, f64::from(reg.jmax + 1) * c);
             if box_distance(start, lo, hi) + box_distance(goal, lo, hi) <= bound {
                 self.eager.push(r as u32);
-                missed |= !handled.is_marked(r);
             }
         }
+        let missed = self
+            .sources
+            .iter()
+            .any(|&u| (self.eager.iter()).any(|&r| !self.generated.contains(&(u, r))));
         if !missed {
             return Found::Path(path);
         }
@@ -201,6 +206,7 @@ impl Search {
         self.now += 1;
         self.heap.clear();
         self.generated.clear();
+        self.sources.clear();
         self.start = start;
         self.goal = goal;
     }
@@ -257,6 +263,9 @@ impl Search {
     fn generate(&mut self, ctx: &Context, handled: &mut Marks, u: u32, r: u32, k: &mut Counters) {
         if !self.generated.insert((u, r)) {
             return;
+        }
+        if self.sources.last() != Some(&u) && !self.sources.contains(&u) {
+            self.sources.push(u);
         }
         handled.mark(r as usize);
         let from = self.point(ctx, u);
