@@ -19,7 +19,10 @@
 //!    search nodes, one per way round it (material on the left or on the right of the path),
 //!    since that decides where a taut path may turn next. A segment is checked only when the
 //!    search takes it (lazy edge evaluation), so the first time the goal is taken its path is
-//!    the shortest over the corners generated.
+//!    the shortest over the corners generated. That path, of length `L`, confines every
+//!    shorter one to the ellipse `|x - start| + |x - goal| <= L`; when a node that generated
+//!    corners missed a region whose box meets the ellipse, a second pass runs in which every
+//!    node closed generates the corners of all those regions, and the shorter path is kept.
 //! 4. **String pulling** ([`tighten`]): a waypoint whose neighbours see each other is dropped,
 //!    and the passes repeat until none can be dropped.
 //! 5. **Fallback** ([`grid_search`]): when the corner search runs out of candidates or out of
@@ -32,8 +35,8 @@
 //! So `heightmap+` is complete on the raster: when start and goal are connected on the grid it
 //! returns a path (the exact free space contains the raster's); otherwise `NoPath` as in
 //! `heightmap`. Its only failure is `cancelled` (the search polls the harness's flag once per
-//! node taken from the queue, the fallback once per cell). It is not exact: a corner of a region
-//! no blocked segment met is never generated, so a path can miss a shorter way round.
+//! node taken from the queue, the fallback once per cell). It is not exact: the fallback's
+//! paths keep the grid's way round, and a pass that spends its budget keeps what it has.
 //!
 //! `prepare` adds to the faithful model the exact predicate's edge index and the corner table;
 //! both are linear in the number of obstacle vertices (plus the vertices' local ray scans).
