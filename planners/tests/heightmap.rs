@@ -42,6 +42,33 @@ fn check_path(w: &World, path: &[Point], s: Point, g: Point) -> Result<(), Strin
     Ok(())
 }
 
+/// Like [`check_path`] for `heightmap+`, whose paths bend at exact obstacle vertices and may
+/// cross blocked cells: every sample of every segment is free in the exact world, or within
+/// `1e-9 x` the workspace of it to one side (a path may run along an obstacle's edge).
+fn check_exact_path(w: &World, path: &[Point], s: Point, g: Point) -> Result<(), String> {
+    if path.first() != Some(&s) || path.last() != Some(&g) {
+        return Err(format!("path {path:?} does not run from {s:?} to {g:?}"));
+    }
+    let eps = 1e-9 * w.width().max(w.height());
+    for seg in path.windows(2) {
+        let (a, b) = (seg[0], seg[1]);
+        let d = b - a;
+        let len = d.norm();
+        if len == 0.0 {
+            continue;
+        }
+        let n = scenarios::Vector::new(-d.y, d.x) * (eps / len);
+        let steps = ((len / w.cell_size()) * 64.0).ceil().max(1.0) as usize;
+        for k in 0..=steps {
+            let q = a + d * (k as f64 / steps as f64);
+            if !(w.is_free(q) || w.is_free(q + n) || w.is_free(q - n)) {
+                return Err(format!("segment {a:?} -> {b:?} meets an obstacle at {q:?}"));
+            }
+        }
+    }
+    Ok(())
+}
+
 fn check_segment(w: &World, grid: &Grid, a: Point, b: Point) -> Result<(), String> {
     let c = grid.cell_size();
     let blocked = |i: i64, j: i64| grid.is_blocked(i, j);
@@ -203,7 +230,8 @@ mod property {
         #![proptest_config(ProptestConfig { cases: 96, ..ProptestConfig::default() })]
 
         /// Over random scenarios of every family: every path either planner returns starts and
-        /// ends at the query's points and stays in free cells (independent walk); every query
+        /// ends at the query's points and stays in free cells (independent walk; for
+        /// `heightmap+`, in the exact free space); every query
         /// terminates with a path, `NoPath` or a named failure, and repeats identically.
         #[test]
         fn paths_stay_free(
@@ -224,7 +252,11 @@ mod property {
                     prop_assert_eq!(&prepared.query(q.start, q.goal), &r);
                     match &r.outcome {
                         Outcome::Path(path) => {
-                            let checked = check_path(&scenario.world, path, q.start, q.goal);
+                            let checked = if planner.name() == "heightmap+" {
+                                check_exact_path(&scenario.world, path, q.start, q.goal)
+                            } else {
+                                check_path(&scenario.world, path, q.start, q.goal)
+                            };
                             prop_assert!(checked.is_ok(), "{} {}: {:?}", planner.name(), scenario.id, checked);
                         }
                         Outcome::Failed(reason) => prop_assert!(
