@@ -97,6 +97,7 @@ fn monotone_chain(pts: &[(i64, i64)], hull: &mut Vec<(i64, i64)>) {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::heightmap::map::HeightMap;
 
     fn grid_of(cells: &[bool], cols: usize, rows: usize) -> scenarios::Grid {
         let mut g = scenarios::Grid::new(cols, rows, 1.0);
