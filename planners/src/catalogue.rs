@@ -170,7 +170,7 @@ const OURS: [Entry; 5] = [
     },
     Entry {
         name: "heightmap+",
-        description: "our variant: best-first search over the regions' convex corners, pulled tight",
+        description: "our variant: best-first search over the exact convex corners of the regions met, pulled tight",
         origin: Origin::Ours,
         colour: (148, 103, 189),
         marker: Marker::Diamond,
@@ -358,15 +358,17 @@ const PEERS: [Entry; 0] = [];
 /// paper's.
 const CLAIM_CHANGES: &[(&str, &str)] = &[(
     "heightmap+",
-    "our variant, not the paper's method: it keeps the paper's model (raster, regions, segment \
-     check) but replaces the greedy inferior-corner choice by a best-first search over the \
-     regions' convex corners, string pulling and a counted grid-search fallback. So \"always \
-     finds a path\" holds by construction on every grid-connected query (a query the \
-     conservative raster disconnects is still NoPath); its lengths are the shortest over the \
-     corners it generates, so what is left of the ratio is the conservative raster's (inflated \
-     obstacles, gaps closed), which no path on that raster escapes; its times are not the \
-     paper's method's: the search makes many more segment checks, more where obstacles merge \
-     into large regions.",
+    "our variant, not the paper's method: the paper's raster and regions only say which \
+     obstacles a segment meets; the corner points are the exact obstacle vertices that are \
+     convex corners of free space, segments the raster walk cannot clear are decided by the \
+     exact predicate, and a best-first search (g + Euclidean h) replaces the greedy \
+     inferior-corner choice, with string pulling and a counted grid-search fallback. So \
+     \"always finds a path\" holds by construction on every grid-connected query; its paths \
+     are visgraph's optimum except where the fallback ran; but it needs orientation \
+     predicates and a priority queue, not only distances and comparisons, its prepare files \
+     every region's corners, and its query takes about a hundred times the faithful method's \
+     and grows with the obstacles near the line, so the paper's timing claims are not \
+     inherited.",
 )];
 
 /// What the variant `record_name` changes about the paper's claims, if it is one.
