@@ -137,24 +137,55 @@ pub fn grid_search(
         let g = node.g();
         // u32 division: indices and columns stay below 2^27.
         let (ci, cj) = ((k as u32 % cols) as i64, (k as u32 / cols) as i64);
-        let mut mask = lattice.moves(k);
+        let mut mask = improvable(
+            &buffers.nodes,
+            k,
+            lattice.moves(k),
+            &offsets,
+            g,
+            (open, closed),
+        );
         while mask != 0 {
             let d = mask.trailing_zeros() as usize;
             mask &= mask - 1;
             let n = k.wrapping_add_signed(offsets[d]);
             let ng = g + COST[d];
-            let next = &mut buffers.nodes[n];
-            let stamp = next.stamp();
-            if stamp == closed || (stamp == open && next.g() <= ng) {
-                continue;
-            }
-            *next = Node::new(ng, open, d);
+            buffers.nodes[n] = Node::new(ng, open, d);
             let (di, dj) = DIRECTIONS[d];
             let h = octile(ci + di, cj + dj, gi, gj);
             buffers.open.push(key(ng + h, h, n));
         }
     }
     None
+}
+
+/// The moves of `moves` (a move mask of cell `k`) whose target a move from `k` at cost `g`
+/// improves: neither closed nor open with a `g` at most the move's. `stamps` are the current
+/// `(open, closed)` generation stamps. The eight neighbour states are read first, with no
+/// branch on their values, so their loads overlap; the decisions are those of testing each
+/// move in turn, since the eight targets are distinct cells.
+#[inline(always)]
+fn improvable(
+    nodes: &[Node],
+    k: usize,
+    moves: u8,
+    offsets: &[isize; 8],
+    g: u64,
+    (open, closed): (u32, u32),
+) -> u8 {
+    // An index outside the grid (a border cell's offset) reads as a state that never improves;
+    // its move bit is clear anyway.
+    let states: [Node; 8] = std::array::from_fn(|d| {
+        let n = k.wrapping_add_signed(offsets[d]);
+        nodes.get(n).copied().unwrap_or(Node::new(0, closed, 0))
+    });
+    let mut better = 0u8;
+    for (d, next) in states.iter().enumerate() {
+        let stamp = next.stamp();
+        let skip = stamp == closed || (stamp == open && next.g() <= g + COST[d]);
+        better |= u8::from(!skip) << d;
+    }
+    better & moves
 }
 
 /// Walks the parent directions back from `t` to `s`, counting straight and diagonal moves.
