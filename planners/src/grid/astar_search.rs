@@ -12,6 +12,11 @@
 //! Heap key (min first): `f << 80 | h << 32 | node`: lowest `f` first and, among equal `f`, the
 //! lowest `h` (the largest `g`) first, then the lowest index, so the search is deterministic.
 //! `f` and `h` stay below 2^47 on grids of at most `MAX_GRID_CELLS` cells.
+//!
+//! Expansion: the eight neighbour states are loaded before any is tested (`improvable`), so
+//! their cache misses overlap instead of each waiting behind the unpredictable branch on the
+//! previous one; the successors are then pushed in direction order, as testing them one at a
+//! time would.
 
 use crate::cancel::Poll;
 use crate::grid::astar_queue::OpenList;
