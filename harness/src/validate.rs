@@ -592,7 +592,7 @@ fn fmt(p: Point) -> String {
 pub fn clearance(world: &World, validator: &Validator<'_>, path: &[Point]) -> Option<f64> {
     let first = path.first()?;
     let mut best = border_distance(world, *first);
-    let mut candidates = Vec::new();
+    let (mut candidates, mut distances) = (Vec::new(), Vec::new());
     for pair in path.windows(2) {
         let (a, b) = (pair[0], pair[1]);
         best = best
@@ -605,6 +605,10 @@ pub fn clearance(world: &World, validator: &Validator<'_>, path: &[Point]) -> Op
             // No point of the segment comes nearer than the cells' floor to an obstacle.
             Some((floor, _)) if floor > best + validator.margin() => {}
             Some((_, cells)) => {
+                if let Some(d) = segment_clearance_by_edges(grid, &seg, cells, &mut distances) {
+                    best = best.min(d);
+                    continue;
+                }
                 grid.candidates_in(cells, &mut candidates);
                 for &k in &candidates {
                     best = segment_clearance(validator, &seg, (seg_lo, seg_hi), k as usize, best);
@@ -623,6 +627,31 @@ pub fn clearance(world: &World, validator: &Validator<'_>, path: &[Point]) -> Op
         }
     }
     Some(best)
+}
+
+/// The distance from the path segment `seg` to the nearest outline segment listed in the grid
+/// cells `cells`, as parry's segment-to-outline query computes it per outline segment (the
+/// same segment-segment distance, the outline's segment first, at the pose that query passes).
+/// `None` where it could differ from the outlines' value: a cell not complete, or another
+/// distance within the slack above the least ([`least_apart`]). `distances` is scratch space.
+fn segment_clearance_by_edges(
+    grid: &NearestGrid,
+    seg: &parry2d_f64::shape::Segment,
+    cells: [usize; 4],
+    distances: &mut Vec<f64>,
+) -> Option<f64> {
+    let pose = Pose::IDENTITY.inv_mul(&Pose::IDENTITY).inverse();
+    distances.clear();
+    let complete = grid.edges_in(cells, |id| {
+        let edge = grid.segment(id);
+        distances.push(parry2d_f64::query::details::distance_segment_segment(
+            &pose, edge, seg,
+        ));
+    });
+    if !complete {
+        return None;
+    }
+    least_apart(distances.iter().copied(), grid.slack())
 }
 
 /// The most grid cells a segment's box may overlap for [`clearance`] to take its candidates
@@ -712,12 +741,45 @@ pub fn mean_clearance(world: &World, validator: &Validator<'_>, path: &[Point]) 
     Some(sum / CLEARANCE_SAMPLES as f64)
 }
 
-/// The distance from `p` to the nearest obstacle outline or the workspace border. It visits
-/// the candidates of `p`'s cell of the nearest-obstacle grid (every obstacle outside the grid)
-/// in ascending order with the same skipping rule as a visit of every obstacle: the obstacles
-/// left out are farther, by more than the grid's slack, than one visited, so they cannot
-/// change the value.
+/// The distance from `p` to the nearest obstacle outline or the workspace border.
+///
+/// Through the candidate edges of `p`'s cell ([`NearestGrid::edges`]): the least of the
+/// border's distance and the per-segment distances parry's outline query takes its minimum of
+/// ([`nearest_grid::point_segment_distance`]), so the value is the outline query's bit for bit.
+/// It falls back to [`point_clearance_by_outlines`] where that could differ: outside the grid or
+/// in an incomplete cell, within the slack of a boundary (where parry signs the distance of a
+/// point on a segment), and when another segment lies within the slack of the nearest (where
+/// the rounding of parry's box bounds could prune the nearest one).
 fn point_clearance(world: &World, validator: &Validator<'_>, p: Point) -> f64 {
+    let grid = validator.nearest();
+    let Some(ids) = grid.edges(p).filter(|_| p.x.is_finite() && p.y.is_finite()) else {
+        return point_clearance_by_outlines(world, validator, p);
+    };
+    let q = Vector::new(p.x, p.y);
+    let nearest = least_apart(
+        ids.iter()
+            .map(|&id| nearest_grid::point_segment_distance(grid.segment(id), q)),
+        grid.slack(),
+    );
+    match nearest {
+        Some(d) if d > grid.slack() => border_distance(world, p).min(d),
+        _ => point_clearance_by_outlines(world, validator, p),
+    }
+}
+
+/// The least of `values` (infinite for none), or `None` when another value lies above it by
+/// at most `slack`.
+fn least_apart(values: impl Iterator<Item = f64> + Clone, slack: f64) -> Option<f64> {
+    let least = values.clone().fold(f64::INFINITY, f64::min);
+    let close = values.clone().any(|d| d > least && d <= least + slack);
+    (!close).then_some(least)
+}
+
+/// [`point_clearance`] by the outlines: it visits the candidates of `p`'s cell of the
+/// nearest-obstacle grid (every obstacle outside the grid) in ascending order with the same
+/// skipping rule as a visit of every obstacle: the obstacles left out are farther, by more
+/// than the grid's slack, than one visited, so they cannot change the value.
+fn point_clearance_by_outlines(world: &World, validator: &Validator<'_>, p: Point) -> f64 {
     let mut best = border_distance(world, p);
     let mut visit = |k: usize| {
         let (lo, hi) = validator.boxes[k];
@@ -1009,6 +1071,85 @@ mod tests {
                 let got = mean_clearance(&w, &v, &path).map(f64::to_bits);
                 let want = every_mean_clearance(&w, &v, &path).map(f64::to_bits);
                 assert_eq!(got, want, "case {case}: {path:?}");
+            }
+        }
+    }
+
+    /// Seeded random MovingAI-like worlds (blocked cells traced into few big outlines with
+    /// holes, plus triangles with slanted edges) and paths through cell centres and corners,
+    /// outline vertices, points on outline edges, points inside obstacles and anywhere: the
+    /// clearances through the candidate edges equal, bit for bit, a visit of every obstacle.
+    #[test]
+    fn clearances_on_big_outlines_equal_a_visit_of_every_obstacle() {
+        let mut state = 0x2545_F491_4F6C_DD1Du64;
+        let mut rand = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for case in 0..24 {
+            let side = [24usize, 40, 64][case % 3];
+            let mut grid = scenarios::grid::Grid::new(side, side, 1.0);
+            // Walls: random runs of blocked cells, which join into big components.
+            for _ in 0..side {
+                let (mut i, mut j) = ((rand() * side as f64) as i64, (rand() * side as f64) as i64);
+                let (di, dj) = [(1, 0), (0, 1), (-1, 0), (0, -1)][(rand() * 4.0) as usize];
+                for _ in 0..(rand() * side as f64 * 0.6) as usize {
+                    if grid.in_bounds(i, j) {
+                        grid.set_blocked(i as usize, j as usize, true);
+                    }
+                    (i, j) = (i + di, j + dj);
+                }
+            }
+            let mut obstacles = scenarios::contour::trace_contours(&grid);
+            let s = side as f64;
+            for _ in 0..case % 5 {
+                let tri: Vec<Point> = (0..3).map(|_| p(rand() * s, rand() * s)).collect();
+                if let Ok(o) = Obstacle::new(tri) {
+                    obstacles.push(o);
+                }
+            }
+            let w = World::new(s, s, 1.0, obstacles).unwrap();
+            let v = Validator::new(&w);
+            let edges: Vec<(Point, Point)> = w.obstacles().iter().flat_map(|o| o.edges()).collect();
+            let blocked: Vec<Point> = (0..side * side)
+                .filter(|&k| grid.is_blocked((k % side) as i64, (k / side) as i64))
+                .map(|k| p((k % side) as f64 + 0.5, (k / side) as f64 + 0.5))
+                .collect();
+            let mut pick = |kind: usize| -> Point {
+                let any = |r: f64, n: usize| ((r * n as f64) as usize).min(n.max(1) - 1);
+                match kind {
+                    0 => p((rand() * s).floor() + 0.5, (rand() * s).floor() + 0.5),
+                    1 => p((rand() * s).floor(), (rand() * s).floor()),
+                    2 if !edges.is_empty() => edges[any(rand(), edges.len())].0,
+                    3 if !edges.is_empty() => {
+                        let (a, b) = edges[any(rand(), edges.len())];
+                        a + (b - a) * rand()
+                    }
+                    4 if !blocked.is_empty() => blocked[any(rand(), blocked.len())],
+                    _ => p(rand() * s, rand() * s),
+                }
+            };
+            for _ in 0..40 {
+                let n = 1 + (pick(6).x / s * 12.0) as usize;
+                let path: Vec<Point> = (0..n)
+                    .map(|_| {
+                        let kind = (pick(6).y / s * 6.0) as usize;
+                        pick(kind)
+                    })
+                    .collect();
+                let got = clearance(&w, &v, &path).map(f64::to_bits);
+                let want = every_clearance(&w, &v, &path).map(f64::to_bits);
+                assert_eq!(got, want, "case {case}: {path:?}");
+                let got = mean_clearance(&w, &v, &path).map(f64::to_bits);
+                let want = every_mean_clearance(&w, &v, &path).map(f64::to_bits);
+                assert_eq!(got, want, "case {case}: {path:?}");
+                for &q in &path {
+                    let got = point_clearance(&w, &v, q).to_bits();
+                    let want = every_mean_clearance(&w, &v, &[q]).map(f64::to_bits);
+                    assert_eq!(Some(got), want, "case {case}: {q:?}");
+                }
             }
         }
     }

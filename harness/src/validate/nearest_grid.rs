@@ -14,14 +14,24 @@
 //! distance to a non-candidate, or to any obstacle from a piece whose cell floor is above the
 //! best so far plus the slack, can never be the least. The grid is built on first use, in at
 //! most [`MAX_CELLS`] cells.
+//!
+//! Candidate edges: a cell also lists every outline segment `e` with
+//! `d_e(q) <= min_k d_k(q) + 2 r + 2 slack` (the segment nearest to any point of the cell, and
+//! every one within `slack` of it, are among them), found by visiting, per segment, the cells
+//! whose centres lie within [`EDGE_REACH`] cells of its box. A cell whose window
+//! `min_k d_k(q) + 2 r + 2 slack` is wider than that reach is not complete and lists no edge
+//! ([`NearestGrid::edges`] says `None`): its callers fall back to the outlines.
 
 use parry2d_f64::math::Vector;
 use parry2d_f64::query::PointQuery;
-use parry2d_f64::shape::Polyline;
+use parry2d_f64::shape::{Polyline, Segment};
 use scenarios::Point;
 
 /// The most cells the grid has.
 pub const MAX_CELLS: usize = 1 << 16;
+
+/// How many cell sides around a segment's box its candidate-edge visit reaches.
+pub const EDGE_REACH: f64 = 8.0;
 
 /// See the module doc.
 pub struct NearestGrid {
@@ -34,6 +44,16 @@ pub struct NearestGrid {
     /// Cell `c`'s candidates, ascending: `items[starts[c]..starts[c + 1]]`.
     starts: Vec<usize>,
     items: Vec<u32>,
+    /// Every outline segment, obstacle by obstacle in the order of its polyline's segments.
+    segments: Vec<Segment>,
+    /// The slack of the module doc.
+    slack: f64,
+    /// Per cell: whether its candidate edges are complete (module doc).
+    complete: Vec<bool>,
+    /// Cell `c`'s candidate edges (ids into `segments`):
+    /// `edge_items[edge_starts[c]..edge_starts[c + 1]]`.
+    edge_starts: Vec<usize>,
+    edge_items: Vec<u32>,
 }
 
 impl NearestGrid {
@@ -62,8 +82,14 @@ impl NearestGrid {
             floor: Vec::with_capacity(cols * rows),
             starts: vec![0],
             items: Vec::new(),
+            segments: outlines.iter().flat_map(Polyline::segments).collect(),
+            slack,
+            complete: Vec::new(),
+            edge_starts: Vec::new(),
+            edge_items: Vec::new(),
         };
         let mut near = Vec::new();
+        let mut windows = Vec::with_capacity(cols * rows);
         for j in 0..rows {
             for i in 0..cols {
                 let q = Point::new(
@@ -72,6 +98,7 @@ impl NearestGrid {
                 );
                 let best = distances(outlines, boxes, q, 2.0 * r + slack, &mut near);
                 grid.floor.push(best - r);
+                windows.push(best + 2.0 * r + 2.0 * slack);
                 grid.items.extend(
                     near.iter()
                         .filter(|&&(_, d)| d <= best + 2.0 * r + slack)
@@ -80,7 +107,84 @@ impl NearestGrid {
                 grid.starts.push(grid.items.len());
             }
         }
+        grid.fill_edges(&windows);
         grid
+    }
+
+    /// Lists each segment in the cells whose centre `q` lies within `windows[cell]` of it
+    /// (`windows`: per cell, `min_k d_k(q) + 2 r + 2 slack`), visiting the cells within
+    /// [`EDGE_REACH`] sides of its box.
+    fn fill_edges(&mut self, windows: &[f64]) {
+        let reach = EDGE_REACH * self.side;
+        self.complete = windows.iter().map(|&w| w < reach).collect();
+        let mut lists: Vec<Vec<u32>> = vec![Vec::new(); self.cols * self.rows];
+        let index = |v: f64, n: usize| (v.max(0.0).floor() as usize).min(n - 1);
+        for (id, seg) in self.segments.iter().enumerate() {
+            let (lo, hi) = (seg.a.min(seg.b), seg.a.max(seg.b));
+            let i0 = index((lo.x - reach - self.lo.x) / self.side, self.cols);
+            let i1 = index((hi.x + reach - self.lo.x) / self.side, self.cols);
+            let j0 = index((lo.y - reach - self.lo.y) / self.side, self.rows);
+            let j1 = index((hi.y + reach - self.lo.y) / self.side, self.rows);
+            for j in j0..=j1 {
+                for i in i0..=i1 {
+                    let c = j * self.cols + i;
+                    if !self.complete[c] {
+                        continue;
+                    }
+                    let q = Vector::new(
+                        self.lo.x + (i as f64 + 0.5) * self.side,
+                        self.lo.y + (j as f64 + 0.5) * self.side,
+                    );
+                    if point_segment_distance(seg, q) <= windows[c] {
+                        lists[c].push(id as u32);
+                    }
+                }
+            }
+        }
+        self.edge_starts = vec![0];
+        for l in &lists {
+            self.edge_starts
+                .push(self.edge_starts[self.edge_starts.len() - 1] + l.len());
+        }
+        self.edge_items = lists.concat();
+    }
+
+    /// The slack of the module doc, in world units.
+    pub fn slack(&self) -> f64 {
+        self.slack
+    }
+
+    /// The outline segment with id `id` (an id [`NearestGrid::edges`] gave).
+    pub fn segment(&self, id: u32) -> &Segment {
+        &self.segments[id as usize]
+    }
+
+    /// The candidate edges of the cell holding `p`: every outline segment that can be the
+    /// nearest to `p` or within the slack of the nearest. `None` outside the grid or in a cell
+    /// whose list is not complete.
+    pub fn edges(&self, p: Point) -> Option<&[u32]> {
+        let (i, j) = self.cell(p)?;
+        self.cell_edges(j * self.cols + i)
+    }
+
+    fn cell_edges(&self, c: usize) -> Option<&[u32]> {
+        self.complete[c].then(|| &self.edge_items[self.edge_starts[c]..self.edge_starts[c + 1]])
+    }
+
+    /// Calls `f` on the candidate edges of each of the cells `(i0, i1, j0, j1)` (inclusive), an
+    /// edge once per cell listing it; false, with no call, when one of them is not complete.
+    pub fn edges_in(&self, [i0, i1, j0, j1]: [usize; 4], mut f: impl FnMut(u32)) -> bool {
+        let cells = || (j0..=j1).flat_map(move |j| (i0..=i1).map(move |i| j * self.cols + i));
+        if !cells().all(|c| self.complete[c]) {
+            return false;
+        }
+        for c in cells() {
+            self.cell_edges(c)
+                .into_iter()
+                .flatten()
+                .for_each(|&id| f(id));
+        }
+        true
     }
 
     /// The cell `(i, j)` holding `p`, `None` outside the grid.
@@ -126,6 +230,12 @@ impl NearestGrid {
         out.sort_unstable();
         out.dedup();
     }
+}
+
+/// The distance from `q` to the segment `seg` as parry's polyline point query measures it for
+/// one of its segments: the length from `q` to the segment's projection of `q`.
+pub fn point_segment_distance(seg: &Segment, q: Vector) -> f64 {
+    (q - seg.project_local_point(q, false).point).length()
 }
 
 /// The least distance from `q` to an outline (infinite without obstacles), with the distances
