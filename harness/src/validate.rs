@@ -768,11 +768,17 @@ fn point_clearance(world: &World, validator: &Validator<'_>, p: Point) -> f64 {
 }
 
 /// The least of `values` (infinite for none), or `None` when another value lies above it by
-/// at most `slack`.
-fn least_apart(values: impl Iterator<Item = f64> + Clone, slack: f64) -> Option<f64> {
-    let least = values.clone().fold(f64::INFINITY, f64::min);
-    let close = values.clone().any(|d| d > least && d <= least + slack);
-    (!close).then_some(least)
+/// at most `slack`. One pass: it keeps the least and the least value above it.
+fn least_apart(values: impl Iterator<Item = f64>, slack: f64) -> Option<f64> {
+    let (mut least, mut next) = (f64::INFINITY, f64::INFINITY);
+    for d in values {
+        if d < least {
+            (least, next) = (d, least);
+        } else if d > least && d < next {
+            next = d;
+        }
+    }
+    (next > least + slack).then_some(least)
 }
 
 /// [`point_clearance`] by the outlines: it visits the candidates of `p`'s cell of the
