@@ -724,6 +724,13 @@ pub fn mean_clearance(world: &World, validator: &Validator<'_>, path: &[Point]) 
         return Some(point_clearance(world, validator, first));
     }
     let mut sum = 0.0;
+    for_each_sample(path, total, |p| sum += point_clearance(world, validator, p));
+    Some(sum / CLEARANCE_SAMPLES as f64)
+}
+
+/// Hands `visit` the midpoints of the [`CLEARANCE_SAMPLES`] pieces of equal length of `path`
+/// (at least 2 waypoints; `total` its length, above 0), in order along the path.
+fn for_each_sample(path: &[Point], total: f64, mut visit: impl FnMut(Point)) {
     let (mut seg, mut start) = (0, 0.0);
     for k in 0..CLEARANCE_SAMPLES {
         let at = (k as f64 + 0.5) / CLEARANCE_SAMPLES as f64 * total;
@@ -735,15 +742,13 @@ pub fn mean_clearance(world: &World, validator: &Validator<'_>, path: &[Point]) 
                 } else {
                     0.0
                 };
-                let p = path[seg] + (path[seg + 1] - path[seg]) * t;
-                sum += point_clearance(world, validator, p);
+                visit(path[seg] + (path[seg + 1] - path[seg]) * t);
                 break;
             }
             start += len;
             seg += 1;
         }
     }
-    Some(sum / CLEARANCE_SAMPLES as f64)
 }
 
 /// The distance from `p` to the nearest obstacle outline or the workspace border.
@@ -1205,24 +1210,7 @@ mod tests {
             return Some(point(first));
         }
         let mut sum = 0.0;
-        let (mut seg, mut start) = (0, 0.0);
-        for k in 0..CLEARANCE_SAMPLES {
-            let at = (k as f64 + 0.5) / CLEARANCE_SAMPLES as f64 * total;
-            loop {
-                let len = (path[seg + 1] - path[seg]).norm();
-                if start + len >= at || seg + 2 == path.len() {
-                    let t = if len > 0.0 {
-                        ((at - start) / len).clamp(0.0, 1.0)
-                    } else {
-                        0.0
-                    };
-                    sum += point(path[seg] + (path[seg + 1] - path[seg]) * t);
-                    break;
-                }
-                start += len;
-                seg += 1;
-            }
-        }
+        for_each_sample(path, total, |q| sum += point(q));
         Some(sum / CLEARANCE_SAMPLES as f64)
     }
 }
