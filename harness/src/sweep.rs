@@ -516,7 +516,8 @@ pub fn run_sweep(
         .map_err(|e| Error::usage(format!("--threads: cannot start {threads} threads: {e}")))?;
     pool.install(|| {
         items.par_iter().zip(&files).for_each(|(source, file)| {
-            if stop.load(Ordering::SeqCst) {
+            // A resumed run's finished maps are neither generated nor written again.
+            if stop.load(Ordering::SeqCst) || runner.pending_of(&source.id, source.queries) == 0 {
                 return;
             }
             let item = match prepare_item(source, file, cfg.robot_radius()) {

@@ -1046,18 +1046,22 @@ mod tests {
         assert_eq!(v.penetration(&path), 0.0);
     }
 
+    /// Uniform draws in `[0, 1)` from an xorshift64 stream seeded with `state` (not 0).
+    fn uniform(mut state: u64) -> impl FnMut() -> f64 {
+        move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
     /// Seeded random worlds of rectangles (overlapping, touching and apart) and random paths:
     /// the clearances through the nearest-obstacle grid equal, bit for bit, a visit of every
     /// obstacle with the same parry distances.
     #[test]
     fn clearances_equal_a_visit_of_every_obstacle() {
-        let mut state = 0x9E37_79B9_7F4A_7C15u64;
-        let mut rand = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rand = uniform(0x9E37_79B9_7F4A_7C15u64);
         for case in 0..40 {
             let side = [10.0, 37.0, 100.0][case % 3];
             let mut obstacles = Vec::new();
@@ -1097,13 +1101,7 @@ mod tests {
     /// clearances through the candidate edges equal, bit for bit, a visit of every obstacle.
     #[test]
     fn clearances_on_big_outlines_equal_a_visit_of_every_obstacle() {
-        let mut state = 0x2545_F491_4F6C_DD1Du64;
-        let mut rand = move || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut rand = uniform(0x2545_F491_4F6C_DD1Du64);
         for case in 0..24 {
             let side = [24usize, 40, 64][case % 3];
             let mut grid = scenarios::grid::Grid::new(side, side, 1.0);
