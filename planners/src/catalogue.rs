@@ -358,17 +358,17 @@ const PEERS: [Entry; 0] = [];
 /// paper's.
 const CLAIM_CHANGES: &[(&str, &str)] = &[(
     "heightmap+",
-    "our variant, not the paper's method: the paper's raster and regions only say which \
-     obstacles a segment meets; the corner points are the exact obstacle vertices that are \
-     convex corners of free space, segments the raster walk cannot clear are decided by the \
-     exact predicate, and a best-first search (g + Euclidean h) replaces the greedy \
+    "our variant, not the paper's method: the paper's raster and regions index which \
+     corners a blocked segment generates; the corner points are the exact obstacle vertices \
+     that are convex corners of free space, segments the raster walk cannot clear are decided \
+     by the exact predicate, and a best-first search (g + Euclidean h) replaces the greedy \
      inferior-corner choice, with string pulling and a counted grid-search fallback. So \
      \"always finds a path\" holds by construction on every grid-connected query; its paths \
-     are visgraph's optimum except where the fallback ran; but it needs orientation \
-     predicates and a priority queue, not only distances and comparisons, its prepare files \
-     every region's corners, and its query takes about a hundred times the faithful method's \
-     and grows with the obstacles near the line, so the paper's timing claims are not \
-     inherited.",
+     are near visgraph's optimum, not always equal to it; but it needs orientation \
+     predicates and a priority queue, not only distances and comparisons, its prepare scans \
+     every obstacle vertex, and its query grows with the obstacles near the line, to \
+     hundreds of times the faithful method's on dense fields, so the paper's timing claims \
+     are not inherited.",
 )];
 
 /// What the variant `record_name` changes about the paper's claims, if it is one.

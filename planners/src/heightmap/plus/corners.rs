@@ -1,72 +1,164 @@
-//! The corner points of `heightmap+`: the exact free-space vertices of the world's obstacles
-//! (`visgraph`'s node rule, [`crate::visgraph::node::convex_nodes`]: obstacle vertices in the
-//! closed workspace, in no obstacle's interior, with a free sector wider than a half-plane
-//! around them), each filed under the raster regions it belongs to.
+//! The corner points of `heightmap+`: the free-space nodes, the exact vertices of the world's
+//! obstacles that are convex corners of free space (`visgraph`'s node rule,
+//! [`crate::visgraph::node::convex_nodes`]: in the closed workspace, in no obstacle's interior,
+//! with a free sector wider than a half-plane around them), filed two ways:
 //!
-//! A vertex lies on its obstacle's boundary, so among the (up to four) cells whose closed square
-//! holds it at least one meets the obstacle's interior and is blocked; the vertex is filed under
-//! the region of every such blocked cell. A region's corners are then the vertices of the
-//! obstacles (or obstacle parts) its cells cover, which is what the search generates when a
-//! segment meets that region.
+//! - **by raster region**: a node lies on its obstacle's boundary, so among the (up to four)
+//!   cells whose closed square holds it at least one meets the obstacle's interior and is
+//!   blocked; the node is filed under the region of every such cell. A region's nodes are what
+//!   the search generates when a segment runs into one of the region's obstacles. Each
+//!   obstacle knows its region.
+//! - **by obstacle**: every vertex of every obstacle, with its own obstacle's material sector
+//!   at a convex vertex (a line through a reflex or straight vertex always enters its obstacle,
+//!   so such a vertex is never a tangent point) and the node at it, if any. These are what a
+//!   path may go on to round a corner's own obstacle.
 
 use crate::heightmap::model::Model;
 use crate::heightmap::supercover::Occupancy;
 use crate::visgraph::node::{Node, convex_nodes};
+use crate::visgraph::sectors::{cross, strictly_inside};
 use crate::visgraph::visibility::Visibility;
-use scenarios::World;
+use scenarios::{Point, Vector, World};
 
-/// The free-space vertices and, per region, the indices of those filed under it.
+/// No node, or no covering obstacle.
+pub const NONE: u32 = u32::MAX;
+
+/// One obstacle vertex.
+#[derive(Debug, Clone, Copy)]
+pub struct Vertex {
+    /// Where it is.
+    pub pos: Point,
+    /// Its own obstacle's material lies within the sector from `.0` counter-clockwise to `.1`
+    /// (narrower than pi) next to it; `None` at a reflex or straight vertex.
+    pub own: Option<(Vector, Vector)>,
+    /// The index of the free-space node at `pos` in [`Corners::nodes`], or [`NONE`].
+    pub node: u32,
+}
+
+impl Vertex {
+    /// True when the line through this vertex with direction `r` keeps its own obstacle on one
+    /// side there (it is a tangent point of its obstacle for that line).
+    pub fn is_own_tangent(&self, r: Vector) -> bool {
+        self.own
+            .is_some_and(|(c1, c2)| !strictly_inside(c1, c2, r) && !strictly_inside(c1, c2, -r))
+    }
+}
+
+/// The free-space nodes, and every obstacle's vertices.
 #[derive(Debug, Clone, Default)]
 pub struct Corners {
-    /// Every free-space vertex, with its material hull.
+    /// Every free-space vertex, with its material hull, sorted by `x` then `y`.
     pub nodes: Vec<Node>,
-    /// Node indices grouped by region.
-    pub of_region: Vec<u32>,
-    /// Each region's index range in `of_region`.
+    /// Every obstacle's vertices, obstacle after obstacle.
+    pub vertices: Vec<Vertex>,
+    /// Each obstacle's index range in `vertices`.
     pub ranges: Vec<(u32, u32)>,
+    /// `(node, obstacle)` for every obstacle with a vertex at the node, sorted.
+    owners: Vec<(u32, u32)>,
+    /// Node indices grouped by raster region (a node is filed under the region of every
+    /// blocked cell whose closed square holds it).
+    region_nodes: Vec<u32>,
+    /// Each region's index range in `region_nodes`.
+    region_ranges: Vec<(u32, u32)>,
+    /// Each obstacle's region: that of a blocked cell at one of its vertices, or [`NONE`].
+    pub region_of: Vec<u32>,
 }
 
 impl Corners {
-    /// The free-space vertices of `world` (whose model is `m`, edge index `vis`), filed by
-    /// region.
+    /// The vertices of `world`'s obstacles, with the free-space nodes found through the edge
+    /// index `vis`.
     pub fn new(world: &World, m: &Model, vis: &mut Visibility) -> Self {
         let nodes = convex_nodes(world, vis);
-        let mut pairs: Vec<(u32, u32)> = Vec::with_capacity(nodes.len());
-        for (n, node) in nodes.iter().enumerate() {
-            let mut found = [u32::MAX; 4];
-            for (slot, r) in regions_at(m, node.pos.x, node.pos.y)
-                .into_iter()
-                .enumerate()
-            {
-                if let Some(r) = r
-                    && !found[..slot].contains(&(r as u32))
-                {
-                    found[slot] = r as u32;
-                    pairs.push((r as u32, n as u32));
+        let (region_nodes, region_ranges) = file_by_region(&nodes, m);
+        let obstacles = world.obstacles();
+        let mut vertices = Vec::new();
+        let mut ranges = Vec::with_capacity(obstacles.len());
+        let mut owners = Vec::new();
+        let mut region_of = Vec::with_capacity(obstacles.len());
+        for (k, ob) in obstacles.iter().enumerate() {
+            let lo = vertices.len() as u32;
+            for ring in ob.rings() {
+                for (i, &pos) in ring.iter().enumerate() {
+                    let prev = ring[(i + ring.len() - 1) % ring.len()];
+                    let next = ring[(i + 1) % ring.len()];
+                    let (to_next, to_prev) = (next - pos, prev - pos);
+                    let own = (cross(to_next, to_prev) > 0.0).then_some((to_next, to_prev));
+                    let node = find_node(&nodes, pos);
+                    if node != NONE {
+                        owners.push((node, k as u32));
+                    }
+                    vertices.push(Vertex { pos, own, node });
                 }
             }
+            ranges.push((lo, vertices.len() as u32));
+            let region = vertices[lo as usize..]
+                .iter()
+                .find_map(|v| regions_at(m, v.pos.x, v.pos.y).into_iter().flatten().next());
+            region_of.push(region.map_or(NONE, |r| r as u32));
         }
-        pairs.sort_unstable();
-        let mut ranges = vec![(0u32, 0u32); m.hm.regions().len()];
-        for (i, &(r, _)) in pairs.iter().enumerate() {
-            let e = &mut ranges[r as usize];
-            if e.1 == 0 {
-                e.0 = i as u32;
-            }
-            e.1 = i as u32 + 1;
-        }
+        owners.sort_unstable();
+        owners.dedup();
         Corners {
             nodes,
-            of_region: pairs.into_iter().map(|p| p.1).collect(),
+            vertices,
             ranges,
+            owners,
+            region_nodes,
+            region_ranges,
+            region_of,
         }
     }
 
-    /// The nodes filed under region `r`.
-    pub fn of(&self, r: u32) -> &[u32] {
-        let (lo, hi) = self.ranges[r as usize];
-        &self.of_region[lo as usize..hi as usize]
+    /// The obstacles with a vertex at node `n`.
+    pub fn owners(&self, n: u32) -> impl Iterator<Item = u32> + '_ {
+        let from = self.owners.partition_point(|&(m, _)| m < n);
+        self.owners[from..]
+            .iter()
+            .take_while(move |&&(m, _)| m == n)
+            .map(|&(_, k)| k)
     }
+
+    /// The nodes filed under region `r`.
+    pub fn of_region(&self, r: u32) -> &[u32] {
+        let (lo, hi) = self.region_ranges[r as usize];
+        &self.region_nodes[lo as usize..hi as usize]
+    }
+
+    /// The vertices of obstacle `k`.
+    pub fn of(&self, k: u32) -> &[Vertex] {
+        let (lo, hi) = self.ranges[k as usize];
+        &self.vertices[lo as usize..hi as usize]
+    }
+}
+
+/// Files every node under the regions of the blocked cells whose closed square holds it:
+/// the node indices grouped by region, and each region's range.
+fn file_by_region(nodes: &[Node], m: &Model) -> (Vec<u32>, Vec<(u32, u32)>) {
+    let mut pairs: Vec<(u32, u32)> = Vec::with_capacity(nodes.len());
+    for (n, node) in nodes.iter().enumerate() {
+        let mut found = [u32::MAX; 4];
+        for (slot, r) in regions_at(m, node.pos.x, node.pos.y)
+            .into_iter()
+            .enumerate()
+        {
+            if let Some(r) = r
+                && !found[..slot].contains(&(r as u32))
+            {
+                found[slot] = r as u32;
+                pairs.push((r as u32, n as u32));
+            }
+        }
+    }
+    pairs.sort_unstable();
+    let mut ranges = vec![(0u32, 0u32); m.hm.regions().len()];
+    for (i, &(r, _)) in pairs.iter().enumerate() {
+        let e = &mut ranges[r as usize];
+        if e.1 == 0 {
+            e.0 = i as u32;
+        }
+        e.1 = i as u32 + 1;
+    }
+    (pairs.into_iter().map(|p| p.1).collect(), ranges)
 }
 
 /// The regions of the blocked cells whose closed square holds the world point `(x, y)`.
@@ -87,4 +179,64 @@ fn regions_at(m: &Model, x: f64, y: f64) -> [Option<usize>; 4] {
         }
     }
     out
+}
+
+/// The index of the node at `p` in `nodes` (sorted by `x` then `y`), or [`NONE`].
+fn find_node(nodes: &[Node], p: Point) -> u32 {
+    nodes
+        .binary_search_by(|n| n.pos.x.total_cmp(&p.x).then(n.pos.y.total_cmp(&p.y)))
+        .map_or(NONE, |i| i as u32)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use scenarios::{Obstacle, World};
+
+    fn square(x: f64, y: f64, s: f64) -> Obstacle {
+        let p = Point::new;
+        Obstacle::new(vec![p(x, y), p(x + s, y), p(x + s, y + s), p(x, y + s)]).unwrap()
+    }
+
+    #[test]
+    fn overlapping_obstacles_share_a_region_and_a_covered_corner_is_no_node() {
+        let world = World::new(
+            20.0,
+            20.0,
+            1.0,
+            vec![
+                square(2.0, 2.0, 4.0),
+                square(5.0, 5.0, 4.0),
+                square(14.0, 14.0, 3.0),
+            ],
+        )
+        .unwrap();
+        let mut vis = Visibility::new(&world);
+        let m = Model::new(&world);
+        let c = Corners::new(&world, &m, &mut vis);
+        let inner = c
+            .of(0)
+            .iter()
+            .find(|v| v.pos == Point::new(6.0, 6.0))
+            .unwrap();
+        assert_eq!(inner.node, NONE);
+        assert_eq!(c.region_of[0], c.region_of[1]);
+        assert_ne!(c.region_of[0], c.region_of[2]);
+        let r = c.region_of[0];
+        assert_eq!(
+            c.of_region(r).len(),
+            6,
+            "two squares' corners, less the two covered"
+        );
+        let n = c.of(2)[0].node;
+        assert_eq!(c.owners(n).collect::<Vec<_>>(), vec![2]);
+        let outer = c
+            .of(0)
+            .iter()
+            .find(|v| v.pos == Point::new(2.0, 2.0))
+            .unwrap();
+        assert_ne!(outer.node, NONE);
+        assert!(outer.is_own_tangent(Vector::new(1.0, -1.0)));
+        assert!(!outer.is_own_tangent(Vector::new(1.0, 1.0)));
+    }
 }

@@ -2,27 +2,30 @@
 //! model (the rasterised three-dimensional-like map and its regions, shared with
 //! [`crate::heightmap::faithful`]) as an index, and takes the exact polygon geometry for the rest:
 //!
-//! 1. **Corners** ([`corners`]): the corner points of a region are the exact vertices of the
-//!    world's obstacles that are convex corners of free space (`visgraph`'s node rule), filed in
-//!    `prepare` under the regions whose cells hold them. They replace the paper's raster hull
-//!    corners, which lie outside the true polygons and lengthen every detour.
-//! 2. **Segment test** ([`segments`]): Operation 1's raster walk first; the raster is
-//!    conservative, so a segment it clears is free. When it finds a segment blocked, the exact
-//!    predicate of [`crate::visgraph::visibility`] decides, and the regions the walk met are the
-//!    ones whose corners may be needed to get round it.
+//! 1. **Corners** ([`corners`]): the corner points are the exact vertices of the world's
+//!    obstacles that are convex corners of free space (`visgraph`'s node rule), filed in
+//!    `prepare` under the regions whose cells hold them, and every obstacle's vertices under the
+//!    obstacle. They replace the paper's raster hull corners, which lie outside the true
+//!    polygons and lengthen every detour.
+//! 2. **Segment test** ([`segments`]): Operation 1's raster walk first, stopping at the first
+//!    blocked cell; the raster is conservative, so a segment it clears is free. Otherwise the
+//!    exact predicate of [`crate::visgraph::visibility`] decides, and names the obstacle whose
+//!    edge the segment crosses first.
 //! 3. **Corner search** ([`search`]): best-first on `g + h` (`h` the Euclidean distance to the
-//!    goal) whose nodes are the start, the goal and the corners of the regions met. The graph is
-//!    built lazily: a node's only successor at first is the goal; a segment found blocked
-//!    generates, from its first end, the corners of every region it meets, on both sides of the
-//!    line. A corner is generated only where a shortest path could bend at it (the edge is
-//!    tangent to the material at both corner ends and turns round it). Each corner is two
-//!    search nodes, one per way round it (material on the left or on the right of the path),
-//!    since that decides where a taut path may turn next. A segment is checked only when the
-//!    search takes it (lazy edge evaluation), so the first time the goal is taken its path is
-//!    the shortest over the corners generated. That path, of length `L`, confines every
-//!    shorter one to the ellipse `|x - start| + |x - goal| <= L`; when a node that generated
-//!    corners missed a region whose box meets the ellipse, a second pass runs in which every
-//!    node closed generates the corners of all those regions, and the shorter path is kept.
+//!    goal) whose nodes are the start, the goal and the corners generated. The graph is built
+//!    lazily: a node's first successor is the goal; a segment found blocked generates, from its
+//!    first end, the corners of the region of the obstacle it runs into first (of every
+//!    obstacle it touches when it is blocked at a contact point), and a corner closed generates
+//!    the vertices of its own obstacle that a path may go on to round it. A corner is
+//!    generated only where a shortest path could bend at it (the edge is tangent to the
+//!    material at both corner ends and turns round it); one that the path cannot reach round
+//!    its generating corner is offered from that corner's parent instead, as the straight
+//!    line past it may be taut. Each corner is two search nodes, one per way round it
+//!    (material on the left or on the right of the path), since that decides where a taut path
+//!    may turn next. A segment is checked only when the search takes it (lazy edge
+//!    evaluation), so the first time the goal is taken its path is the shortest over the
+//!    corners generated. That is not always the shortest of the world: a region that no
+//!    segment from a node runs into first is never generated from it.
 //! 4. **String pulling** ([`tighten`]): a waypoint whose neighbours see each other is dropped,
 //!    and the passes repeat until none can be dropped.
 //! 5. **Fallback** ([`grid_search`]): when the corner search runs out of candidates or out of
@@ -35,10 +38,10 @@
 //! So `heightmap+` is complete on the raster: when start and goal are connected on the grid it
 //! returns a path (the exact free space contains the raster's); otherwise `NoPath` as in
 //! `heightmap`. Its only failure is `cancelled` (the search polls the harness's flag once per
-//! node taken from the queue, the fallback once per cell). It is not exact: the fallback's
-//! paths keep the grid's way round, and a pass that spends its budget keeps what it has.
+//! node taken from the queue, the fallback once per cell). It is not exact: the search may miss a
+//! region, the fallback's paths keep the grid's way round, and the budget ends a search early.
 //!
-//! `prepare` adds to the faithful model the exact predicate's edge index and the corner table;
+//! `prepare` adds to the faithful model the exact predicate's edge index and the corner tables;
 //! both are linear in the number of obstacle vertices (plus the vertices' local ray scans).
 //!
 //! Counters: `segment_checks` (segment tests: search, string pulling, sliding),

@@ -1,5 +1,5 @@
 //! The corner search of `heightmap+`: best-first on `g + h` over the start, the goal and the
-//! exact free-space vertices of the regions met, generated lazily (see the module doc of
+//! exact free-space vertices of the obstacles met, generated lazily (see the module doc of
 //! [`crate::heightmap::plus`]).
 
 use std::cmp::Ordering;
@@ -12,8 +12,8 @@ use crate::visgraph::node::Node;
 use scenarios::{Point, Vector};
 
 use super::CHECK_BUDGET;
-use super::corners::Corners;
-use super::segments::{Ends, Segments};
+use super::corners::{self, Corners};
+use super::segments::{Ends, Segments, Verdict};
 
 /// Node index of the start; the goal is [`GOAL`]; corner `n` is two nodes, `2 n + 2` when the
 /// path wraps round it with its material on the left (a left turn) and `2 n + 3` on the right,
@@ -26,9 +26,9 @@ const NONE: u32 = u32::MAX;
 
 /// What the search sees of the prepared model.
 pub struct Context<'a> {
-    /// The model whose raster walk lists the regions a segment meets.
+    /// The model whose raster walk is the segment test's first stage.
     pub model: &'a Model,
-    /// The free-space vertices, filed by region.
+    /// The obstacle vertices and free-space nodes.
     pub corners: &'a Corners,
 }
 
@@ -76,6 +76,15 @@ impl Ord for Entry {
     }
 }
 
+/// A closed node that corners are offered from: where it is, its cost, and its turn rule
+/// ([`Search::turn_rule`]).
+struct Origin<'c> {
+    node: u32,
+    pos: Point,
+    g: f64,
+    turn: Option<(&'c Node, Vector, f64)>,
+}
+
 /// The search's reusable per-query state.
 #[derive(Debug, Clone, Default)]
 pub struct Search {
@@ -88,63 +97,19 @@ pub struct Search {
     now: u32,
     /// `(node, region)` pairs whose corners were generated from that node.
     generated: HashSet<(u32, u32)>,
-    /// Regions every closed node generates (the second pass's).
-    eager: Vec<u32>,
-    /// The nodes that generated corners in this pass, each once.
-    sources: Vec<u32>,
+    /// The obstacles a blocked segment touches.
+    touched: Vec<u32>,
     start: Point,
     goal: Point,
 }
 
 impl Search {
     /// Runs the corner search from `start` to `goal` on `ctx`, checking segments with `seg`
-    /// and marking in `handled` the regions whose corners it generates; counts its work in `k`.
-    ///
-    /// A first pass generates corners lazily. Its path, of length `L`, bounds every shorter
-    /// one to the ellipse of points `x` with `|x - start| + |x - goal| <= L`; when some node
-    /// that generated corners did not generate those of every region whose box meets that
-    /// ellipse, a second pass runs in which every node closed generates the corners of every
-    /// such region, and the shorter path is kept (the first when the second spends its
-    /// budget).
+    /// and marking in `handled` the regions whose corners it generates; counts its work in
+    /// `k`. The path is the shortest over the corners generated, which need not be the
+    /// shortest in the world: a node generates only the corners of the regions its blocked
+    /// segments run into first, and of its own obstacles.
     pub fn run(
-        &mut self,
-        ctx: &Context,
-        seg: &mut Segments,
-        handled: &mut Marks,
-        start: Point,
-        goal: Point,
-        k: &mut Counters,
-    ) -> Found {
-        self.eager.clear();
-        let first = self.pass(ctx, seg, handled, start, goal, k);
-        let Found::Path(path) = first else {
-            return first;
-        };
-        let bound = length(&path) + ctx.model.tol;
-        let c = ctx.model.hm.cell_size();
-        for (r, reg) in ctx.model.hm.regions().iter().enumerate() {
-            let lo = Point::new(f64::from(reg.imin) * c, f64::from(reg.jmin) * c);
-            let hi = Point::new(f64::from(reg.imax + 1) * c, f64::from(reg.jmax + 1) * c);
-            if box_distance(start, lo, hi) + box_distance(goal, lo, hi) <= bound {
-                self.eager.push(r as u32);
-            }
-        }
-        let missed = self
-            .sources
-            .iter()
-            .any(|&u| (self.eager.iter()).any(|&r| !self.generated.contains(&(u, r))));
-        if !missed {
-            return Found::Path(path);
-        }
-        match self.pass(ctx, seg, handled, start, goal, k) {
-            Found::Path(second) if length(&second) < length(&path) => Found::Path(second),
-            Found::Cancelled => Found::Cancelled,
-            _ => Found::Path(path),
-        }
-    }
-
-    /// One pass of the search; every node it closes generates the regions of `self.eager`.
-    fn pass(
         &mut self,
         ctx: &Context,
         seg: &mut Segments,
@@ -174,11 +139,22 @@ impl Search {
                     a_tangent: e.parent > GOAL && e.node > GOAL,
                     b_tangent: e.node > GOAL,
                 };
-                if !seg.clear(ctx.model, a, b, ends, k) {
-                    for n in 0..seg.scan.met.len() {
-                        self.generate(ctx, handled, e.parent, seg.scan.met[n], k);
+                match seg.test(ctx.model, a, b, ends, k) {
+                    Verdict::Clear => {}
+                    Verdict::Crossing(ob) => {
+                        self.generate(ctx, handled, e.parent, ob, k);
+                        continue;
                     }
-                    continue;
+                    Verdict::Blocked => {
+                        let mut touched = std::mem::take(&mut self.touched);
+                        touched.clear();
+                        seg.touching(a, b, &mut touched);
+                        for &ob in &touched {
+                            self.generate(ctx, handled, e.parent, ob, k);
+                        }
+                        self.touched = touched;
+                        continue;
+                    }
                 }
             }
             self.close(e.node, e.parent, e.g);
@@ -186,8 +162,8 @@ impl Search {
             if e.node == GOAL {
                 return Found::Path(self.path(ctx));
             }
-            for n in 0..self.eager.len() {
-                self.generate(ctx, handled, e.node, self.eager[n], k);
+            if e.node > GOAL {
+                self.wrap(ctx, e.node, k);
             }
             let p = self.point(ctx, e.node);
             self.push(GOAL, goal, e.node, e.g + (goal - p).norm());
@@ -206,7 +182,6 @@ impl Search {
         self.now += 1;
         self.heap.clear();
         self.generated.clear();
-        self.sources.clear();
         self.start = start;
         self.goal = goal;
     }
@@ -257,34 +232,84 @@ impl Search {
         });
     }
 
-    /// Queues, from node `u`, the corners of region `r` where a shortest path could bend,
-    /// once per `(u, r)`: the edge must be tangent at the corner (and at `u` when `u` is a
-    /// corner), and at a corner `u` it must turn round `u`'s material.
-    fn generate(&mut self, ctx: &Context, handled: &mut Marks, u: u32, r: u32, k: &mut Counters) {
-        if !self.generated.insert((u, r)) {
+    /// Queues, from closed node `u`, the corners of the region of obstacle `ob` where a
+    /// shortest path could bend, once per `(u, region)` (see [`Search::offer`]), and from
+    /// `u`'s parent as well, since a corner that cannot be reached round `u` may be reached
+    /// straight from there.
+    fn generate(&mut self, ctx: &Context, handled: &mut Marks, u: u32, ob: u32, k: &mut Counters) {
+        let r = ctx.corners.region_of[ob as usize];
+        if r == corners::NONE || !self.generated.insert((u, r)) {
             return;
         }
-        if self.sources.last() != Some(&u) && !self.sources.contains(&u) {
-            self.sources.push(u);
-        }
         handled.mark(r as usize);
-        let from = self.point(ctx, u);
-        let turn = self.turn_rule(ctx, u);
-        let g = self.g[u as usize];
-        for &n in ctx.corners.of(r) {
-            let c = &ctx.corners.nodes[n as usize];
+        let here = self.origin(ctx, u);
+        // The parent gets the region too, unless it has had it: that is all it could offer.
+        let parent = (u > GOAL)
+            .then(|| self.parent[u as usize])
+            .filter(|&p| self.generated.insert((p, r)))
+            .map(|p| self.origin(ctx, p));
+        for &n in ctx.corners.of_region(r) {
             k.corner_points += 1;
-            let d = c.pos - from;
-            if (d.x == 0.0 && d.y == 0.0) || !c.is_tangent(d) {
-                continue;
+            self.offer(ctx, &here, n);
+            if let Some(p) = &parent {
+                self.offer(ctx, p, n);
             }
-            if let Some((node, dir, side)) = turn
-                && (!node.is_tangent(d) || cross(dir, d) * side < 0.0)
-            {
-                continue;
+        }
+    }
+
+    /// Queues, from the closed corner node `u`, the vertices of its own obstacles where a taut
+    /// path may go on round them: those that are nodes and tangent points of their obstacle
+    /// seen from `u` (see [`Search::offer`]; the parent as in [`Search::generate`]).
+    fn wrap(&mut self, ctx: &Context, u: u32, k: &mut Counters) {
+        let (here, parent) = self.origins(ctx, u);
+        for ob in ctx.corners.owners((u - 2) / 2) {
+            for v in ctx.corners.of(ob) {
+                k.corner_points += 1;
+                let d = v.pos - here.pos;
+                if v.node == corners::NONE || (d.x == 0.0 && d.y == 0.0) || !v.is_own_tangent(d) {
+                    continue;
+                }
+                if !self.offer(ctx, &here, v.node)
+                    && let Some(p) = &parent
+                {
+                    self.offer(ctx, p, v.node);
+                }
             }
-            let right = cross(d, c.hull.0 + c.hull.1) < 0.0;
-            self.push(2 * n + 2 + u32::from(right), c.pos, u, g + d.norm());
+        }
+    }
+
+    /// Closed node `u` and, when it is a corner, its parent, as origins of offers.
+    fn origins<'c>(&self, ctx: &Context<'c>, u: u32) -> (Origin<'c>, Option<Origin<'c>>) {
+        let parent = (u > GOAL).then(|| self.origin(ctx, self.parent[u as usize]));
+        (self.origin(ctx, u), parent)
+    }
+
+    /// Queues corner node `n` reached from closed node `u` when a shortest path could go
+    /// `u -> n`: tangent at `n`, and at a corner `u` tangent there and turning round `u`'s
+    /// material. True when queued (or already closed).
+    fn offer(&mut self, ctx: &Context, o: &Origin, n: u32) -> bool {
+        let c = &ctx.corners.nodes[n as usize];
+        let d = c.pos - o.pos;
+        if (d.x == 0.0 && d.y == 0.0) || !c.is_tangent(d) {
+            return false;
+        }
+        if let Some((at, dir, side)) = o.turn
+            && (!at.is_tangent(d) || cross(dir, d) * side < 0.0)
+        {
+            return false;
+        }
+        let right = cross(d, c.hull.0 + c.hull.1) < 0.0;
+        self.push(2 * n + 2 + u32::from(right), c.pos, o.node, o.g + d.norm());
+        true
+    }
+
+    /// Closed node `u` as an origin of offers.
+    fn origin<'c>(&self, ctx: &Context<'c>, u: u32) -> Origin<'c> {
+        Origin {
+            node: u,
+            pos: self.point(ctx, u),
+            g: self.g[u as usize],
+            turn: self.turn_rule(ctx, u),
         }
     }
 
@@ -315,17 +340,6 @@ impl Search {
         out.reverse();
         out
     }
-}
-
-/// The distance from `p` to the box `[lo, hi]` (0 inside).
-fn box_distance(p: Point, lo: Point, hi: Point) -> f64 {
-    let dx = (lo.x - p.x).max(p.x - hi.x).max(0.0);
-    let dy = (lo.y - p.y).max(p.y - hi.y).max(0.0);
-    dx.hypot(dy)
-}
-
-fn length(path: &[Point]) -> f64 {
-    path.windows(2).map(|s| (s[1] - s[0]).norm()).sum()
 }
 
 fn cross(a: Vector, b: Vector) -> f64 {
