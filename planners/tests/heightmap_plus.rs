@@ -182,3 +182,28 @@ mod property {
         }
     }
 }
+
+/// On a maze whose walls form several regions, the lazy pass runs dry (no segment from the
+/// nodes it closes runs first into the wall the shortest path bends round); the eager pass
+/// then finds `visgraph`'s optimum, with no grid fallback.
+#[test]
+fn a_maze_where_the_lazy_pass_runs_dry_gets_the_optimum_from_the_eager_pass() {
+    use scenarios::generators::{Family, GenParams, generate};
+    let mut params = GenParams::new(Family::Mazes, 40, 16676174998591821051);
+    params.queries = 2;
+    let scenario = generate(&params).unwrap();
+    let q = &scenario.queries[1];
+    assert_eq!(q.start, p(23.203099903893126, 66.34476788005081));
+    let r = HeightMapPlusPlanner
+        .prepare(&scenario.world)
+        .query(q.start, q.goal);
+    let Outcome::Path(best) = VisGraph
+        .prepare(&scenario.world)
+        .query(q.start, q.goal)
+        .outcome
+    else {
+        panic!("visgraph found no path");
+    };
+    assert_eq!(r.counters.fallbacks, 0);
+    assert!((length(path_of(&r.outcome)) - length(&best)).abs() < 1e-9);
+}

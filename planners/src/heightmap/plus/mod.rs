@@ -25,13 +25,16 @@
 //!    may turn next. A segment is checked only when the search takes it (lazy edge
 //!    evaluation), so the first time the goal is taken its path is the shortest over the
 //!    corners generated. That is not always the shortest of the world: a region that no
-//!    segment from a node runs into first is never generated from it.
+//!    segment from a node runs into first is never generated from it. When the queue runs dry,
+//!    a second, eager pass runs in which every node closed generates every region found so
+//!    far (a visibility graph over the corners discovered, edges checked lazily).
 //! 4. **String pulling** ([`tighten`]): a waypoint whose neighbours see each other is dropped,
 //!    and the passes repeat until none can be dropped.
-//! 5. **Fallback** ([`grid_search`]): when the corner search runs out of candidates or out of
-//!    its budget ([`CHECK_BUDGET`] segment checks), an 8-connected A* over the free cells
-//!    (no corner cutting) gives a path through cell centres; it is string-pulled, each waypoint
-//!    slides to a nearby raster corner where that is shorter, and string pulling runs again.
+//! 5. **Fallback** ([`grid_search`]): when the eager pass runs out of candidates too, or a
+//!    pass runs out of its budget ([`CHECK_BUDGET`] segment checks; the eager pass is then not
+//!    run), an 8-connected A* over the free cells (no corner cutting) gives a path through cell
+//!    centres; it is string-pulled, each waypoint slides to a nearby raster corner where that
+//!    is shorter, and string pulling runs again.
 //!    It is counted in `fallbacks`. Its segments pass the raster walk, so it is valid in the
 //!    exact world.
 //!

@@ -97,6 +97,8 @@ pub struct Search {
     now: u32,
     /// `(node, region)` pairs whose corners were generated from that node.
     generated: HashSet<(u32, u32)>,
+    /// The regions generated in this query, in order.
+    known: Vec<u32>,
     /// The obstacles a blocked segment touches.
     touched: Vec<u32>,
     start: Point,
@@ -116,6 +118,31 @@ impl Search {
         handled: &mut Marks,
         start: Point,
         goal: Point,
+        k: &mut Counters,
+    ) -> Found {
+        self.known.clear();
+        let before = k.segment_checks;
+        match self.pass(ctx, seg, handled, start, goal, false, k) {
+            // The queue ran dry (the budget was not spent): some corner was never generated.
+            Found::Nothing if k.segment_checks - before < CHECK_BUDGET => {
+                self.pass(ctx, seg, handled, start, goal, true, k)
+            }
+            found => found,
+        }
+    }
+
+    /// One pass of the search. With `eager`, every node closed also generates every region
+    /// generated so far in this query (by either pass), as a visibility graph over the
+    /// corners discovered would connect them.
+    #[allow(clippy::too_many_arguments)]
+    fn pass(
+        &mut self,
+        ctx: &Context,
+        seg: &mut Segments,
+        handled: &mut Marks,
+        start: Point,
+        goal: Point,
+        eager: bool,
         k: &mut Counters,
     ) -> Found {
         self.reset(2 * ctx.corners.nodes.len() + 2, start, goal);
@@ -164,6 +191,11 @@ impl Search {
             }
             if e.node > GOAL {
                 self.wrap(ctx, e.node, k);
+            }
+            if eager {
+                for i in 0..self.known.len() {
+                    self.generate_region(ctx, handled, e.node, self.known[i], k);
+                }
             }
             let p = self.point(ctx, e.node);
             self.push(GOAL, goal, e.node, e.g + (goal - p).norm());
@@ -238,10 +270,26 @@ impl Search {
     /// straight from there.
     fn generate(&mut self, ctx: &Context, handled: &mut Marks, u: u32, ob: u32, k: &mut Counters) {
         let r = ctx.corners.region_of[ob as usize];
-        if r == corners::NONE || !self.generated.insert((u, r)) {
+        if r != corners::NONE {
+            self.generate_region(ctx, handled, u, r, k);
+        }
+    }
+
+    /// [`Search::generate`] for region `r`.
+    fn generate_region(
+        &mut self,
+        ctx: &Context,
+        handled: &mut Marks,
+        u: u32,
+        r: u32,
+        k: &mut Counters,
+    ) {
+        if !self.generated.insert((u, r)) {
             return;
         }
-        handled.mark(r as usize);
+        if handled.mark(r as usize) {
+            self.known.push(r);
+        }
         let here = self.origin(ctx, u);
         // The parent gets the region too, unless it has had it: that is all it could offer.
         let parent = (u > GOAL)
