@@ -35,6 +35,7 @@ fn main() {
     let mut prepared = planner.prepare(world);
     let (mut query_ns, mut check_ns, mut paths) = (0u128, 0u128, 0usize);
     let mut parts = [0u128; 4];
+    let mut digest = Digest::default();
     for q in &item.scenario.queries {
         prepared.query(q.start, q.goal);
         let t = Instant::now();
@@ -53,7 +54,7 @@ fn main() {
         let d = validator.penetration(&p);
         parts[3] += t.elapsed().as_nanos();
         check_ns += t.elapsed().as_nanos();
-        let _ = std::hint::black_box((verdict, c, m, d));
+        digest.add(&format!("{verdict:?}"), [c, m, Some(d)]);
         paths += 1;
     }
     let ms = |ns: u128| ns as f64 * 1e-6;
@@ -80,4 +81,21 @@ fn main() {
         ms(p[2]),
         ms(p[3])
     );
+    println!("  results digest {:016x}", digest.0);
+}
+
+/// An FNV-1a hash of every path's verdict and the bits of its clearance, mean clearance and
+/// penetration, so two builds can be checked to give the same values.
+#[derive(Default)]
+struct Digest(u64);
+
+impl Digest {
+    fn add(&mut self, verdict: &str, values: [Option<f64>; 3]) {
+        let bits = values
+            .iter()
+            .flat_map(|v| v.map_or(u64::MAX, f64::to_bits).to_le_bytes());
+        for byte in verdict.bytes().chain(bits) {
+            self.0 = (self.0 ^ u64::from(byte)).wrapping_mul(0x0100_0000_01b3);
+        }
+    }
 }
