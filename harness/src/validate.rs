@@ -211,14 +211,15 @@ impl<'w> Validator<'w> {
         for (k, &p) in path.iter().enumerate() {
             self.check_waypoint(k, p)?;
         }
+        let mut scratch = Scratch::default();
         for pair in path.windows(2) {
-            self.check_segment(pair[0], pair[1])?;
+            self.check_segment(pair[0], pair[1], &mut scratch)?;
         }
         for k in 1..path.len().saturating_sub(1) {
             let (prev, here, next) = (path[k - 1], path[k], path[k + 1]);
             if (here - prev).norm() > 0.0
                 && (next - here).norm() > 0.0
-                && self.gap_at(here, prev, next)
+                && self.gap_at(here, prev, next, &mut scratch)
             {
                 return Err(format!(
                     "turns through a zero-width gap at waypoint {k} {}",
@@ -240,46 +241,63 @@ impl<'w> Validator<'w> {
         Ok(())
     }
 
-    fn check_segment(&self, a: Point, b: Point) -> Result<(), String> {
-        let Some(params) = self.split(a, b) else {
+    fn check_segment(&self, a: Point, b: Point, scratch: &mut Scratch) -> Result<(), String> {
+        let mut params = std::mem::take(&mut scratch.params);
+        let verdict = self.check_split_segment(a, b, &mut params, scratch);
+        scratch.params = params;
+        verdict
+    }
+
+    /// [`Validator::check_segment`] with `params` as the scratch space of its split.
+    fn check_split_segment(
+        &self,
+        a: Point,
+        b: Point,
+        params: &mut Vec<f64>,
+        scratch: &mut Scratch,
+    ) -> Result<(), String> {
+        if !self.split(a, b, &mut scratch.ids, params) {
             return Ok(());
-        };
+        }
         for piece in params.windows(2) {
-            self.check_piece(a, b, piece[0], piece[1])?;
+            self.check_piece(a, b, piece[0], piece[1], &mut scratch.held)?;
         }
         for &s in &params[1..params.len() - 1] {
             let x = a + (b - a) * s;
-            if self.gap_at(x, a, b) {
+            if self.gap_at(x, a, b, scratch) {
                 return Err(format!("passes a zero-width gap at {}", fmt(x)));
             }
         }
         Ok(())
     }
 
-    /// The sorted parameters along `a -> b` of its ends and of its contacts with obstacle
-    /// boundaries, merged within the tolerance; `None` for a zero-length segment.
-    fn split(&self, a: Point, b: Point) -> Option<Vec<f64>> {
+    /// Sets `params` to the sorted parameters along `a -> b` of its ends and of its contacts
+    /// with obstacle boundaries, merged within the tolerance; false (and `params` unspecified)
+    /// for a segment of zero length or within the tolerance of a point. `ids` is scratch space.
+    ///
+    /// The sort and the merge make `params` a function of the set of contacts: an edge the
+    /// index lists twice adds the same parameters twice, and each copy merges into the first.
+    fn split(&self, a: Point, b: Point, ids: &mut Vec<u32>, params: &mut Vec<f64>) -> bool {
         let len = (b - a).norm();
         if len == 0.0 {
-            return None;
+            return false;
         }
-        let mut params = vec![0.0, 1.0];
+        params.clear();
+        params.extend([0.0, 1.0]);
         let (lo, hi) = box_of(a, b, self.margin());
-        let mut ids = Vec::new();
-        self.index.near(lo, hi, &mut ids);
-        for &id in &ids {
+        self.index.near(lo, hi, ids);
+        for &id in ids.iter() {
             let e = self.index.edge(id);
             if self.segment_near_box(a, b, e.obstacle) {
-                edge_contacts(a, b, e.a, e.b, self.tol, &mut params);
+                edge_contacts(a, b, e.a, e.b, self.tol, params);
             }
         }
-        params.sort_by(f64::total_cmp);
-        params.dedup_by(|x, y| (*x - *y).abs() * len <= self.tol);
-        if params.len() < 2 {
-            // A segment within the tolerance of a point: its ends are checked as waypoints.
-            return None;
+        if params.len() > 2 {
+            params.sort_by(f64::total_cmp);
         }
-        Some(params)
+        params.dedup_by(|x, y| (*x - *y).abs() * len <= self.tol);
+        // A segment within the tolerance of a point: its ends are checked as waypoints.
+        params.len() >= 2
     }
 
     /// How deep `path` goes into material: the largest distance, over the points of the path,
@@ -292,13 +310,15 @@ impl<'w> Validator<'w> {
             .iter()
             .map(|&p| self.outside_depth(p))
             .fold(0.0, f64::max);
+        let mut scratch = Scratch::default();
         for pair in path.windows(2) {
             let (a, b) = (pair[0], pair[1]);
-            let Some(params) = self.split(a, b) else {
+            if !self.split(a, b, &mut scratch.ids, &mut scratch.params) {
                 continue;
-            };
-            for piece in params.windows(2) {
-                depth = depth.max(self.piece_depth(a, b, piece[0], piece[1]));
+            }
+            for piece in scratch.params.windows(2) {
+                let d = self.piece_depth(a, b, piece[0], piece[1], &mut scratch.held);
+                depth = depth.max(d);
             }
         }
         depth
@@ -313,11 +333,12 @@ impl<'w> Validator<'w> {
 
     /// The largest depth inside an obstacle of the open piece `s0 < s1` of `a -> b`, which
     /// meets no boundary, so its midpoint tells which obstacles hold it.
-    fn piece_depth(&self, a: Point, b: Point, s0: f64, s1: f64) -> f64 {
+    fn piece_depth(&self, a: Point, b: Point, s0: f64, s1: f64, held: &mut Vec<usize>) -> f64 {
         let at = |s: f64| a + (b - a) * s;
         let mid = at(0.5 * (s0 + s1));
         let mut depth: f64 = 0.0;
-        for k in self.holding(mid) {
+        self.index.inside(mid, held);
+        for &k in held.iter() {
             let (lo, hi) = self.boxes[k];
             if mid.x < lo.x || mid.x > hi.x || mid.y < lo.y || mid.y > hi.y {
                 continue;
@@ -329,14 +350,6 @@ impl<'w> Validator<'w> {
             depth = depth.max(max_on(inside, s0, s1));
         }
         depth
-    }
-
-    /// The obstacles, ascending, whose interior holds `p` ([`Obstacle::locate`] says
-    /// [`scenarios::math::Location::Inside`]).
-    fn holding(&self, p: Point) -> Vec<usize> {
-        let mut out = Vec::new();
-        self.index.inside(p, &mut out);
-        out
     }
 
     /// How far beyond the tolerance an edge index query reaches: twice the tolerance, so an
@@ -373,10 +386,18 @@ impl<'w> Validator<'w> {
 
     /// The open piece between parameters `s0 < s1` meets no boundary, so a few samples decide
     /// whether it lies inside an obstacle deeper than the tolerance.
-    fn check_piece(&self, a: Point, b: Point, s0: f64, s1: f64) -> Result<(), String> {
+    fn check_piece(
+        &self,
+        a: Point,
+        b: Point,
+        s0: f64,
+        s1: f64,
+        held: &mut Vec<usize>,
+    ) -> Result<(), String> {
         for f in [0.5, 0.25, 0.75] {
             let m = a + (b - a) * (s0 + f * (s1 - s0));
-            for k in self.holding(m) {
+            self.index.inside(m, held);
+            for &k in held.iter() {
                 let depth = self.outlines[k].distance_to_local_point(Vector::new(m.x, m.y), false);
                 if depth > self.tol {
                     return Err(format!(
@@ -391,13 +412,18 @@ impl<'w> Validator<'w> {
 
     /// True when material lies on both sides of the path passing through `x`, arriving from
     /// `from` and leaving towards `to`.
-    fn gap_at(&self, x: Point, from: Point, to: Point) -> bool {
+    /// No material sector around `x` means no gap, whatever the arms' angles.
+    fn gap_at(&self, x: Point, from: Point, to: Point, scratch: &mut Scratch) -> bool {
+        self.material_sectors(x, &mut scratch.ids, &mut scratch.sectors);
+        let sectors = &scratch.sectors;
+        if sectors.is_empty() {
+            return false;
+        }
         let back = angle(from - x);
         let fwd = angle(to - x);
         // Side one: counter-clockwise from `fwd` to `back`; side two: from `back` to `fwd`.
         let side_one = (fwd, ccw_span(fwd, back));
         let side_two = (back, ccw_span(back, fwd));
-        let sectors = self.material_sectors(x);
         let sliver = self.sliver(x, from, to);
         let touches = |side: (f64, f64)| sectors.iter().any(|&s| arcs_overlap(s, side, sliver));
         touches(side_one) && touches(side_two)
@@ -419,13 +445,13 @@ impl<'w> Validator<'w> {
     }
 
     /// The angular sectors `(start, span)` of material around `x`: obstacle interiors whose
-    /// boundary passes within the tolerance of `x`, and the outside of the workspace.
-    fn material_sectors(&self, x: Point) -> Vec<(f64, f64)> {
-        let mut sectors = Vec::new();
+    /// boundary passes within the tolerance of `x`, and the outside of the workspace, in
+    /// `sectors`; `ids` is scratch space.
+    fn material_sectors(&self, x: Point, ids: &mut Vec<u32>, sectors: &mut Vec<(f64, f64)>) {
+        sectors.clear();
         let (near_lo, near_hi) = box_of(x, x, self.margin());
-        let mut ids = Vec::new();
-        self.index.near(near_lo, near_hi, &mut ids);
-        for &id in &ids {
+        self.index.near(near_lo, near_hi, ids);
+        for &id in ids.iter() {
             let e = self.index.edge(id);
             let (lo, hi) = self.boxes[e.obstacle];
             if x.x < lo.x - self.tol
@@ -435,7 +461,7 @@ impl<'w> Validator<'w> {
             {
                 continue;
             }
-            vertex_sectors(e.prev, e.a, e.b, x, self.tol, &mut sectors);
+            vertex_sectors(e.prev, e.a, e.b, x, self.tol, sectors);
         }
         let (w, h) = (self.world.width(), self.world.height());
         if x.x <= self.tol {
@@ -450,7 +476,6 @@ impl<'w> Validator<'w> {
         if x.y >= h - self.tol {
             sectors.push((0.0, PI));
         }
-        sectors
     }
 }
 
@@ -497,6 +522,19 @@ fn outline(ob: &Obstacle) -> Polyline {
         indices.extend((0..n).map(|k| [base + k, base + (k + 1) % n]));
     }
     Polyline::new(vertices, Some(indices))
+}
+
+/// The reusable buffers of one path's check or penetration walk.
+#[derive(Default)]
+struct Scratch {
+    /// Edge ids from the edge index.
+    ids: Vec<u32>,
+    /// A segment's split parameters.
+    params: Vec<f64>,
+    /// The obstacles holding a point.
+    held: Vec<usize>,
+    /// The material sectors around a point.
+    sectors: Vec<(f64, f64)>,
 }
 
 /// Appends the parameters along `a -> b` where it meets the obstacle edge `c d`.

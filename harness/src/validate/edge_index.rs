@@ -178,21 +178,11 @@ impl EdgeIndex {
     }
 
     fn col(&self, x: f64) -> usize {
-        let c = ((x - self.lo.x) / self.cell.0).floor();
-        if c.is_nan() || c < 0.0 {
-            0
-        } else {
-            (c as usize).min(self.cols - 1)
-        }
+        cell_of((x - self.lo.x) / self.cell.0, self.cols)
     }
 
     fn row(&self, y: f64) -> usize {
-        let r = ((y - self.lo.y) / self.cell.1).floor();
-        if r.is_nan() || r < 0.0 {
-            0
-        } else {
-            (r as usize).min(self.rows - 1)
-        }
+        cell_of((y - self.lo.y) / self.cell.1, self.rows)
     }
 
     /// The cells `(col0, col1, row0, row1)`, inclusive, the box `(lo, hi)` overlaps.
@@ -272,6 +262,13 @@ impl EdgeIndex {
             }
         }
     }
+}
+
+/// The cell, among `n`, holding the offset `t` (in cell widths from the grid's corner): its
+/// floor clamped to `0..n`, 0 for NaN. Truncation is the floor of a value at or above 0, and
+/// avoids the library call `f64::floor` makes on baseline x86-64.
+fn cell_of(t: f64, n: usize) -> usize {
+    if t >= 0.0 { (t as usize).min(n - 1) } else { 0 }
 }
 
 /// True when the `+x` ray from `p` crosses the edge `a b`: the test of
