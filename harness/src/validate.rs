@@ -242,6 +242,9 @@ impl<'w> Validator<'w> {
     }
 
     fn check_segment(&self, a: Point, b: Point, scratch: &mut Scratch) -> Result<(), String> {
+        if self.in_free_cells(a, b) {
+            return Ok(());
+        }
         let mut params = std::mem::take(&mut scratch.params);
         let verdict = self.check_split_segment(a, b, &mut params, scratch);
         scratch.params = params;
@@ -269,6 +272,16 @@ impl<'w> Validator<'w> {
             }
         }
         Ok(())
+    }
+
+    /// True when the segment `a b`, grown by the margin, lies in cells of the edge index that
+    /// list no edge and that no obstacle holds ([`EdgeIndex::free_box`]). Its split then finds
+    /// no contact, every point [`Validator::check_piece`] or [`Validator::piece_depth`] samples
+    /// (within a rounding of the segment) lies in those cells and so in no obstacle: the
+    /// segment passes the check and adds no depth.
+    fn in_free_cells(&self, a: Point, b: Point) -> bool {
+        let (lo, hi) = box_of(a, b, self.margin());
+        self.index.free_box(lo, hi)
     }
 
     /// Sets `params` to the sorted parameters along `a -> b` of its ends and of its contacts
@@ -313,7 +326,8 @@ impl<'w> Validator<'w> {
         let mut scratch = Scratch::default();
         for pair in path.windows(2) {
             let (a, b) = (pair[0], pair[1]);
-            if !self.split(a, b, &mut scratch.ids, &mut scratch.params) {
+            if self.in_free_cells(a, b) || !self.split(a, b, &mut scratch.ids, &mut scratch.params)
+            {
                 continue;
             }
             for piece in scratch.params.windows(2) {

@@ -211,6 +211,14 @@ impl EdgeIndex {
         out.dedup();
     }
 
+    /// True when every cell the box `lo..hi` overlaps is free: no edge is listed in it and no
+    /// obstacle holds it, so no edge's box meets the box and [`EdgeIndex::inside`] finds no
+    /// obstacle at any point of it.
+    pub fn free_box(&self, lo: Point, hi: Point) -> bool {
+        let (c0, c1, r0, r1) = self.cell_range((lo, hi));
+        (r0..=r1).all(|r| self.free[r * self.cols + c0..=r * self.cols + c1].iter().all(|&f| f))
+    }
+
     /// Sets `out` to the obstacles, ascending, that hold `p` strictly inside
     /// ([`Obstacle::locate`] says [`scenarios::math::Location::Inside`]).
     pub fn inside(&self, p: Point, out: &mut Vec<usize>) {
