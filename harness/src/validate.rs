@@ -649,7 +649,7 @@ fn fmt(p: Point) -> String {
 pub fn clearance(world: &World, validator: &Validator<'_>, path: &[Point]) -> Option<f64> {
     let first = path.first()?;
     let mut best = border_distance(world, *first);
-    let (mut candidates, mut distances) = (Vec::new(), Vec::new());
+    let mut candidates = Vec::new();
     for pair in path.windows(2) {
         let (a, b) = (pair[0], pair[1]);
         best = best
@@ -662,7 +662,8 @@ pub fn clearance(world: &World, validator: &Validator<'_>, path: &[Point]) -> Op
             // No point of the segment comes nearer than the cells' floor to an obstacle.
             Some((floor, _)) if floor > best + validator.margin() => {}
             Some((_, cells)) => {
-                if let Some(d) = segment_clearance_by_edges(grid, &seg, cells, &mut distances) {
+                let reach = best + 2.0 * grid.slack();
+                if let Some(d) = segment_clearance_by_edges(grid, &seg, cells, reach) {
                     best = best.min(d);
                     continue;
                 }
@@ -690,25 +691,43 @@ pub fn clearance(world: &World, validator: &Validator<'_>, path: &[Point]) -> Op
 /// cells `cells`, as parry's segment-to-outline query computes it per outline segment (the
 /// same segment-segment distance, the outline's segment first, at the pose that query passes).
 /// `None` where it could differ from the outlines' value: a cell not complete, or another
-/// distance within the slack above the least ([`least_apart`]). `distances` is scratch space.
+/// distance within the slack above the least ([`LeastApart`]).
+///
+/// `reach` (the path's clearance so far plus twice the slack) prunes: an outline segment whose
+/// box is farther than `reach` from `seg`'s box is skipped, and the value is infinite when all
+/// are. Its distance is above the clearance so far plus the slack (the two boxes' gap bounds it
+/// from below, up to a rounding far below the slack), so it is neither a least that lowers the
+/// clearance nor within the slack of one; a least at or above the clearance so far, which the
+/// pruning may change, lowers nothing either.
 fn segment_clearance_by_edges(
     grid: &NearestGrid,
     seg: &parry2d_f64::shape::Segment,
     cells: [usize; 4],
-    distances: &mut Vec<f64>,
+    reach: f64,
 ) -> Option<f64> {
     let pose = Pose::IDENTITY.inv_mul(&Pose::IDENTITY).inverse();
-    distances.clear();
+    let (seg_lo, seg_hi) = (seg.a.min(seg.b), seg.a.max(seg.b));
+    let mut nearest = LeastApart::default();
+    let mut pruned = false;
     let complete = grid.edges_in(cells, |id| {
         let edge = grid.segment(id);
-        distances.push(parry2d_f64::query::details::distance_segment_segment(
+        let (lo, hi) = (edge.a.min(edge.b), edge.a.max(edge.b));
+        let gap = (lo - seg_hi).max(seg_lo - hi).max(Vector::ZERO);
+        if gap.length_squared() > reach * reach {
+            pruned = true;
+            return;
+        }
+        nearest.push(parry2d_f64::query::details::distance_segment_segment(
             &pose, edge, seg,
         ));
     });
     if !complete {
         return None;
     }
-    least_apart(distances.iter().copied(), grid.slack())
+    if pruned && nearest.is_empty() {
+        return Some(f64::INFINITY);
+    }
+    nearest.least(grid.slack())
 }
 
 /// The most grid cells a segment's box may overlap for [`clearance`] to take its candidates
@@ -818,29 +837,52 @@ fn point_clearance(world: &World, validator: &Validator<'_>, p: Point) -> f64 {
         return point_clearance_by_outlines(world, validator, p);
     };
     let q = Vector::new(p.x, p.y);
-    let nearest = least_apart(
-        ids.iter()
-            .map(|&id| nearest_grid::point_segment_distance(grid.segment(id), q)),
-        grid.slack(),
-    );
-    match nearest {
+    let slack = grid.slack();
+    let mut nearest = LeastApart::default();
+    for &id in ids {
+        nearest.push(nearest_grid::point_segment_distance(grid.segment(id), q));
+    }
+    match nearest.least(slack) {
         Some(d) if d > grid.slack() => border_distance(world, p).min(d),
         _ => point_clearance_by_outlines(world, validator, p),
     }
 }
 
-/// The least of `values` (infinite for none), or `None` when another value lies above it by
-/// at most `slack`. One pass: it keeps the least and the least value above it.
-fn least_apart(values: impl Iterator<Item = f64>, slack: f64) -> Option<f64> {
-    let (mut least, mut next) = (f64::INFINITY, f64::INFINITY);
-    for d in values {
-        if d < least {
-            (least, next) = (d, least);
-        } else if d > least && d < next {
-            next = d;
+/// The least of a stream of distances and the least one above it, in one pass: whatever the
+/// order of the stream, the two are its least value and its least value above that.
+struct LeastApart {
+    least: f64,
+    next: f64,
+}
+
+impl Default for LeastApart {
+    fn default() -> Self {
+        LeastApart {
+            least: f64::INFINITY,
+            next: f64::INFINITY,
         }
     }
-    (next > least + slack).then_some(least)
+}
+
+impl LeastApart {
+    fn push(&mut self, d: f64) {
+        if d < self.least {
+            (self.least, self.next) = (d, self.least);
+        } else if d > self.least && d < self.next {
+            self.next = d;
+        }
+    }
+
+    /// True when no finite distance was pushed.
+    fn is_empty(&self) -> bool {
+        self.least == f64::INFINITY
+    }
+
+    /// The least distance (infinite for none), or `None` when another lies above it by at most
+    /// `slack`.
+    fn least(&self, slack: f64) -> Option<f64> {
+        (self.next > self.least + slack).then_some(self.least)
+    }
 }
 
 /// [`point_clearance`] by the outlines: it visits the candidates of `p`'s cell of the

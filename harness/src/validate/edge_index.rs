@@ -47,6 +47,9 @@ pub struct EdgeIndex {
     /// farther than `pad` from every edge's box: no rounding can decide the ray test at it, and
     /// the test gives the same answer everywhere in the cell (no obstacle).
     free: Vec<bool>,
+    /// Per row `r`, the number of cells that are not free among its first `c`, at
+    /// `blocked[r * (cols + 1) + c]`: a run of cells of a row is free when two entries agree.
+    blocked: Vec<u32>,
     /// How far beyond its box an edge is listed: a billionth of the grid's extent.
     pad: f64,
 }
@@ -89,6 +92,7 @@ impl EdgeIndex {
             row_starts: Vec::new(),
             row_items: Vec::new(),
             free: Vec::new(),
+            blocked: Vec::new(),
             pad: 1e-9 * w.max(h),
         };
         index.fill();
@@ -139,7 +143,15 @@ impl EdgeIndex {
                 free[k] = answer;
             }
         }
+        let mut blocked = Vec::with_capacity(self.rows * (self.cols + 1));
+        for row in free.chunks(self.cols) {
+            blocked.push(0);
+            for &f in row {
+                blocked.push(blocked[blocked.len() - 1] + u32::from(!f));
+            }
+        }
         self.free = free;
+        self.blocked = blocked;
     }
 
     /// Lists every edge in the cells its bounding box overlaps (counting pass, then filling).
@@ -200,6 +212,12 @@ impl EdgeIndex {
     pub fn near(&self, lo: Point, hi: Point, out: &mut Vec<u32>) {
         out.clear();
         let (c0, c1, r0, r1) = self.cell_range((lo, hi));
+        if c0 == c1 && r0 == r1 {
+            // One cell lists its edges ascending, each once.
+            let k = r0 * self.cols + c0;
+            out.extend_from_slice(&self.items[self.starts[k]..self.starts[k + 1]]);
+            return;
+        }
         for r in r0..=r1 {
             let (from, to) = (
                 self.starts[r * self.cols + c0],
@@ -216,7 +234,8 @@ impl EdgeIndex {
     /// obstacle at any point of it.
     pub fn free_box(&self, lo: Point, hi: Point) -> bool {
         let (c0, c1, r0, r1) = self.cell_range((lo, hi));
-        (r0..=r1).all(|r| self.free[r * self.cols + c0..=r * self.cols + c1].iter().all(|&f| f))
+        let width = self.cols + 1;
+        (r0..=r1).all(|r| self.blocked[r * width + c0] == self.blocked[r * width + c1 + 1])
     }
 
     /// Sets `out` to the obstacles, ascending, that hold `p` strictly inside
@@ -274,9 +293,14 @@ impl EdgeIndex {
 
 /// The cell, among `n`, holding the offset `t` (in cell widths from the grid's corner): its
 /// floor clamped to `0..n`, 0 for NaN. Truncation is the floor of a value at or above 0, and
-/// avoids the library call `f64::floor` makes on baseline x86-64.
+/// avoids the library call `f64::floor` makes on baseline x86-64; `n` is at most [`MAX_SIDE`],
+/// so the clamp before the cast loses nothing.
 fn cell_of(t: f64, n: usize) -> usize {
-    if t >= 0.0 { (t as usize).min(n - 1) } else { 0 }
+    if t >= 0.0 {
+        t.min((n - 1) as f64) as u32 as usize
+    } else {
+        0
+    }
 }
 
 /// True when the `+x` ray from `p` crosses the edge `a b`: the test of
