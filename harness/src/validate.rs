@@ -707,19 +707,28 @@ fn segment_clearance_by_edges(
 ) -> Option<f64> {
     let pose = Pose::IDENTITY.inv_mul(&Pose::IDENTITY).inverse();
     let (seg_lo, seg_hi) = (seg.a.min(seg.b), seg.a.max(seg.b));
+    let (r, slack) = (grid.half_diagonal(), grid.slack());
     let mut nearest = LeastApart::default();
     let mut pruned = false;
-    let complete = grid.edges_in(cells, |id| {
-        let edge = grid.segment(id);
-        let (lo, hi) = (edge.a.min(edge.b), edge.a.max(edge.b));
-        let gap = (lo - seg_hi).max(seg_lo - hi).max(Vector::ZERO);
-        if gap.length_squared() > reach * reach {
-            pruned = true;
-            return;
+    let complete = grid.edges_in(cells, |cell| {
+        for (&id, &near) in cell.ids.iter().zip(cell.near) {
+            // This edge and the rest of the cell's are farther from the cell's points than
+            // `reach`, or than the least so far plus the slack.
+            if near - r > (nearest.least + 2.0 * slack).min(reach) {
+                pruned = true;
+                break;
+            }
+            let edge = grid.segment(id);
+            let (lo, hi) = (edge.a.min(edge.b), edge.a.max(edge.b));
+            let gap = (lo - seg_hi).max(seg_lo - hi).max(Vector::ZERO);
+            if gap.length_squared() > reach * reach {
+                pruned = true;
+                continue;
+            }
+            nearest.push(parry2d_f64::query::details::distance_segment_segment(
+                &pose, edge, seg,
+            ));
         }
-        nearest.push(parry2d_f64::query::details::distance_segment_segment(
-            &pose, edge, seg,
-        ));
     });
     if !complete {
         return None;
@@ -833,13 +842,20 @@ fn for_each_sample(path: &[Point], total: f64, mut visit: impl FnMut(Point)) {
 /// the rounding of parry's box bounds could prune the nearest one).
 fn point_clearance(world: &World, validator: &Validator<'_>, p: Point) -> f64 {
     let grid = validator.nearest();
-    let Some(ids) = grid.edges(p).filter(|_| p.x.is_finite() && p.y.is_finite()) else {
+    let Some(cell) = grid.edges(p).filter(|_| p.x.is_finite() && p.y.is_finite()) else {
         return point_clearance_by_outlines(world, validator, p);
     };
     let q = Vector::new(p.x, p.y);
     let slack = grid.slack();
+    let off_centre = (p - cell.centre).norm();
     let mut nearest = LeastApart::default();
-    for &id in ids {
+    for (&id, &near) in cell.ids.iter().zip(cell.near) {
+        // `d_e(p) >= d_e(centre) - |p - centre|`: this edge and the rest of the cell's are
+        // farther from `p` than the least so far plus the slack, so they change neither the
+        // least nor whether another lies within the slack of it.
+        if near - off_centre > nearest.least + 2.0 * slack {
+            break;
+        }
         nearest.push(nearest_grid::point_segment_distance(grid.segment(id), q));
     }
     match nearest.least(slack) {

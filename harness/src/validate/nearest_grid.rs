@@ -21,6 +21,10 @@
 //! whose centres lie within [`EDGE_REACH`] cells of its box. A cell whose window
 //! `min_k d_k(q) + 2 r + 2 slack` is wider than that reach is not complete and lists no edge
 //! ([`NearestGrid::edges`] says `None`): its callers fall back to the outlines.
+//!
+//! A cell lists its candidate edges by ascending `d_e(q)` ([`CellEdges`]), with that distance:
+//! for a point `p` of the cell, `d_e(p) >= d_e(q) - |p - q|`, so a caller looking for the
+//! nearest edge to `p` stops at the first edge whose bound is beyond what it still needs.
 
 use parry2d_f64::math::Vector;
 use parry2d_f64::query::PointQuery;
@@ -39,6 +43,9 @@ pub struct NearestGrid {
     side: f64,
     cols: usize,
     rows: usize,
+    /// `cols` and `rows` as `f64`, for the tests of [`NearestGrid::cell`].
+    cols_f: f64,
+    rows_f: f64,
     /// Per cell, row-major: a lower bound of the distance from its points to every obstacle.
     floor: Vec<f64>,
     /// Cell `c`'s candidates, ascending: `items[starts[c]..starts[c + 1]]`.
@@ -50,10 +57,23 @@ pub struct NearestGrid {
     slack: f64,
     /// Per cell: whether its candidate edges are complete (module doc).
     complete: Vec<bool>,
-    /// Cell `c`'s candidate edges (ids into `segments`):
-    /// `edge_items[edge_starts[c]..edge_starts[c + 1]]`.
+    /// Cell `c`'s candidate edges (ids into `segments`), by ascending distance from its
+    /// centre: `edge_items[edge_starts[c]..edge_starts[c + 1]]`, the distances at the same
+    /// places of `edge_near`.
     edge_starts: Vec<usize>,
     edge_items: Vec<u32>,
+    edge_near: Vec<f64>,
+}
+
+/// The candidate edges of one cell ([`NearestGrid::edges`]).
+#[derive(Clone, Copy)]
+pub struct CellEdges<'g> {
+    /// The cell's centre `q`.
+    pub centre: Point,
+    /// The edge ids, by ascending `d_e(q)`.
+    pub ids: &'g [u32],
+    /// `d_e(q)` of each edge of `ids`, ascending, as [`point_segment_distance`] gives it.
+    pub near: &'g [f64],
 }
 
 impl NearestGrid {
@@ -79,6 +99,8 @@ impl NearestGrid {
             side,
             cols,
             rows,
+            cols_f: cols as f64,
+            rows_f: rows as f64,
             floor: Vec::with_capacity(cols * rows),
             starts: vec![0],
             items: Vec::new(),
@@ -87,6 +109,7 @@ impl NearestGrid {
             complete: Vec::new(),
             edge_starts: Vec::new(),
             edge_items: Vec::new(),
+            edge_near: Vec::new(),
         };
         let mut near = Vec::new();
         let mut windows = Vec::with_capacity(cols * rows);
@@ -117,7 +140,7 @@ impl NearestGrid {
     fn fill_edges(&mut self, windows: &[f64]) {
         let reach = EDGE_REACH * self.side;
         self.complete = windows.iter().map(|&w| w < reach).collect();
-        let mut lists: Vec<Vec<u32>> = vec![Vec::new(); self.cols * self.rows];
+        let mut lists: Vec<Vec<(f64, u32)>> = vec![Vec::new(); self.cols * self.rows];
         let index = |v: f64, n: usize| (v.max(0.0).floor() as usize).min(n - 1);
         for (id, seg) in self.segments.iter().enumerate() {
             let (lo, hi) = (seg.a.min(seg.b), seg.a.max(seg.b));
@@ -135,18 +158,21 @@ impl NearestGrid {
                         self.lo.x + (i as f64 + 0.5) * self.side,
                         self.lo.y + (j as f64 + 0.5) * self.side,
                     );
-                    if point_segment_distance(seg, q) <= windows[c] {
-                        lists[c].push(id as u32);
+                    let d = point_segment_distance(seg, q);
+                    if d <= windows[c] {
+                        lists[c].push((d, id as u32));
                     }
                 }
             }
         }
         self.edge_starts = vec![0];
-        for l in &lists {
+        for l in &mut lists {
+            l.sort_by(|x, y| x.0.total_cmp(&y.0).then(x.1.cmp(&y.1)));
             self.edge_starts
                 .push(self.edge_starts[self.edge_starts.len() - 1] + l.len());
         }
-        self.edge_items = lists.concat();
+        self.edge_items = lists.iter().flatten().map(|&(_, id)| id).collect();
+        self.edge_near = lists.iter().flatten().map(|&(d, _)| d).collect();
     }
 
     /// The slack of the module doc, in world units.
@@ -162,27 +188,46 @@ impl NearestGrid {
     /// The candidate edges of the cell holding `p`: every outline segment that can be the
     /// nearest to `p` or within the slack of the nearest. `None` outside the grid or in a cell
     /// whose list is not complete.
-    pub fn edges(&self, p: Point) -> Option<&[u32]> {
+    pub fn edges(&self, p: Point) -> Option<CellEdges<'_>> {
         let (i, j) = self.cell(p)?;
-        self.cell_edges(j * self.cols + i)
+        self.cell_edges(i, j)
     }
 
-    fn cell_edges(&self, c: usize) -> Option<&[u32]> {
-        self.complete[c].then(|| &self.edge_items[self.edge_starts[c]..self.edge_starts[c + 1]])
+    fn cell_edges(&self, i: usize, j: usize) -> Option<CellEdges<'_>> {
+        let c = j * self.cols + i;
+        let range = self.edge_starts[c]..self.edge_starts[c + 1];
+        self.complete[c].then(|| CellEdges {
+            centre: Point::new(
+                self.lo.x + (i as f64 + 0.5) * self.side,
+                self.lo.y + (j as f64 + 0.5) * self.side,
+            ),
+            ids: &self.edge_items[range.clone()],
+            near: &self.edge_near[range],
+        })
     }
 
-    /// Calls `f` on the candidate edges of each of the cells `(i0, i1, j0, j1)` (inclusive), an
-    /// edge once per cell listing it; false, with no call, when one of them is not complete.
-    pub fn edges_in(&self, [i0, i1, j0, j1]: [usize; 4], mut f: impl FnMut(u32)) -> bool {
-        let cells = || (j0..=j1).flat_map(move |j| (i0..=i1).map(move |i| j * self.cols + i));
-        if !cells().all(|c| self.complete[c]) {
-            return false;
+    /// The half-diagonal `r` of a cell: no point of a cell is farther from its centre.
+    pub fn half_diagonal(&self) -> f64 {
+        self.side * std::f64::consts::FRAC_1_SQRT_2
+    }
+
+    /// Calls `f` on the candidate edges of each of the cells `(i0, i1, j0, j1)` (inclusive);
+    /// false, with no call, when one of them is not complete.
+    pub fn edges_in(&self, [i0, i1, j0, j1]: [usize; 4], mut f: impl FnMut(CellEdges<'_>)) -> bool {
+        for j in j0..=j1 {
+            if !self.complete[j * self.cols + i0..=j * self.cols + i1]
+                .iter()
+                .all(|&c| c)
+            {
+                return false;
+            }
         }
-        for c in cells() {
-            self.cell_edges(c)
-                .into_iter()
-                .flatten()
-                .for_each(|&id| f(id));
+        for j in j0..=j1 {
+            for i in i0..=i1 {
+                if let Some(cell) = self.cell_edges(i, j) {
+                    f(cell);
+                }
+            }
         }
         true
     }
@@ -190,8 +235,9 @@ impl NearestGrid {
     /// The cell `(i, j)` holding `p`, `None` outside the grid.
     fn cell(&self, p: Point) -> Option<(usize, usize)> {
         let (x, y) = ((p.x - self.lo.x) / self.side, (p.y - self.lo.y) / self.side);
-        let inside = x >= 0.0 && y >= 0.0 && x < self.cols as f64 && y < self.rows as f64;
-        inside.then_some((x as usize, y as usize))
+        let inside = x >= 0.0 && y >= 0.0 && x < self.cols_f && y < self.rows_f;
+        // Below `cols` and `rows`, at most `MAX_CELLS`: the casts through `u32` truncate.
+        inside.then_some((x as u32 as usize, y as u32 as usize))
     }
 
     /// The candidates, ascending, of the cell holding `p`; `None` when `p` is outside the grid.
