@@ -1278,6 +1278,121 @@ mod tests {
         }
     }
 
+    /// Seeded random worlds (rectangles, traced blocked runs, triangles) and paths of 8-connected
+    /// steps between cell centres, as grid planners return, some through obstacles, and random
+    /// points: `check` and `penetration` equal, the penetration bit for bit, a walk that splits
+    /// every segment ([`check_by_splits`], [`penetration_by_splits`]), so the free-cell shortcut
+    /// changes no verdict, message or depth.
+    #[test]
+    fn check_and_penetration_equal_a_split_of_every_segment() {
+        let mut rand = uniform(0x5851_F42D_4C95_7F2Du64);
+        let (mut invalid, mut deep) = (0, 0);
+        for case in 0..30 {
+            let side = [16usize, 32, 48][case % 3];
+            let s = side as f64;
+            let mut grid = scenarios::grid::Grid::new(side, side, 1.0);
+            for _ in 0..side / 2 {
+                let (mut i, mut j) = ((rand() * s) as i64, (rand() * s) as i64);
+                let (di, dj) = [(1, 0), (0, 1), (-1, 0), (0, -1)][(rand() * 4.0) as usize];
+                for _ in 0..(rand() * s * 0.5) as usize {
+                    if grid.in_bounds(i, j) {
+                        grid.set_blocked(i as usize, j as usize, true);
+                    }
+                    (i, j) = (i + di, j + dj);
+                }
+            }
+            let mut obstacles = scenarios::contour::trace_contours(&grid);
+            for _ in 0..case % 4 {
+                let tri: Vec<Point> = (0..3).map(|_| p(rand() * s, rand() * s)).collect();
+                if let Ok(o) = Obstacle::new(tri) {
+                    obstacles.push(o);
+                }
+            }
+            let w = World::new(s, s, 1.0, obstacles).unwrap();
+            for precision in [Precision::F64, Precision::F32] {
+                let v = Validator::with_precision(&w, precision);
+                for _ in 0..20 {
+                    let path = if rand() < 0.8 {
+                        let steps = 1 + (rand() * 40.0) as usize;
+                        let (mut i, mut j) = ((rand() * s) as i64, (rand() * s) as i64);
+                        let mut path = vec![p(i as f64 + 0.5, j as f64 + 0.5)];
+                        for _ in 0..steps {
+                            let (di, dj) =
+                                [(1, 0), (1, 1), (0, 1), (-1, 1)][(rand() * 4.0) as usize];
+                            let sign = if rand() < 0.5 { -1 } else { 1 };
+                            let (ni, nj) = (i + sign * di, j + sign * dj);
+                            if ni >= 0 && nj >= 0 && ni < side as i64 && nj < side as i64 {
+                                (i, j) = (ni, nj);
+                                path.push(p(i as f64 + 0.5, j as f64 + 0.5));
+                            }
+                        }
+                        path
+                    } else {
+                        (0..2 + (rand() * 5.0) as usize)
+                            .map(|_| p(rand() * s, rand() * s))
+                            .collect()
+                    };
+                    let (a, b) = (path[0], path[path.len() - 1]);
+                    let got = v.check(&path, a, b);
+                    assert_eq!(got, check_by_splits(&v, &path), "case {case}: {path:?}");
+                    invalid += usize::from(got.is_err());
+                    let depth = v.penetration(&path);
+                    let want = penetration_by_splits(&v, &path);
+                    assert_eq!(depth.to_bits(), want.to_bits(), "case {case}: {path:?}");
+                    deep += usize::from(depth > 0.0);
+                }
+            }
+        }
+        // Both verdicts and both kinds of depth were met.
+        assert!(
+            invalid > 50 && deep > 50,
+            "{invalid} invalid, {deep} with depth"
+        );
+    }
+
+    /// [`Validator::check`] splitting every segment (no free-cell shortcut), from the
+    /// waypoints to the turns in the same order.
+    fn check_by_splits(v: &Validator<'_>, path: &[Point]) -> Result<(), String> {
+        for (k, &q) in path.iter().enumerate() {
+            v.check_waypoint(k, q)?;
+        }
+        let mut scratch = Scratch::default();
+        for pair in path.windows(2) {
+            let mut params = Vec::new();
+            v.check_split_segment(pair[0], pair[1], &mut params, &mut scratch)?;
+        }
+        for k in 1..path.len().saturating_sub(1) {
+            let (prev, here, next) = (path[k - 1], path[k], path[k + 1]);
+            if (here - prev).norm() > 0.0
+                && (next - here).norm() > 0.0
+                && v.gap_at(here, prev, next, &mut scratch)
+            {
+                return Err(format!(
+                    "turns through a zero-width gap at waypoint {k} {}",
+                    fmt(here)
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// [`Validator::penetration`] splitting every segment (no free-cell shortcut).
+    fn penetration_by_splits(v: &Validator<'_>, path: &[Point]) -> f64 {
+        let mut depth = path.iter().map(|&q| v.outside_depth(q)).fold(0.0, f64::max);
+        let mut scratch = Scratch::default();
+        for pair in path.windows(2) {
+            let (a, b) = (pair[0], pair[1]);
+            if !v.split(a, b, &mut scratch.ids, &mut scratch.params) {
+                continue;
+            }
+            for piece in scratch.params.windows(2) {
+                let d = v.piece_depth(a, b, piece[0], piece[1], &mut scratch.held);
+                depth = depth.max(d);
+            }
+        }
+        depth
+    }
+
     /// [`clearance`] visiting every obstacle of every segment.
     fn every_clearance(world: &World, v: &Validator<'_>, path: &[Point]) -> Option<f64> {
         let first = path.first()?;
