@@ -383,7 +383,7 @@ impl<'w> Validator<'w> {
                 &self.outlines,
                 &self.boxes,
                 (Point::origin(), corner),
-                self.world.cell_size(),
+                NEAREST_CELLS_PER_SIDE * self.world.cell_size(),
                 slack,
             )
         })
@@ -738,6 +738,9 @@ fn segment_clearance_by_edges(
     }
     nearest.least(grid.slack())
 }
+
+/// How many raster cells wide a cell of the nearest-obstacle grid is.
+const NEAREST_CELLS_PER_SIDE: f64 = 2.0;
 
 /// The most grid cells a segment's box may overlap for [`clearance`] to take its candidates
 /// from the nearest-obstacle grid; a larger box visits every obstacle.

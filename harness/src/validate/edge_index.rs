@@ -35,6 +35,8 @@ pub struct EdgeIndex {
     cell: (f64, f64),
     cols: usize,
     rows: usize,
+    /// The last column and row, `cols - 1` and `rows - 1`, as `f64`.
+    last: (f64, f64),
     /// Cell `c`'s edge ids are `items[starts[c]..starts[c + 1]]`, row-major cells.
     starts: Vec<usize>,
     items: Vec<u32>,
@@ -87,6 +89,7 @@ impl EdgeIndex {
             cell: (w / cols as f64, h / rows as f64),
             cols,
             rows,
+            last: ((cols - 1) as f64, (rows - 1) as f64),
             starts: Vec::new(),
             items: Vec::new(),
             row_starts: Vec::new(),
@@ -190,11 +193,11 @@ impl EdgeIndex {
     }
 
     fn col(&self, x: f64) -> usize {
-        cell_of((x - self.lo.x) / self.cell.0, self.cols)
+        cell_of((x - self.lo.x) / self.cell.0, self.last.0)
     }
 
     fn row(&self, y: f64) -> usize {
-        cell_of((y - self.lo.y) / self.cell.1, self.rows)
+        cell_of((y - self.lo.y) / self.cell.1, self.last.1)
     }
 
     /// The cells `(col0, col1, row0, row1)`, inclusive, the box `(lo, hi)` overlaps.
@@ -291,13 +294,13 @@ impl EdgeIndex {
     }
 }
 
-/// The cell, among `n`, holding the offset `t` (in cell widths from the grid's corner): its
-/// floor clamped to `0..n`, 0 for NaN. Truncation is the floor of a value at or above 0, and
-/// avoids the library call `f64::floor` makes on baseline x86-64; `n` is at most [`MAX_SIDE`],
-/// so the clamp before the cast loses nothing.
-fn cell_of(t: f64, n: usize) -> usize {
+/// The cell, of those up to `last` (a whole number below [`MAX_SIDE`]), holding the offset `t`
+/// (in cell widths from the grid's corner): its floor clamped to `0..=last`, 0 for NaN.
+/// Truncation is the floor of a value at or above 0, and avoids the library call `f64::floor`
+/// makes on baseline x86-64.
+fn cell_of(t: f64, last: f64) -> usize {
     if t >= 0.0 {
-        t.min((n - 1) as f64) as u32 as usize
+        (if t < last { t } else { last }) as u32 as usize
     } else {
         0
     }
