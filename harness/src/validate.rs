@@ -212,11 +212,17 @@ impl<'w> Validator<'w> {
             self.check_waypoint(k, p)?;
         }
         let mut scratch = Scratch::default();
+        let mut free = Vec::with_capacity(path.len().saturating_sub(1));
         for pair in path.windows(2) {
-            self.check_segment(pair[0], pair[1], &mut scratch)?;
+            free.push(self.in_free_cells(pair[0], pair[1]));
+            if !free[free.len() - 1] {
+                self.check_segment(pair[0], pair[1], &mut scratch)?;
+            }
         }
         for k in 1..path.len().saturating_sub(1) {
             let (prev, here, next) = (path[k - 1], path[k], path[k + 1]);
+            // A waypoint ending a segment in free cells has no edge listed near it.
+            scratch.edges_near = !(free[k - 1] || free[k]);
             if (here - prev).norm() > 0.0
                 && (next - here).norm() > 0.0
                 && self.gap_at(here, prev, next, &mut scratch)
@@ -241,10 +247,8 @@ impl<'w> Validator<'w> {
         Ok(())
     }
 
+    /// Checks the segment `a -> b` (not in free cells: [`Validator::in_free_cells`]).
     fn check_segment(&self, a: Point, b: Point, scratch: &mut Scratch) -> Result<(), String> {
-        if self.in_free_cells(a, b) {
-            return Ok(());
-        }
         let mut params = std::mem::take(&mut scratch.params);
         let verdict = self.check_split_segment(a, b, &mut params, scratch);
         scratch.params = params;
@@ -428,7 +432,8 @@ impl<'w> Validator<'w> {
     /// `from` and leaving towards `to`.
     /// No material sector around `x` means no gap, whatever the arms' angles.
     fn gap_at(&self, x: Point, from: Point, to: Point, scratch: &mut Scratch) -> bool {
-        self.material_sectors(x, &mut scratch.ids, &mut scratch.sectors);
+        let edges_near = std::mem::replace(&mut scratch.edges_near, true);
+        self.material_sectors(x, edges_near, &mut scratch.ids, &mut scratch.sectors);
         let sectors = &scratch.sectors;
         if sectors.is_empty() {
             return false;
@@ -460,11 +465,22 @@ impl<'w> Validator<'w> {
 
     /// The angular sectors `(start, span)` of material around `x`: obstacle interiors whose
     /// boundary passes within the tolerance of `x`, and the outside of the workspace, in
-    /// `sectors`; `ids` is scratch space.
-    fn material_sectors(&self, x: Point, ids: &mut Vec<u32>, sectors: &mut Vec<(f64, f64)>) {
+    /// `sectors`; `ids` is scratch space. `edges_near` false says the edge index lists no edge
+    /// in the cells of `x`'s box grown by the margin, so none is looked up.
+    fn material_sectors(
+        &self,
+        x: Point,
+        edges_near: bool,
+        ids: &mut Vec<u32>,
+        sectors: &mut Vec<(f64, f64)>,
+    ) {
         sectors.clear();
         let (near_lo, near_hi) = box_of(x, x, self.margin());
-        self.index.near(near_lo, near_hi, ids);
+        if edges_near {
+            self.index.near(near_lo, near_hi, ids);
+        } else {
+            ids.clear();
+        }
         for &id in ids.iter() {
             let e = self.index.edge(id);
             let (lo, hi) = self.boxes[e.obstacle];
@@ -539,7 +555,6 @@ fn outline(ob: &Obstacle) -> Polyline {
 }
 
 /// The reusable buffers of one path's check or penetration walk.
-#[derive(Default)]
 struct Scratch {
     /// Edge ids from the edge index.
     ids: Vec<u32>,
@@ -549,6 +564,21 @@ struct Scratch {
     held: Vec<usize>,
     /// The material sectors around a point.
     sectors: Vec<(f64, f64)>,
+    /// False when the next [`Validator::gap_at`] may skip the edge lookup (no edge is listed
+    /// near its point); it sets it back to true.
+    edges_near: bool,
+}
+
+impl Default for Scratch {
+    fn default() -> Self {
+        Scratch {
+            ids: Vec::new(),
+            params: Vec::new(),
+            held: Vec::new(),
+            sectors: Vec::new(),
+            edges_near: true,
+        }
+    }
 }
 
 /// Appends the parameters along `a -> b` where it meets the obstacle edge `c d`.
