@@ -680,6 +680,7 @@ pub fn clearance(world: &World, validator: &Validator<'_>, path: &[Point]) -> Op
     let first = path.first()?;
     let mut best = border_distance(world, *first);
     let mut candidates = Vec::new();
+    let grid = validator.nearest();
     for pair in path.windows(2) {
         let (a, b) = (pair[0], pair[1]);
         best = best
@@ -687,7 +688,6 @@ pub fn clearance(world: &World, validator: &Validator<'_>, path: &[Point]) -> Op
             .min(border_distance(world, b));
         let seg = segment(a, b);
         let (seg_lo, seg_hi) = box_of(a, b, 0.0);
-        let grid = validator.nearest();
         match grid.floor(seg_lo, seg_hi, MAX_PIECE_CELLS) {
             // No point of the segment comes nearer than the cells' floor to an obstacle.
             Some((floor, _)) if floor > best + validator.margin() => {}
@@ -728,7 +728,10 @@ pub fn clearance(world: &World, validator: &Validator<'_>, path: &[Point]) -> Op
 /// are. Its distance is above the clearance so far plus the slack (the two boxes' gap bounds it
 /// from below, up to a rounding far below the slack), so it is neither a least that lowers the
 /// clearance nor within the slack of one; a least at or above the clearance so far, which the
-/// pruning may change, lowers nothing either.
+/// pruning may change, lowers nothing either (nor does anything when the clearance so far is
+/// negative, a waypoint outside the workspace: distances are not). The same holds, with the
+/// least so far plus twice the slack for `reach`, for the least itself and its near ties: the
+/// cell lists' bound ([`nearest_grid::CellEdges`]) and the box gap prune by the smaller of the two.
 fn segment_clearance_by_edges(
     grid: &NearestGrid,
     seg: &parry2d_f64::shape::Segment,
@@ -743,15 +746,17 @@ fn segment_clearance_by_edges(
     let complete = grid.edges_in(cells, |cell| {
         for (&id, &near) in cell.ids.iter().zip(cell.near) {
             // This edge and the rest of the cell's are farther from the cell's points than
-            // `reach`, or than the least so far plus the slack.
-            if near - r > (nearest.least + 2.0 * slack).min(reach) {
+            // `reach`, or than the least so far plus twice the slack.
+            let bound = (nearest.least + 2.0 * slack).min(reach);
+            if near - r > bound {
                 pruned = true;
                 break;
             }
+            // So is this edge, by the gap between its box and the segment's.
             let edge = grid.segment(id);
             let (lo, hi) = (edge.a.min(edge.b), edge.a.max(edge.b));
             let gap = (lo - seg_hi).max(seg_lo - hi).max(Vector::ZERO);
-            if gap.length_squared() > reach * reach {
+            if gap.length_squared() > bound * bound {
                 pruned = true;
                 continue;
             }
@@ -837,7 +842,10 @@ pub fn mean_clearance(world: &World, validator: &Validator<'_>, path: &[Point]) 
         return Some(point_clearance(world, validator, first));
     }
     let mut sum = 0.0;
-    for_each_sample(path, total, |p| sum += point_clearance(world, validator, p));
+    let grid = validator.nearest();
+    for_each_sample(path, total, |p| {
+        sum += point_clearance_in(world, validator, grid, p);
+    });
     Some(sum / CLEARANCE_SAMPLES as f64)
 }
 
@@ -874,7 +882,11 @@ fn for_each_sample(path: &[Point], total: f64, mut visit: impl FnMut(Point)) {
 /// point on a segment), and when another segment lies within the slack of the nearest (where
 /// the rounding of parry's box bounds could prune the nearest one).
 fn point_clearance(world: &World, validator: &Validator<'_>, p: Point) -> f64 {
-    let grid = validator.nearest();
+    point_clearance_in(world, validator, validator.nearest(), p)
+}
+
+/// [`point_clearance`] with the validator's nearest-obstacle grid `grid`.
+fn point_clearance_in(world: &World, validator: &Validator<'_>, grid: &NearestGrid, p: Point) -> f64 {
     let Some(cell) = grid.edges(p).filter(|_| p.x.is_finite() && p.y.is_finite()) else {
         return point_clearance_by_outlines(world, validator, p);
     };
