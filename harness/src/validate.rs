@@ -25,8 +25,12 @@
 //! Spatial filter: the validator of a world indexes its obstacle edges once in a uniform grid
 //! ([`edge_index`]); each test visits only the edges listed near the point or segment it
 //! asks about, then applies the same exact predicates as it would to every edge, so the filter
-//! changes no verdict, contact or distance, only the work. The clearances ([`clearance`],
-//! [`mean_clearance`]) take their candidate obstacles from a grid of cells that lists, per
+//! changes no verdict, contact or distance, only the work. A segment whose box, grown by the
+//! margin, lies in cells that list no edge and that no obstacle holds (most of a grid
+//! planner's path) meets no boundary and no obstacle: the check passes it and the penetration
+//! adds no depth without splitting it, and the gap test at its ends looks no edge up.
+//!
+//! The clearances ([`clearance`], [`mean_clearance`]) take their candidate obstacles from a grid of cells that lists, per
 //! cell, the obstacles and the outline segments that can be nearest to one of its points and a
 //! lower bound of the distance ([`nearest_grid`]). They take the least of parry's per-segment
 //! distances over a cell's candidate segments (the same primitive, arguments and pose parry's
@@ -886,7 +890,12 @@ fn point_clearance(world: &World, validator: &Validator<'_>, p: Point) -> f64 {
 }
 
 /// [`point_clearance`] with the validator's nearest-obstacle grid `grid`.
-fn point_clearance_in(world: &World, validator: &Validator<'_>, grid: &NearestGrid, p: Point) -> f64 {
+fn point_clearance_in(
+    world: &World,
+    validator: &Validator<'_>,
+    grid: &NearestGrid,
+    p: Point,
+) -> f64 {
     let Some(cell) = grid.edges(p).filter(|_| p.x.is_finite() && p.y.is_finite()) else {
         return point_clearance_by_outlines(world, validator, p);
     };
