@@ -30,9 +30,9 @@
 //! planner's path) meets no boundary and no obstacle: the check passes it and the penetration
 //! adds no depth without splitting it, and the gap test at its ends looks no edge up.
 //!
-//! The clearances ([`clearance`], [`mean_clearance`]) take their candidate obstacles from a grid of cells that lists, per
-//! cell, the obstacles and the outline segments that can be nearest to one of its points and a
-//! lower bound of the distance ([`nearest_grid`]). They take the least of parry's per-segment
+//! The clearances ([`clearance`], [`mean_clearance`]) take their candidate obstacles from a
+//! grid of cells that lists, per cell, the obstacles and the outline segments that can be
+//! nearest to one of its points and a lower bound of the distance ([`nearest_grid`]). They take the least of parry's per-segment
 //! distances over a cell's candidate segments (the same primitive, arguments and pose parry's
 //! outline queries minimise over), and fall back to parry's outline queries on the candidate
 //! obstacles where the two could differ in the last bit: within the grid's slack of a boundary
