@@ -32,13 +32,13 @@
 //!
 //! The clearances ([`clearance`], [`mean_clearance`]) take their candidate obstacles from a
 //! grid of cells that lists, per cell, the obstacles and the outline segments that can be
-//! nearest to one of its points and a lower bound of the distance ([`nearest_grid`]). They take the least of parry's per-segment
-//! distances over a cell's candidate segments (the same primitive, arguments and pose parry's
-//! outline queries minimise over), and fall back to parry's outline queries on the candidate
-//! obstacles where the two could differ in the last bit: within the grid's slack of a boundary
-//! (parry signs the distance of a point on a segment) and at near-ties (the rounding of parry's
-//! box bounds could prune the nearest segment). Every value is the one a visit of every
-//! obstacle gives.
+//! nearest to one of its points and a lower bound of the distance ([`nearest_grid`]). They
+//! take the least of parry's per-segment distances over a cell's candidate segments (the same
+//! primitive, arguments and pose parry's outline queries minimise over), and fall back to
+//! parry's outline queries on the candidate obstacles where the two could differ in the last
+//! bit: within the grid's slack of a boundary (parry signs the distance of a point on a
+//! segment) and at near-ties (the rounding of parry's box bounds could prune the nearest
+//! segment). Every value is the one a visit of every obstacle gives.
 //!
 //! Budget: [`Validator::work`] bounds the work of a check up front as segments x obstacle
 //! vertices (what an unfiltered check visits); over [`WORK_BUDGET`] the path is neither checked
