@@ -25,16 +25,20 @@
 //! Spatial filter: the validator of a world indexes its obstacle edges once in a uniform grid
 //! ([`edge_index`]); each test visits only the edges listed near the point or segment it
 //! asks about, then applies the same exact predicates as it would to every edge, so the filter
-//! changes no verdict, contact or distance, only the work. The clearances ([`clearance`],
-//! [`mean_clearance`]) take their candidate obstacles from a grid of cells that lists, per
-//! cell, the obstacles and the outline segments that can be nearest to one of its points and a
-//! lower bound of the distance ([`nearest_grid`]). They take the least of parry's per-segment
-//! distances over a cell's candidate segments (the same primitive, arguments and pose parry's
-//! outline queries minimise over), and fall back to parry's outline queries on the candidate
-//! obstacles where the two could differ in the last bit: within the grid's slack of a boundary
-//! (parry signs the distance of a point on a segment) and at near-ties (the rounding of parry's
-//! box bounds could prune the nearest segment). Every value is the one a visit of every
-//! obstacle gives.
+//! changes no verdict, contact or distance, only the work. A segment whose box, grown by the
+//! margin, lies in cells that list no edge and that no obstacle holds (most of a grid
+//! planner's path) meets no boundary and no obstacle: the check passes it and the penetration
+//! adds no depth without splitting it, and the gap test at its ends looks no edge up.
+//!
+//! The clearances ([`clearance`], [`mean_clearance`]) take their candidate obstacles from a
+//! grid of cells that lists, per cell, the obstacles and the outline segments that can be
+//! nearest to one of its points and a lower bound of the distance ([`nearest_grid`]). They
+//! take the least of parry's per-segment distances over a cell's candidate segments (the same
+//! primitive, arguments and pose parry's outline queries minimise over), and fall back to
+//! parry's outline queries on the candidate obstacles where the two could differ in the last
+//! bit: within the grid's slack of a boundary (parry signs the distance of a point on a
+//! segment) and at near-ties (the rounding of parry's box bounds could prune the nearest
+//! segment). Every value is the one a visit of every obstacle gives.
 //!
 //! Budget: [`Validator::work`] bounds the work of a check up front as segments x obstacle
 //! vertices (what an unfiltered check visits); over [`WORK_BUDGET`] the path is neither checked
@@ -211,14 +215,21 @@ impl<'w> Validator<'w> {
         for (k, &p) in path.iter().enumerate() {
             self.check_waypoint(k, p)?;
         }
+        let mut scratch = Scratch::default();
+        let mut free = Vec::with_capacity(path.len().saturating_sub(1));
         for pair in path.windows(2) {
-            self.check_segment(pair[0], pair[1])?;
+            free.push(self.in_free_cells(pair[0], pair[1]));
+            if !free[free.len() - 1] {
+                self.check_segment(pair[0], pair[1], &mut scratch)?;
+            }
         }
         for k in 1..path.len().saturating_sub(1) {
             let (prev, here, next) = (path[k - 1], path[k], path[k + 1]);
+            // A waypoint ending a segment in free cells has no edge listed near it.
+            scratch.edges_near = !(free[k - 1] || free[k]);
             if (here - prev).norm() > 0.0
                 && (next - here).norm() > 0.0
-                && self.gap_at(here, prev, next)
+                && self.gap_at(here, prev, next, &mut scratch)
             {
                 return Err(format!(
                     "turns through a zero-width gap at waypoint {k} {}",
@@ -240,46 +251,74 @@ impl<'w> Validator<'w> {
         Ok(())
     }
 
-    fn check_segment(&self, a: Point, b: Point) -> Result<(), String> {
-        let Some(params) = self.split(a, b) else {
+    /// Checks the segment `a -> b` (not in free cells: [`Validator::in_free_cells`]).
+    fn check_segment(&self, a: Point, b: Point, scratch: &mut Scratch) -> Result<(), String> {
+        let mut params = std::mem::take(&mut scratch.params);
+        let verdict = self.check_split_segment(a, b, &mut params, scratch);
+        scratch.params = params;
+        verdict
+    }
+
+    /// [`Validator::check_segment`] with `params` as the scratch space of its split.
+    fn check_split_segment(
+        &self,
+        a: Point,
+        b: Point,
+        params: &mut Vec<f64>,
+        scratch: &mut Scratch,
+    ) -> Result<(), String> {
+        if !self.split(a, b, &mut scratch.ids, params) {
             return Ok(());
-        };
+        }
         for piece in params.windows(2) {
-            self.check_piece(a, b, piece[0], piece[1])?;
+            self.check_piece(a, b, piece[0], piece[1], &mut scratch.held)?;
         }
         for &s in &params[1..params.len() - 1] {
             let x = a + (b - a) * s;
-            if self.gap_at(x, a, b) {
+            if self.gap_at(x, a, b, scratch) {
                 return Err(format!("passes a zero-width gap at {}", fmt(x)));
             }
         }
         Ok(())
     }
 
-    /// The sorted parameters along `a -> b` of its ends and of its contacts with obstacle
-    /// boundaries, merged within the tolerance; `None` for a zero-length segment.
-    fn split(&self, a: Point, b: Point) -> Option<Vec<f64>> {
+    /// True when the segment `a b`, grown by the margin, lies in cells of the edge index that
+    /// list no edge and that no obstacle holds ([`EdgeIndex::free_box`]). Its split then finds
+    /// no contact, every point [`Validator::check_piece`] or [`Validator::piece_depth`] samples
+    /// (within a rounding of the segment) lies in those cells and so in no obstacle: the
+    /// segment passes the check and adds no depth.
+    fn in_free_cells(&self, a: Point, b: Point) -> bool {
+        let (lo, hi) = box_of(a, b, self.margin());
+        self.index.free_box(lo, hi)
+    }
+
+    /// Sets `params` to the sorted parameters along `a -> b` of its ends and of its contacts
+    /// with obstacle boundaries, merged within the tolerance; false (and `params` unspecified)
+    /// for a segment of zero length or within the tolerance of a point. `ids` is scratch space.
+    ///
+    /// The sort and the merge make `params` a function of the set of contacts: an edge the
+    /// index lists twice adds the same parameters twice, and each copy merges into the first.
+    fn split(&self, a: Point, b: Point, ids: &mut Vec<u32>, params: &mut Vec<f64>) -> bool {
         let len = (b - a).norm();
         if len == 0.0 {
-            return None;
+            return false;
         }
-        let mut params = vec![0.0, 1.0];
+        params.clear();
+        params.extend([0.0, 1.0]);
         let (lo, hi) = box_of(a, b, self.margin());
-        let mut ids = Vec::new();
-        self.index.near(lo, hi, &mut ids);
-        for &id in &ids {
+        self.index.near(lo, hi, ids);
+        for &id in ids.iter() {
             let e = self.index.edge(id);
             if self.segment_near_box(a, b, e.obstacle) {
-                edge_contacts(a, b, e.a, e.b, self.tol, &mut params);
+                edge_contacts(a, b, e.a, e.b, self.tol, params);
             }
         }
-        params.sort_by(f64::total_cmp);
-        params.dedup_by(|x, y| (*x - *y).abs() * len <= self.tol);
-        if params.len() < 2 {
-            // A segment within the tolerance of a point: its ends are checked as waypoints.
-            return None;
+        if params.len() > 2 {
+            params.sort_by(f64::total_cmp);
         }
-        Some(params)
+        params.dedup_by(|x, y| (*x - *y).abs() * len <= self.tol);
+        // A segment within the tolerance of a point: its ends are checked as waypoints.
+        params.len() >= 2
     }
 
     /// How deep `path` goes into material: the largest distance, over the points of the path,
@@ -292,13 +331,16 @@ impl<'w> Validator<'w> {
             .iter()
             .map(|&p| self.outside_depth(p))
             .fold(0.0, f64::max);
+        let mut scratch = Scratch::default();
         for pair in path.windows(2) {
             let (a, b) = (pair[0], pair[1]);
-            let Some(params) = self.split(a, b) else {
+            if self.in_free_cells(a, b) || !self.split(a, b, &mut scratch.ids, &mut scratch.params)
+            {
                 continue;
-            };
-            for piece in params.windows(2) {
-                depth = depth.max(self.piece_depth(a, b, piece[0], piece[1]));
+            }
+            for piece in scratch.params.windows(2) {
+                let d = self.piece_depth(a, b, piece[0], piece[1], &mut scratch.held);
+                depth = depth.max(d);
             }
         }
         depth
@@ -313,11 +355,12 @@ impl<'w> Validator<'w> {
 
     /// The largest depth inside an obstacle of the open piece `s0 < s1` of `a -> b`, which
     /// meets no boundary, so its midpoint tells which obstacles hold it.
-    fn piece_depth(&self, a: Point, b: Point, s0: f64, s1: f64) -> f64 {
+    fn piece_depth(&self, a: Point, b: Point, s0: f64, s1: f64, held: &mut Vec<usize>) -> f64 {
         let at = |s: f64| a + (b - a) * s;
         let mid = at(0.5 * (s0 + s1));
         let mut depth: f64 = 0.0;
-        for k in self.holding(mid) {
+        self.index.inside(mid, held);
+        for &k in held.iter() {
             let (lo, hi) = self.boxes[k];
             if mid.x < lo.x || mid.x > hi.x || mid.y < lo.y || mid.y > hi.y {
                 continue;
@@ -329,14 +372,6 @@ impl<'w> Validator<'w> {
             depth = depth.max(max_on(inside, s0, s1));
         }
         depth
-    }
-
-    /// The obstacles, ascending, whose interior holds `p` ([`Obstacle::locate`] says
-    /// [`scenarios::math::Location::Inside`]).
-    fn holding(&self, p: Point) -> Vec<usize> {
-        let mut out = Vec::new();
-        self.index.inside(p, &mut out);
-        out
     }
 
     /// How far beyond the tolerance an edge index query reaches: twice the tolerance, so an
@@ -356,7 +391,7 @@ impl<'w> Validator<'w> {
                 &self.outlines,
                 &self.boxes,
                 (Point::origin(), corner),
-                self.world.cell_size(),
+                NEAREST_CELLS_PER_SIDE * self.world.cell_size(),
                 slack,
             )
         })
@@ -373,10 +408,18 @@ impl<'w> Validator<'w> {
 
     /// The open piece between parameters `s0 < s1` meets no boundary, so a few samples decide
     /// whether it lies inside an obstacle deeper than the tolerance.
-    fn check_piece(&self, a: Point, b: Point, s0: f64, s1: f64) -> Result<(), String> {
+    fn check_piece(
+        &self,
+        a: Point,
+        b: Point,
+        s0: f64,
+        s1: f64,
+        held: &mut Vec<usize>,
+    ) -> Result<(), String> {
         for f in [0.5, 0.25, 0.75] {
             let m = a + (b - a) * (s0 + f * (s1 - s0));
-            for k in self.holding(m) {
+            self.index.inside(m, held);
+            for &k in held.iter() {
                 let depth = self.outlines[k].distance_to_local_point(Vector::new(m.x, m.y), false);
                 if depth > self.tol {
                     return Err(format!(
@@ -391,13 +434,19 @@ impl<'w> Validator<'w> {
 
     /// True when material lies on both sides of the path passing through `x`, arriving from
     /// `from` and leaving towards `to`.
-    fn gap_at(&self, x: Point, from: Point, to: Point) -> bool {
+    /// No material sector around `x` means no gap, whatever the arms' angles.
+    fn gap_at(&self, x: Point, from: Point, to: Point, scratch: &mut Scratch) -> bool {
+        let edges_near = std::mem::replace(&mut scratch.edges_near, true);
+        self.material_sectors(x, edges_near, &mut scratch.ids, &mut scratch.sectors);
+        let sectors = &scratch.sectors;
+        if sectors.is_empty() {
+            return false;
+        }
         let back = angle(from - x);
         let fwd = angle(to - x);
         // Side one: counter-clockwise from `fwd` to `back`; side two: from `back` to `fwd`.
         let side_one = (fwd, ccw_span(fwd, back));
         let side_two = (back, ccw_span(back, fwd));
-        let sectors = self.material_sectors(x);
         let sliver = self.sliver(x, from, to);
         let touches = |side: (f64, f64)| sectors.iter().any(|&s| arcs_overlap(s, side, sliver));
         touches(side_one) && touches(side_two)
@@ -419,13 +468,24 @@ impl<'w> Validator<'w> {
     }
 
     /// The angular sectors `(start, span)` of material around `x`: obstacle interiors whose
-    /// boundary passes within the tolerance of `x`, and the outside of the workspace.
-    fn material_sectors(&self, x: Point) -> Vec<(f64, f64)> {
-        let mut sectors = Vec::new();
+    /// boundary passes within the tolerance of `x`, and the outside of the workspace, in
+    /// `sectors`; `ids` is scratch space. `edges_near` false says the edge index lists no edge
+    /// in the cells of `x`'s box grown by the margin, so none is looked up.
+    fn material_sectors(
+        &self,
+        x: Point,
+        edges_near: bool,
+        ids: &mut Vec<u32>,
+        sectors: &mut Vec<(f64, f64)>,
+    ) {
+        sectors.clear();
         let (near_lo, near_hi) = box_of(x, x, self.margin());
-        let mut ids = Vec::new();
-        self.index.near(near_lo, near_hi, &mut ids);
-        for &id in &ids {
+        if edges_near {
+            self.index.near(near_lo, near_hi, ids);
+        } else {
+            ids.clear();
+        }
+        for &id in ids.iter() {
             let e = self.index.edge(id);
             let (lo, hi) = self.boxes[e.obstacle];
             if x.x < lo.x - self.tol
@@ -435,7 +495,7 @@ impl<'w> Validator<'w> {
             {
                 continue;
             }
-            vertex_sectors(e.prev, e.a, e.b, x, self.tol, &mut sectors);
+            vertex_sectors(e.prev, e.a, e.b, x, self.tol, sectors);
         }
         let (w, h) = (self.world.width(), self.world.height());
         if x.x <= self.tol {
@@ -450,7 +510,6 @@ impl<'w> Validator<'w> {
         if x.y >= h - self.tol {
             sectors.push((0.0, PI));
         }
-        sectors
     }
 }
 
@@ -497,6 +556,33 @@ fn outline(ob: &Obstacle) -> Polyline {
         indices.extend((0..n).map(|k| [base + k, base + (k + 1) % n]));
     }
     Polyline::new(vertices, Some(indices))
+}
+
+/// The reusable buffers of one path's check or penetration walk.
+struct Scratch {
+    /// Edge ids from the edge index.
+    ids: Vec<u32>,
+    /// A segment's split parameters.
+    params: Vec<f64>,
+    /// The obstacles holding a point.
+    held: Vec<usize>,
+    /// The material sectors around a point.
+    sectors: Vec<(f64, f64)>,
+    /// False when the next [`Validator::gap_at`] may skip the edge lookup (no edge is listed
+    /// near its point); it sets it back to true.
+    edges_near: bool,
+}
+
+impl Default for Scratch {
+    fn default() -> Self {
+        Scratch {
+            ids: Vec::new(),
+            params: Vec::new(),
+            held: Vec::new(),
+            sectors: Vec::new(),
+            edges_near: true,
+        }
+    }
 }
 
 /// Appends the parameters along `a -> b` where it meets the obstacle edge `c d`.
@@ -597,7 +683,8 @@ fn fmt(p: Point) -> String {
 pub fn clearance(world: &World, validator: &Validator<'_>, path: &[Point]) -> Option<f64> {
     let first = path.first()?;
     let mut best = border_distance(world, *first);
-    let (mut candidates, mut distances) = (Vec::new(), Vec::new());
+    let mut candidates = Vec::new();
+    let grid = validator.nearest();
     for pair in path.windows(2) {
         let (a, b) = (pair[0], pair[1]);
         best = best
@@ -605,12 +692,12 @@ pub fn clearance(world: &World, validator: &Validator<'_>, path: &[Point]) -> Op
             .min(border_distance(world, b));
         let seg = segment(a, b);
         let (seg_lo, seg_hi) = box_of(a, b, 0.0);
-        let grid = validator.nearest();
         match grid.floor(seg_lo, seg_hi, MAX_PIECE_CELLS) {
             // No point of the segment comes nearer than the cells' floor to an obstacle.
             Some((floor, _)) if floor > best + validator.margin() => {}
             Some((_, cells)) => {
-                if let Some(d) = segment_clearance_by_edges(grid, &seg, cells, &mut distances) {
+                let reach = best + 2.0 * grid.slack();
+                if let Some(d) = segment_clearance_by_edges(grid, &seg, cells, reach) {
                     best = best.min(d);
                     continue;
                 }
@@ -638,26 +725,61 @@ pub fn clearance(world: &World, validator: &Validator<'_>, path: &[Point]) -> Op
 /// cells `cells`, as parry's segment-to-outline query computes it per outline segment (the
 /// same segment-segment distance, the outline's segment first, at the pose that query passes).
 /// `None` where it could differ from the outlines' value: a cell not complete, or another
-/// distance within the slack above the least ([`least_apart`]). `distances` is scratch space.
+/// distance within the slack above the least ([`LeastApart`]).
+///
+/// `reach` (the path's clearance so far plus twice the slack) prunes: an outline segment whose
+/// box is farther than `reach` from `seg`'s box is skipped, and the value is infinite when all
+/// are. Its distance is above the clearance so far plus the slack (the two boxes' gap bounds it
+/// from below, up to a rounding far below the slack), so it is neither a least that lowers the
+/// clearance nor within the slack of one; a least at or above the clearance so far, which the
+/// pruning may change, lowers nothing either (nor does anything when the clearance so far is
+/// negative, a waypoint outside the workspace: distances are not). The same holds, with the
+/// least so far plus twice the slack for `reach`, for the least itself and its near ties: the
+/// cell lists' bound ([`nearest_grid::CellEdges`]) and the box gap prune by the smaller of the two.
 fn segment_clearance_by_edges(
     grid: &NearestGrid,
     seg: &parry2d_f64::shape::Segment,
     cells: [usize; 4],
-    distances: &mut Vec<f64>,
+    reach: f64,
 ) -> Option<f64> {
     let pose = Pose::IDENTITY.inv_mul(&Pose::IDENTITY).inverse();
-    distances.clear();
-    let complete = grid.edges_in(cells, |id| {
-        let edge = grid.segment(id);
-        distances.push(parry2d_f64::query::details::distance_segment_segment(
-            &pose, edge, seg,
-        ));
+    let (seg_lo, seg_hi) = (seg.a.min(seg.b), seg.a.max(seg.b));
+    let (r, slack) = (grid.half_diagonal(), grid.slack());
+    let mut nearest = LeastApart::default();
+    let mut pruned = false;
+    let complete = grid.edges_in(cells, |cell| {
+        for (&id, &near) in cell.ids.iter().zip(cell.near) {
+            // This edge and the rest of the cell's are farther from the cell's points than
+            // `reach`, or than the least so far plus twice the slack.
+            let bound = (nearest.least + 2.0 * slack).min(reach);
+            if near - r > bound {
+                pruned = true;
+                break;
+            }
+            // So is this edge, by the gap between its box and the segment's.
+            let edge = grid.segment(id);
+            let (lo, hi) = (edge.a.min(edge.b), edge.a.max(edge.b));
+            let gap = (lo - seg_hi).max(seg_lo - hi).max(Vector::ZERO);
+            if gap.length_squared() > bound * bound {
+                pruned = true;
+                continue;
+            }
+            nearest.push(parry2d_f64::query::details::distance_segment_segment(
+                &pose, edge, seg,
+            ));
+        }
     });
     if !complete {
         return None;
     }
-    least_apart(distances.iter().copied(), grid.slack())
+    if pruned && nearest.is_empty() {
+        return Some(f64::INFINITY);
+    }
+    nearest.least(grid.slack())
 }
+
+/// How many raster cells wide a cell of the nearest-obstacle grid is.
+const NEAREST_CELLS_PER_SIDE: f64 = 2.0;
 
 /// The most grid cells a segment's box may overlap for [`clearance`] to take its candidates
 /// from the nearest-obstacle grid; a larger box visits every obstacle.
@@ -724,7 +846,10 @@ pub fn mean_clearance(world: &World, validator: &Validator<'_>, path: &[Point]) 
         return Some(point_clearance(world, validator, first));
     }
     let mut sum = 0.0;
-    for_each_sample(path, total, |p| sum += point_clearance(world, validator, p));
+    let grid = validator.nearest();
+    for_each_sample(path, total, |p| {
+        sum += point_clearance_in(world, validator, grid, p);
+    });
     Some(sum / CLEARANCE_SAMPLES as f64)
 }
 
@@ -761,34 +886,73 @@ fn for_each_sample(path: &[Point], total: f64, mut visit: impl FnMut(Point)) {
 /// point on a segment), and when another segment lies within the slack of the nearest (where
 /// the rounding of parry's box bounds could prune the nearest one).
 fn point_clearance(world: &World, validator: &Validator<'_>, p: Point) -> f64 {
-    let grid = validator.nearest();
-    let Some(ids) = grid.edges(p).filter(|_| p.x.is_finite() && p.y.is_finite()) else {
+    point_clearance_in(world, validator, validator.nearest(), p)
+}
+
+/// [`point_clearance`] with the validator's nearest-obstacle grid `grid`.
+fn point_clearance_in(
+    world: &World,
+    validator: &Validator<'_>,
+    grid: &NearestGrid,
+    p: Point,
+) -> f64 {
+    let Some(cell) = grid.edges(p).filter(|_| p.x.is_finite() && p.y.is_finite()) else {
         return point_clearance_by_outlines(world, validator, p);
     };
     let q = Vector::new(p.x, p.y);
-    let nearest = least_apart(
-        ids.iter()
-            .map(|&id| nearest_grid::point_segment_distance(grid.segment(id), q)),
-        grid.slack(),
-    );
-    match nearest {
+    let slack = grid.slack();
+    let off_centre = (p - cell.centre).norm();
+    let mut nearest = LeastApart::default();
+    for (&id, &near) in cell.ids.iter().zip(cell.near) {
+        // `d_e(p) >= d_e(centre) - |p - centre|`: this edge and the rest of the cell's are
+        // farther from `p` than the least so far plus the slack, so they change neither the
+        // least nor whether another lies within the slack of it.
+        if near - off_centre > nearest.least + 2.0 * slack {
+            break;
+        }
+        nearest.push(nearest_grid::point_segment_distance(grid.segment(id), q));
+    }
+    match nearest.least(slack) {
         Some(d) if d > grid.slack() => border_distance(world, p).min(d),
         _ => point_clearance_by_outlines(world, validator, p),
     }
 }
 
-/// The least of `values` (infinite for none), or `None` when another value lies above it by
-/// at most `slack`. One pass: it keeps the least and the least value above it.
-fn least_apart(values: impl Iterator<Item = f64>, slack: f64) -> Option<f64> {
-    let (mut least, mut next) = (f64::INFINITY, f64::INFINITY);
-    for d in values {
-        if d < least {
-            (least, next) = (d, least);
-        } else if d > least && d < next {
-            next = d;
+/// The least of a stream of distances and the least one above it, in one pass: whatever the
+/// order of the stream, the two are its least value and its least value above that.
+struct LeastApart {
+    least: f64,
+    next: f64,
+}
+
+impl Default for LeastApart {
+    fn default() -> Self {
+        LeastApart {
+            least: f64::INFINITY,
+            next: f64::INFINITY,
         }
     }
-    (next > least + slack).then_some(least)
+}
+
+impl LeastApart {
+    fn push(&mut self, d: f64) {
+        if d < self.least {
+            (self.least, self.next) = (d, self.least);
+        } else if d > self.least && d < self.next {
+            self.next = d;
+        }
+    }
+
+    /// True when no finite distance was pushed.
+    fn is_empty(&self) -> bool {
+        self.least == f64::INFINITY
+    }
+
+    /// The least distance (infinite for none), or `None` when another lies above it by at most
+    /// `slack`.
+    fn least(&self, slack: f64) -> Option<f64> {
+        (self.next > self.least + slack).then_some(self.least)
+    }
 }
 
 /// [`point_clearance`] by the outlines: it visits the candidates of `p`'s cell of the
@@ -1166,6 +1330,121 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// Seeded random worlds (rectangles, traced blocked runs, triangles) and paths of 8-connected
+    /// steps between cell centres, as grid planners return, some through obstacles, and random
+    /// points: `check` and `penetration` equal, the penetration bit for bit, a walk that splits
+    /// every segment ([`check_by_splits`], [`penetration_by_splits`]), so the free-cell shortcut
+    /// changes no verdict, message or depth.
+    #[test]
+    fn check_and_penetration_equal_a_split_of_every_segment() {
+        let mut rand = uniform(0x5851_F42D_4C95_7F2Du64);
+        let (mut invalid, mut deep) = (0, 0);
+        for case in 0..30 {
+            let side = [16usize, 32, 48][case % 3];
+            let s = side as f64;
+            let mut grid = scenarios::grid::Grid::new(side, side, 1.0);
+            for _ in 0..side / 2 {
+                let (mut i, mut j) = ((rand() * s) as i64, (rand() * s) as i64);
+                let (di, dj) = [(1, 0), (0, 1), (-1, 0), (0, -1)][(rand() * 4.0) as usize];
+                for _ in 0..(rand() * s * 0.5) as usize {
+                    if grid.in_bounds(i, j) {
+                        grid.set_blocked(i as usize, j as usize, true);
+                    }
+                    (i, j) = (i + di, j + dj);
+                }
+            }
+            let mut obstacles = scenarios::contour::trace_contours(&grid);
+            for _ in 0..case % 4 {
+                let tri: Vec<Point> = (0..3).map(|_| p(rand() * s, rand() * s)).collect();
+                if let Ok(o) = Obstacle::new(tri) {
+                    obstacles.push(o);
+                }
+            }
+            let w = World::new(s, s, 1.0, obstacles).unwrap();
+            for precision in [Precision::F64, Precision::F32] {
+                let v = Validator::with_precision(&w, precision);
+                for _ in 0..20 {
+                    let path = if rand() < 0.8 {
+                        let steps = 1 + (rand() * 40.0) as usize;
+                        let (mut i, mut j) = ((rand() * s) as i64, (rand() * s) as i64);
+                        let mut path = vec![p(i as f64 + 0.5, j as f64 + 0.5)];
+                        for _ in 0..steps {
+                            let (di, dj) =
+                                [(1, 0), (1, 1), (0, 1), (-1, 1)][(rand() * 4.0) as usize];
+                            let sign = if rand() < 0.5 { -1 } else { 1 };
+                            let (ni, nj) = (i + sign * di, j + sign * dj);
+                            if ni >= 0 && nj >= 0 && ni < side as i64 && nj < side as i64 {
+                                (i, j) = (ni, nj);
+                                path.push(p(i as f64 + 0.5, j as f64 + 0.5));
+                            }
+                        }
+                        path
+                    } else {
+                        (0..2 + (rand() * 5.0) as usize)
+                            .map(|_| p(rand() * s, rand() * s))
+                            .collect()
+                    };
+                    let (a, b) = (path[0], path[path.len() - 1]);
+                    let got = v.check(&path, a, b);
+                    assert_eq!(got, check_by_splits(&v, &path), "case {case}: {path:?}");
+                    invalid += usize::from(got.is_err());
+                    let depth = v.penetration(&path);
+                    let want = penetration_by_splits(&v, &path);
+                    assert_eq!(depth.to_bits(), want.to_bits(), "case {case}: {path:?}");
+                    deep += usize::from(depth > 0.0);
+                }
+            }
+        }
+        // Both verdicts and both kinds of depth were met.
+        assert!(
+            invalid > 50 && deep > 50,
+            "{invalid} invalid, {deep} with depth"
+        );
+    }
+
+    /// [`Validator::check`] splitting every segment (no free-cell shortcut), from the
+    /// waypoints to the turns in the same order.
+    fn check_by_splits(v: &Validator<'_>, path: &[Point]) -> Result<(), String> {
+        for (k, &q) in path.iter().enumerate() {
+            v.check_waypoint(k, q)?;
+        }
+        let mut scratch = Scratch::default();
+        for pair in path.windows(2) {
+            let mut params = Vec::new();
+            v.check_split_segment(pair[0], pair[1], &mut params, &mut scratch)?;
+        }
+        for k in 1..path.len().saturating_sub(1) {
+            let (prev, here, next) = (path[k - 1], path[k], path[k + 1]);
+            if (here - prev).norm() > 0.0
+                && (next - here).norm() > 0.0
+                && v.gap_at(here, prev, next, &mut scratch)
+            {
+                return Err(format!(
+                    "turns through a zero-width gap at waypoint {k} {}",
+                    fmt(here)
+                ));
+            }
+        }
+        Ok(())
+    }
+
+    /// [`Validator::penetration`] splitting every segment (no free-cell shortcut).
+    fn penetration_by_splits(v: &Validator<'_>, path: &[Point]) -> f64 {
+        let mut depth = path.iter().map(|&q| v.outside_depth(q)).fold(0.0, f64::max);
+        let mut scratch = Scratch::default();
+        for pair in path.windows(2) {
+            let (a, b) = (pair[0], pair[1]);
+            if !v.split(a, b, &mut scratch.ids, &mut scratch.params) {
+                continue;
+            }
+            for piece in scratch.params.windows(2) {
+                let d = v.piece_depth(a, b, piece[0], piece[1], &mut scratch.held);
+                depth = depth.max(d);
+            }
+        }
+        depth
     }
 
     /// [`clearance`] visiting every obstacle of every segment.

@@ -35,6 +35,8 @@ pub struct EdgeIndex {
     cell: (f64, f64),
     cols: usize,
     rows: usize,
+    /// The last column and row, `cols - 1` and `rows - 1`, as `f64`.
+    last: (f64, f64),
     /// Cell `c`'s edge ids are `items[starts[c]..starts[c + 1]]`, row-major cells.
     starts: Vec<usize>,
     items: Vec<u32>,
@@ -47,6 +49,9 @@ pub struct EdgeIndex {
     /// farther than `pad` from every edge's box: no rounding can decide the ray test at it, and
     /// the test gives the same answer everywhere in the cell (no obstacle).
     free: Vec<bool>,
+    /// Per row `r`, the number of cells that are not free among its first `c`, at
+    /// `blocked[r * (cols + 1) + c]`: a run of cells of a row is free when two entries agree.
+    blocked: Vec<u32>,
     /// How far beyond its box an edge is listed: a billionth of the grid's extent.
     pad: f64,
 }
@@ -84,11 +89,13 @@ impl EdgeIndex {
             cell: (w / cols as f64, h / rows as f64),
             cols,
             rows,
+            last: ((cols - 1) as f64, (rows - 1) as f64),
             starts: Vec::new(),
             items: Vec::new(),
             row_starts: Vec::new(),
             row_items: Vec::new(),
             free: Vec::new(),
+            blocked: Vec::new(),
             pad: 1e-9 * w.max(h),
         };
         index.fill();
@@ -139,7 +146,15 @@ impl EdgeIndex {
                 free[k] = answer;
             }
         }
+        let mut blocked = Vec::with_capacity(self.rows * (self.cols + 1));
+        for row in free.chunks(self.cols) {
+            blocked.push(0);
+            for &f in row {
+                blocked.push(blocked[blocked.len() - 1] + u32::from(!f));
+            }
+        }
         self.free = free;
+        self.blocked = blocked;
     }
 
     /// Lists every edge in the cells its bounding box overlaps (counting pass, then filling).
@@ -178,21 +193,11 @@ impl EdgeIndex {
     }
 
     fn col(&self, x: f64) -> usize {
-        let c = ((x - self.lo.x) / self.cell.0).floor();
-        if c.is_nan() || c < 0.0 {
-            0
-        } else {
-            (c as usize).min(self.cols - 1)
-        }
+        cell_of((x - self.lo.x) / self.cell.0, self.last.0)
     }
 
     fn row(&self, y: f64) -> usize {
-        let r = ((y - self.lo.y) / self.cell.1).floor();
-        if r.is_nan() || r < 0.0 {
-            0
-        } else {
-            (r as usize).min(self.rows - 1)
-        }
+        cell_of((y - self.lo.y) / self.cell.1, self.last.1)
     }
 
     /// The cells `(col0, col1, row0, row1)`, inclusive, the box `(lo, hi)` overlaps.
@@ -210,6 +215,12 @@ impl EdgeIndex {
     pub fn near(&self, lo: Point, hi: Point, out: &mut Vec<u32>) {
         out.clear();
         let (c0, c1, r0, r1) = self.cell_range((lo, hi));
+        if c0 == c1 && r0 == r1 {
+            // One cell lists its edges ascending, each once.
+            let k = r0 * self.cols + c0;
+            out.extend_from_slice(&self.items[self.starts[k]..self.starts[k + 1]]);
+            return;
+        }
         for r in r0..=r1 {
             let (from, to) = (
                 self.starts[r * self.cols + c0],
@@ -219,6 +230,15 @@ impl EdgeIndex {
         }
         out.sort_unstable();
         out.dedup();
+    }
+
+    /// True when every cell the box `lo..hi` overlaps is free: no edge is listed in it and no
+    /// obstacle holds it, so no edge's box meets the box and [`EdgeIndex::inside`] finds no
+    /// obstacle at any point of it.
+    pub fn free_box(&self, lo: Point, hi: Point) -> bool {
+        let (c0, c1, r0, r1) = self.cell_range((lo, hi));
+        let width = self.cols + 1;
+        (r0..=r1).all(|r| self.blocked[r * width + c0] == self.blocked[r * width + c1 + 1])
     }
 
     /// Sets `out` to the obstacles, ascending, that hold `p` strictly inside
@@ -271,6 +291,18 @@ impl EdgeIndex {
                 out.push(obstacle);
             }
         }
+    }
+}
+
+/// The cell, of those up to `last` (a whole number below [`MAX_SIDE`]), holding the offset `t`
+/// (in cell widths from the grid's corner): its floor clamped to `0..=last`, 0 for NaN.
+/// Truncation is the floor of a value at or above 0, and avoids the library call `f64::floor`
+/// makes on baseline x86-64.
+fn cell_of(t: f64, last: f64) -> usize {
+    if t >= 0.0 {
+        (if t < last { t } else { last }) as u32 as usize
+    } else {
+        0
     }
 }
 
