@@ -57,6 +57,23 @@ pub fn classify(
     if oa * ob < 0.0 && op * oq < 0.0 {
         return false;
     }
+    record_contacts(e, p, q, [oa, ob, op, oq], contacts, collinear);
+    true
+}
+
+/// Records the contacts of edge `e` with segment `p q` (edge vertices on the segment, segment
+/// ends on the edge) with their rays, and keeps the edge in `collinear` when it overlaps the
+/// segment. `o` holds `[orient(p, q, a), orient(p, q, b), orient(a, b, p), orient(a, b, q)]`.
+/// Contract: the edge neither misses the segment on one side nor crosses it properly (the
+/// tests [`classify`] makes first).
+pub fn record_contacts(
+    e: &Edge,
+    p: Point,
+    q: Point,
+    [oa, ob, op, oq]: [f64; 4],
+    contacts: &mut Vec<(Point, Ray)>,
+    collinear: &mut Vec<Edge>,
+) {
     let before = contacts.len();
     let mut touch = |x: Point| for_rays(e, x, |r| contacts.push((x, r)));
     if oa == 0.0 && within_box(e.a, p, q) {
@@ -74,36 +91,54 @@ pub fn classify(
     if oa == 0.0 && ob == 0.0 && contacts.len() > before {
         collinear.push(*e);
     }
-    true
+}
+
+/// `f64::total_cmp` as an unsigned integer key (the same order).
+fn total_key(v: f64) -> u64 {
+    let bits = v.to_bits() as i64;
+    ((bits ^ (((bits >> 63) as u64) >> 1) as i64) as u64) ^ (1 << 63)
 }
 
 /// Applies the passage rule at every contact strictly inside `p q` and the departure rule at
-/// the two ends.
+/// the two ends. The contacts are visited in the order of a stable sort by point (`(x, y)`,
+/// `f64::total_cmp`) and obstacle; `order` is a reusable buffer for that sort (an unstable
+/// sort of integer keys that carry each contact's index, so it needs no scratch allocation).
 pub fn contacts_allow(
-    contacts: &mut [(Point, Ray)],
+    contacts: &[(Point, Ray)],
     collinear: &[Edge],
     rays: &mut Vec<Ray>,
+    order: &mut Vec<(u64, u64, u64)>,
     p: Point,
     q: Point,
 ) -> bool {
     if contacts.is_empty() {
         return true;
     }
-    contacts.sort_by(|(x, r), (y, s)| {
-        x.x.total_cmp(&y.x)
-            .then(x.y.total_cmp(&y.y))
-            .then(r.obstacle.cmp(&s.obstacle))
-    });
+    order.clear();
+    order.extend(contacts.iter().enumerate().map(|(k, (x, r))| {
+        (
+            total_key(x.x),
+            total_key(x.y),
+            (u64::from(r.obstacle) << 32) | k as u64,
+        )
+    }));
+    order.sort_unstable();
     let d = q - p;
-    for group in contacts.chunk_by(|a, b| a.0 == b.0) {
-        let x = group[0].0;
+    let at = |o: &(u64, u64, u64)| contacts[(o.2 & 0xffff_ffff) as usize];
+    for group in order.chunk_by(|a, b| at(a).0 == at(b).0) {
+        let x = at(&group[0]).0;
         rays.clear();
-        rays.extend(group.iter().map(|(_, r)| *r));
+        rays.extend(group.iter().map(|o| at(o).1));
         if !collinear.is_empty() {
-            for e in collinear {
+            let before = rays.len();
+            // `for_rays` yields nothing at a point outside the edge's box.
+            for e in collinear.iter().filter(|e| within_box(x, e.a, e.b)) {
                 for_rays(e, x, |r| rays.push(r));
             }
-            rays.sort_by_key(|r| r.obstacle);
+            // A stable sort of rays already in obstacle order would leave them as they are.
+            if rays.len() > before || !rays.is_sorted_by_key(|r| r.obstacle) {
+                rays.sort_by_key(|r| r.obstacle);
+            }
         }
         let blocked = if x == p {
             blocks_departure(rays, d)
@@ -117,4 +152,19 @@ pub fn contacts_allow(
         }
     }
     true
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn total_key_orders_like_total_cmp() {
+        let vals = [-3.5, -0.0, 0.0, 1e-300, 2.0, 1e300, -1e-300, f64::INFINITY];
+        for a in vals {
+            for b in vals {
+                assert_eq!(total_key(a).cmp(&total_key(b)), a.total_cmp(&b), "{a} {b}");
+            }
+        }
+    }
 }

@@ -53,14 +53,24 @@ pub fn same_direction(d: Vector, r: Vector) -> bool {
 /// For one obstacle's rays at a point: is there material just counter-clockwise of direction
 /// `d`, and just clockwise of it? `rays` must be non-empty and of a single obstacle.
 pub fn side_material(rays: &[Ray], d: Vector) -> (bool, bool) {
-    let mut first = rays[0];
-    let mut last = rays[0];
-    for r in &rays[1..] {
-        if ccw_before(d, r.dir, first.dir) {
-            first = *r;
+    // `ccw_before` with each ray's half-plane computed once.
+    let before = |h1: u8, r1: Vector, h2: u8, r2: Vector| {
+        if h1 != h2 {
+            h1 < h2
+        } else {
+            cross(r1, r2) > 0.0
         }
-        if ccw_before(d, last.dir, r.dir) {
-            last = *r;
+    };
+    let (mut first, mut last) = (rays[0], rays[0]);
+    let h0 = half(d, first.dir);
+    let (mut h_first, mut h_last) = (h0, h0);
+    for r in &rays[1..] {
+        let h = half(d, r.dir);
+        if before(h, r.dir, h_first, first.dir) {
+            (first, h_first) = (*r, h);
+        }
+        if before(h_last, last.dir, h, r.dir) {
+            (last, h_last) = (*r, h);
         }
     }
     let ccw = if same_direction(d, first.dir) {

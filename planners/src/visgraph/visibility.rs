@@ -15,7 +15,7 @@
 use scenarios::math::{orient, segments_cross_properly};
 use scenarios::{Point, World};
 
-use crate::visgraph::contacts::{classify, contacts_allow, push_rays, within_box};
+use crate::visgraph::contacts::{classify, contacts_allow, push_rays, record_contacts, within_box};
 use crate::visgraph::edge_grid::{Edge, EdgeGrid};
 use crate::visgraph::sectors::Ray;
 
@@ -39,6 +39,7 @@ pub struct Visibility {
     contacts: Vec<(Point, Ray)>,
     collinear: Vec<Edge>,
     rays: Vec<Ray>,
+    order: Vec<(u64, u64, u64)>,
 }
 
 impl Visibility {
@@ -77,6 +78,7 @@ impl Visibility {
             contacts: Vec::new(),
             collinear: Vec::new(),
             rays: Vec::new(),
+            order: Vec::new(),
         }
     }
 
@@ -141,7 +143,21 @@ impl Visibility {
         });
         if !clear {
             Sight::Crossed(crossed)
-        } else if contacts_allow(&mut self.contacts, &self.collinear, &mut self.rays, p, q) {
+        } else {
+            self.contacts_verdict(p, q)
+        }
+    }
+
+    /// The verdict of the contact rules on the contacts recorded for `p q`.
+    fn contacts_verdict(&mut self, p: Point, q: Point) -> Sight {
+        let Visibility {
+            contacts,
+            collinear,
+            rays,
+            order,
+            ..
+        } = self;
+        if contacts_allow(contacts, collinear, rays, order, p, q) {
             Sight::Free
         } else {
             Sight::Touched
@@ -154,7 +170,9 @@ impl Visibility {
     /// does not enter), so when every contact lies at such an end the segment is free unless an
     /// edge crosses it properly, and the contacts need no sorting or ray analysis. Any other
     /// contact (an edge vertex inside the segment, or an end that is not a node on an edge)
-    /// falls back to the full check.
+    /// gets the contact rules of [`Visibility::check`]. The walk records every edge's contacts
+    /// as that check's walk does (same edges, same order, same `orient` values), so the rules
+    /// run on the recorded contacts without a second walk.
     pub fn check_tangent(&mut self, p: Point, q: Point, p_node: bool, q_node: bool) -> Sight {
         if p == q {
             return Sight::Free;
@@ -162,7 +180,15 @@ impl Visibility {
         let stamp = self.next_stamp();
         let mut crossed = u32::MAX;
         let mut unsure = false;
-        let Visibility { grid, marks, .. } = self;
+        let Visibility {
+            grid,
+            marks,
+            contacts,
+            collinear,
+            ..
+        } = self;
+        contacts.clear();
+        collinear.clear();
         let edges = grid.edges();
         let clear = grid.along_segment(p, q, |ids| {
             for &id in ids {
@@ -171,13 +197,17 @@ impl Visibility {
                     continue;
                 }
                 *slot = stamp;
-                match touch(&edges[id as usize], p, q, p_node, q_node) {
+                let e = &edges[id as usize];
+                match touch(e, p, q, p_node, q_node) {
                     Touch::Apart => {}
                     Touch::Crosses => {
                         crossed = id;
                         return false;
                     }
-                    Touch::Unsure => unsure = true,
+                    Touch::Contact(o, at_nodes) => {
+                        record_contacts(e, p, q, o, contacts, collinear);
+                        unsure |= !at_nodes;
+                    }
                 }
             }
             true
@@ -185,7 +215,7 @@ impl Visibility {
         if !clear {
             Sight::Crossed(crossed)
         } else if unsure {
-            self.check(p, q)
+            self.contacts_verdict(p, q)
         } else {
             Sight::Free
         }
@@ -213,12 +243,14 @@ impl Visibility {
 
 /// How an edge meets a segment, for [`Visibility::check_tangent`].
 enum Touch {
-    /// No contact, or contacts only at a node end.
+    /// It misses the segment, wholly on one side of the other's line.
     Apart,
     /// A proper crossing.
     Crosses,
-    /// Some other contact: the full rules decide.
-    Unsure,
+    /// Some contact (or a rounding-level near miss) to record, with the `orient` values
+    /// `[orient(p, q, a), orient(p, q, b), orient(a, b, p), orient(a, b, q)]`, and whether every
+    /// contact lies at a node end (where the departure rule cannot block).
+    Contact([f64; 4], bool),
 }
 
 /// Classifies edge `e` against `p q` with the `orient` values [`classify`] uses.
@@ -239,15 +271,12 @@ fn touch(e: &Edge, p: Point, q: Point, p_node: bool, q_node: bool) -> Touch {
     if oa * ob < 0.0 && op * oq < 0.0 {
         return Touch::Crosses;
     }
-    // Some contact exists (or a rounding-level near miss): allow it only at a node end.
+    // Some contact exists (or a rounding-level near miss): harmless only at a node end.
     let at_node = |x: Point| (p_node && x == p) || (q_node && x == q);
     let vertex_ok = |x: Point, o: f64| o != 0.0 || !within_box(x, p, q) || at_node(x);
     let end_ok = |x: Point, o: f64| o != 0.0 || !within_box(x, e.a, e.b) || at_node(x);
-    if vertex_ok(e.a, oa) && vertex_ok(e.b, ob) && end_ok(p, op) && end_ok(q, oq) {
-        Touch::Apart
-    } else {
-        Touch::Unsure
-    }
+    let at_nodes = vertex_ok(e.a, oa) && vertex_ok(e.b, ob) && end_ok(p, op) && end_ok(q, oq);
+    Touch::Contact([oa, ob, op, oq], at_nodes)
 }
 
 #[cfg(test)]
