@@ -1,5 +1,5 @@
 //! Integration tests of `visgraph`: a brute-force property test on small degenerate worlds,
-//! named edge cases, every generator family, the triangular-expansion build against the pairwise one, adversarial (near-degenerate, exactly degenerate, large, MovingAI) worlds against both, the any-angle optimum on arena.map, and bounds on every MovingAI
+//! named edge cases, every generator family, the triangular-expansion build against the pairwise one, adversarial (near-degenerate, exactly degenerate, large, MovingAI) worlds against both, overlapping worlds (fig14-like, warehouse-like, past the border, nested, touching) against the reference, the any-angle optimum on arena.map, and bounds on every MovingAI
 //! development-set scenario.
 
 #[path = "visgraph/adversarial.rs"]
@@ -22,6 +22,8 @@ mod edges;
 mod families;
 #[path = "visgraph/movingai.rs"]
 mod movingai;
+#[path = "visgraph/overlapping.rs"]
+mod overlapping;
 #[path = "visgraph/reference.rs"]
 mod reference;
 #[path = "visgraph/tea.rs"]

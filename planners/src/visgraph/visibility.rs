@@ -336,4 +336,111 @@ mod tests {
         assert!(rays.windows(2).all(|w| w[0].obstacle <= w[1].obstacle));
         assert!(!v.segment_is_free(Point::new(3., 7.), Point::new(7., 3.)));
     }
+
+    /// The contact rules as a plain loop (every recorded contact, a stable sort, every collinear
+    /// edge at every contact point): the oracle of the buffered, sorted-key version.
+    fn plain_contacts_allow(
+        mut contacts: Vec<(Point, Ray)>,
+        collinear: &[Edge],
+        p: Point,
+        q: Point,
+    ) -> bool {
+        use crate::visgraph::contacts::for_rays;
+        use crate::visgraph::sectors::{blocks_departure, blocks_passage};
+        contacts.sort_by(|(x, r), (y, s)| {
+            x.x.total_cmp(&y.x)
+                .then(x.y.total_cmp(&y.y))
+                .then(r.obstacle.cmp(&s.obstacle))
+        });
+        let d = q - p;
+        contacts.chunk_by(|a, b| a.0 == b.0).all(|group| {
+            let x = group[0].0;
+            let mut rays: Vec<Ray> = group.iter().map(|(_, r)| *r).collect();
+            if !collinear.is_empty() {
+                for e in collinear {
+                    for_rays(e, x, |r| rays.push(r));
+                }
+                rays.sort_by_key(|r| r.obstacle);
+            }
+            let blocked = if x == p {
+                blocks_departure(&rays, d)
+            } else if x == q {
+                blocks_departure(&rays, -d)
+            } else {
+                blocks_passage(&rays, d)
+            };
+            !blocked
+        })
+    }
+
+    /// The segment predicate without the grid: every edge classified, then the plain rules.
+    fn plain_free(v: &Visibility, p: Point, q: Point) -> bool {
+        let (mut contacts, mut collinear) = (Vec::new(), Vec::new());
+        p == q
+            || (v
+                .grid()
+                .edges()
+                .iter()
+                .all(|e| classify(e, p, q, &mut contacts, &mut collinear))
+                && plain_contacts_allow(contacts, &collinear, p, q))
+    }
+
+    /// Seeded worlds of overlapping integer rectangles and triangles, some past the border.
+    fn overlapping_world(seed: u64) -> World {
+        let mut st = seed;
+        let mut r = |n: u64| {
+            st = st
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((st >> 33) % n) as f64
+        };
+        let mut obstacles = Vec::new();
+        for _ in 0..3 + r(8) as usize {
+            let (x, y) = (r(13) - 1.0, r(13) - 1.0);
+            let ob = if r(3) == 0.0 {
+                let v = vec![
+                    Point::new(x, y),
+                    Point::new(r(13), r(13)),
+                    Point::new(r(13), y),
+                ];
+                Obstacle::new(v).ok()
+            } else {
+                Obstacle::rectangle(x, y, x + 1.0 + r(6), y + 1.0 + r(6)).ok()
+            };
+            obstacles.extend(ob);
+        }
+        World::new(12.0, 12.0, 1.0, obstacles).unwrap()
+    }
+
+    #[test]
+    fn checks_equal_the_plain_predicate_on_overlapping_worlds() {
+        use crate::visgraph::node::convex_nodes;
+        let mut tangent_pairs = 0;
+        for seed in 0..150 {
+            let world = overlapping_world(seed);
+            let mut v = Visibility::new(&world);
+            let nodes = convex_nodes(&world, &mut v);
+            let mut points: Vec<Point> = nodes.iter().map(|n| n.pos).collect();
+            points.extend((0..=24).map(|k| Point::new(k as f64 / 2.0, (k * 7 % 25) as f64 / 2.0)));
+            points.retain(|&p| world.is_free(p));
+            for &a in &points {
+                for &b in &points {
+                    let plain = plain_free(&v, a, b);
+                    assert_eq!(v.segment_is_free(a, b), plain, "seed {seed}: {a:?} {b:?}");
+                }
+            }
+            for (i, n) in nodes.iter().enumerate() {
+                for m in &nodes[i + 1..] {
+                    let r = m.pos - n.pos;
+                    if n.is_tangent(r) && m.is_tangent(r) {
+                        tangent_pairs += 1;
+                        let full = v.check(n.pos, m.pos);
+                        let fast = v.check_tangent(n.pos, m.pos, true, true);
+                        assert_eq!(fast, full, "seed {seed}: {:?} {:?}", n.pos, m.pos);
+                    }
+                }
+            }
+        }
+        assert!(tangent_pairs > 1000, "only {tangent_pairs} bitangent pairs");
+    }
 }
