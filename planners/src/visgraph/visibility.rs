@@ -40,6 +40,7 @@ pub struct Visibility {
     collinear: Vec<Edge>,
     rays: Vec<Ray>,
     order: Vec<(u64, u64, u64)>,
+    touched: Vec<(u32, [f64; 4])>,
 }
 
 impl Visibility {
@@ -79,6 +80,7 @@ impl Visibility {
             collinear: Vec::new(),
             rays: Vec::new(),
             order: Vec::new(),
+            touched: Vec::new(),
         }
     }
 
@@ -170,9 +172,10 @@ impl Visibility {
     /// does not enter), so when every contact lies at such an end the segment is free unless an
     /// edge crosses it properly, and the contacts need no sorting or ray analysis. Any other
     /// contact (an edge vertex inside the segment, or an end that is not a node on an edge)
-    /// gets the contact rules of [`Visibility::check`]. The walk records every edge's contacts
-    /// as that check's walk does (same edges, same order, same `orient` values), so the rules
-    /// run on the recorded contacts without a second walk.
+    /// gets the contact rules of [`Visibility::check`]. The walk keeps every edge that meets
+    /// the segment with its `orient` values, and only then are their contacts recorded as that
+    /// check's walk records them (same edges, same order, same values), so the rules run
+    /// without a second walk.
     pub fn check_tangent(&mut self, p: Point, q: Point, p_node: bool, q_node: bool) -> Sight {
         if p == q {
             return Sight::Free;
@@ -183,12 +186,10 @@ impl Visibility {
         let Visibility {
             grid,
             marks,
-            contacts,
-            collinear,
+            touched,
             ..
         } = self;
-        contacts.clear();
-        collinear.clear();
+        touched.clear();
         let edges = grid.edges();
         let clear = grid.along_segment(p, q, |ids| {
             for &id in ids {
@@ -197,15 +198,14 @@ impl Visibility {
                     continue;
                 }
                 *slot = stamp;
-                let e = &edges[id as usize];
-                match touch(e, p, q, p_node, q_node) {
+                match touch(&edges[id as usize], p, q, p_node, q_node) {
                     Touch::Apart => {}
                     Touch::Crosses => {
                         crossed = id;
                         return false;
                     }
                     Touch::Contact(o, at_nodes) => {
-                        record_contacts(e, p, q, o, contacts, collinear);
+                        touched.push((id, o));
                         unsure |= !at_nodes;
                     }
                 }
@@ -215,6 +215,18 @@ impl Visibility {
         if !clear {
             Sight::Crossed(crossed)
         } else if unsure {
+            let Visibility {
+                grid,
+                touched,
+                contacts,
+                collinear,
+                ..
+            } = self;
+            contacts.clear();
+            collinear.clear();
+            for &(id, o) in touched.iter() {
+                record_contacts(&grid.edges()[id as usize], p, q, o, contacts, collinear);
+            }
             self.contacts_verdict(p, q)
         } else {
             Sight::Free
