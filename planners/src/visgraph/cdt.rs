@@ -51,11 +51,18 @@ impl Cdt {
     /// polled every [`Poll::EVERY`] insertions and recoveries).
     pub fn new(points: &[Point], corners: [u32; 4], constraints: &[[usize; 2]]) -> Option<Cdt> {
         let [a, b, c, d] = corners;
+        // `n` points in a rectangle give at most `2 n - 6` triangles (Euler, four hull points).
+        let faces = 2 * points.len();
+        fn with<T>(first: [T; 2], faces: usize) -> Vec<T> {
+            let mut v = Vec::with_capacity(faces);
+            v.extend(first);
+            v
+        }
         let mut cdt = Cdt {
-            tris: vec![[a, b, c], [a, c, d]],
-            nbr: vec![[OUT, OUT, 1], [0, OUT, OUT]],
+            tris: with([[a, b, c], [a, c, d]], faces),
+            nbr: with([[OUT, OUT, 1], [0, OUT, OUT]], faces),
             vtri: vec![OUT; points.len()],
-            fixed: vec![[false; 3]; 2],
+            fixed: with([[false; 3]; 2], faces),
             split: false,
         };
         for v in [a, b, c] {
@@ -69,11 +76,12 @@ impl Cdt {
         order.sort_unstable();
         let mut last = 0;
         let mut poll = Poll::new();
+        let mut stack = Vec::new();
         for &(_, v) in &order {
             if poll.stop() {
                 return None;
             }
-            last = cdt.insert(points, v, last);
+            last = cdt.insert(points, v, last, &mut stack);
         }
         for &[i, j] in constraints {
             if poll.stop() {
@@ -85,7 +93,8 @@ impl Cdt {
     }
 
     /// Inserts point `v`, starting the search at triangle `from`; returns a triangle at `v`.
-    fn insert(&mut self, pts: &[Point], v: u32, from: u32) -> u32 {
+    /// `stack` is a reusable buffer for the edges to legalise.
+    fn insert(&mut self, pts: &[Point], v: u32, from: u32, stack: &mut Vec<(usize, usize)>) -> u32 {
         let p = pts[v as usize];
         let mut t = from as usize;
         let mut turn = 0;
@@ -106,13 +115,13 @@ impl Cdt {
             }
             break zero;
         };
-        let mut stack = Vec::new();
+        stack.clear();
         match on_edge {
-            None => self.split_triangle(t, v, &mut stack),
-            Some(k) => self.split_edge(t, k, v, &mut stack),
+            None => self.split_triangle(t, v, stack),
+            Some(k) => self.split_edge(t, k, v, stack),
         }
         while let Some((t, k)) = stack.pop() {
-            self.legalize(pts, t, k, &mut stack);
+            self.legalize(pts, t, k, stack);
         }
         self.vtri[v as usize]
     }
