@@ -125,6 +125,17 @@ pub fn contacts_allow(
     order.sort_unstable();
     let d = q - p;
     let at = |o: &(u64, u64, u64)| contacts[(o.2 & 0xffff_ffff) as usize];
+    // The collinear edges' boxes, `[min x, max x, min y, max y]` as `within_box` takes them.
+    let boxes: Vec<[f64; 4]> = (collinear.iter())
+        .map(|e| {
+            [
+                e.a.x.min(e.b.x),
+                e.a.x.max(e.b.x),
+                e.a.y.min(e.b.y),
+                e.a.y.max(e.b.y),
+            ]
+        })
+        .collect();
     for group in order.chunk_by(|a, b| at(a).0 == at(b).0) {
         let x = at(&group[0]).0;
         rays.clear();
@@ -132,7 +143,8 @@ pub fn contacts_allow(
         if !collinear.is_empty() {
             let before = rays.len();
             // `for_rays` yields nothing at a point outside the edge's box.
-            for e in collinear.iter().filter(|e| within_box(x, e.a, e.b)) {
+            let inside = |b: &[f64; 4]| x.x >= b[0] && x.x <= b[1] && x.y >= b[2] && x.y <= b[3];
+            for (e, _) in collinear.iter().zip(&boxes).filter(|(_, b)| inside(b)) {
                 for_rays(e, x, |r| rays.push(r));
             }
             // A stable sort of rays already in obstacle order would leave them as they are.
