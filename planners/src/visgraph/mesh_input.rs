@@ -36,7 +36,7 @@ pub struct MeshInput {
 /// orientation signs. `ranges[k]` are obstacle `k`'s edges and `boxes[k]` its bounding box:
 /// the edges of one obstacle cannot cross (its rings are simple and nested), so only pairs of
 /// obstacles whose boxes overlap are compared (a sweep in x over the boxes), and edges sharing
-/// a vertex are skipped.
+/// a vertex (the same coordinate bits, the vertices the input merges) are skipped.
 fn any_crossing(
     points: &[Point],
     edges: &[(u32, u32)],
@@ -68,12 +68,19 @@ fn edges_cross(
     second: (usize, usize),
 ) -> bool {
     let p = |v: u32| points[v as usize];
+    let same =
+        |u: Point, v: Point| u.x.to_bits() == v.x.to_bits() && u.y.to_bits() == v.y.to_bits();
     edges[first.0..first.1].iter().any(|&(a, b)| {
         edges[second.0..second.1].iter().any(|&(c, d)| {
-            if a == c || a == d || b == c || b == d {
+            let (pa, pb, pc, pd) = (p(a), p(b), p(c), p(d));
+            // Edges with disjoint boxes cannot meet.
+            let apart = |u: f64, v: f64, w: f64, z: f64| u.max(v) < w.min(z) || w.max(z) < u.min(v);
+            if apart(pa.x, pb.x, pc.x, pd.x) || apart(pa.y, pb.y, pc.y, pd.y) {
                 return false;
             }
-            let (pa, pb, pc, pd) = (p(a), p(b), p(c), p(d));
+            if same(pa, pc) || same(pa, pd) || same(pb, pc) || same(pb, pd) {
+                return false;
+            }
             exact_orient(pa, pb, pc) * exact_orient(pa, pb, pd) < 0.0
                 && exact_orient(pc, pd, pa) * exact_orient(pc, pd, pb) < 0.0
         })
@@ -122,6 +129,17 @@ impl MeshInput {
         if !occ.iter().all(|&p| world.in_workspace(p)) {
             return None;
         }
+        // Crossing edges are found on the vertex occurrences, before merging them, so a world
+        // the mesh cannot describe costs no sort.
+        let occ_edges: Vec<(u32, u32)> = (rings.iter())
+            .flat_map(|&(start, len)| {
+                (0..len).map(move |k| ((start + k) as u32, (start + (k + 1) % len) as u32))
+            })
+            .collect();
+        let boxes: Vec<(Point, Point)> = world.obstacles().iter().map(|o| o.bbox()).collect();
+        if any_crossing(&occ, &occ_edges, &ranges, &boxes) {
+            return None;
+        }
         occ.extend([(0.0, 0.0), (w, 0.0), (w, h), (0.0, h)].map(|(x, y)| Point::new(x, y)));
         let mut order: Vec<(u64, u64, u32)> = occ
             .iter()
@@ -147,10 +165,6 @@ impl MeshInput {
                 c.next = occ[start + (k + 1) % len];
                 edges.push((id[start + k], id[start + (k + 1) % len]));
             }
-        }
-        let boxes: Vec<(Point, Point)> = world.obstacles().iter().map(|o| o.bbox()).collect();
-        if any_crossing(&points, &edges, &ranges, &boxes) {
-            return None;
         }
         let mut constraints: Vec<[usize; 2]> = edges
             .iter()

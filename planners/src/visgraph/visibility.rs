@@ -40,7 +40,7 @@ pub struct Visibility {
     collinear: Vec<Edge>,
     rays: Vec<Ray>,
     order: Vec<(u64, u64, u64)>,
-    touched: Vec<(u32, [f64; 4])>,
+    touched: Vec<u32>,
 }
 
 impl Visibility {
@@ -173,9 +173,9 @@ impl Visibility {
     /// edge crosses it properly, and the contacts need no sorting or ray analysis. Any other
     /// contact (an edge vertex inside the segment, or an end that is not a node on an edge)
     /// gets the contact rules of [`Visibility::check`]. The walk keeps every edge that meets
-    /// the segment with its `orient` values, and only then are their contacts recorded as that
-    /// check's walk records them (same edges, same order, same values), so the rules run
-    /// without a second walk.
+    /// the segment, and only then are their contacts recorded as that check's walk records
+    /// them (same edges, same order, same `orient` values), so the rules run without a second
+    /// walk.
     pub fn check_tangent(&mut self, p: Point, q: Point, p_node: bool, q_node: bool) -> Sight {
         if p == q {
             return Sight::Free;
@@ -204,8 +204,8 @@ impl Visibility {
                         crossed = id;
                         return false;
                     }
-                    Touch::Contact(o, at_nodes) => {
-                        touched.push((id, o));
+                    Touch::Contact(at_nodes) => {
+                        touched.push(id);
                         unsure |= !at_nodes;
                     }
                 }
@@ -224,8 +224,15 @@ impl Visibility {
             } = self;
             contacts.clear();
             collinear.clear();
-            for &(id, o) in touched.iter() {
-                record_contacts(&grid.edges()[id as usize], p, q, o, contacts, collinear);
+            for &id in touched.iter() {
+                let e = &grid.edges()[id as usize];
+                let o = [
+                    orient(p, q, e.a),
+                    orient(p, q, e.b),
+                    orient(e.a, e.b, p),
+                    orient(e.a, e.b, q),
+                ];
+                record_contacts(e, p, q, o, contacts, collinear);
             }
             self.contacts_verdict(p, q)
         } else {
@@ -259,10 +266,9 @@ enum Touch {
     Apart,
     /// A proper crossing.
     Crosses,
-    /// Some contact (or a rounding-level near miss) to record, with the `orient` values
-    /// `[orient(p, q, a), orient(p, q, b), orient(a, b, p), orient(a, b, q)]`, and whether every
-    /// contact lies at a node end (where the departure rule cannot block).
-    Contact([f64; 4], bool),
+    /// Some contact (or a rounding-level near miss) to record, and whether every contact lies
+    /// at a node end (where the departure rule cannot block).
+    Contact(bool),
 }
 
 /// Classifies edge `e` against `p q` with the `orient` values [`classify`] uses.
@@ -288,7 +294,7 @@ fn touch(e: &Edge, p: Point, q: Point, p_node: bool, q_node: bool) -> Touch {
     let vertex_ok = |x: Point, o: f64| o != 0.0 || !within_box(x, p, q) || at_node(x);
     let end_ok = |x: Point, o: f64| o != 0.0 || !within_box(x, e.a, e.b) || at_node(x);
     let at_nodes = vertex_ok(e.a, oa) && vertex_ok(e.b, ob) && end_ok(p, op) && end_ok(q, oq);
-    Touch::Contact([oa, ob, op, oq], at_nodes)
+    Touch::Contact(at_nodes)
 }
 
 #[cfg(test)]
