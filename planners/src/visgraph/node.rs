@@ -33,7 +33,9 @@ pub fn convex_nodes(world: &World, vis: &mut Visibility) -> Vec<Node> {
         .flat_map(|ob| ob.rings().flat_map(|r| r.iter().copied()))
         .filter(|&p| world.in_workspace(p))
         .collect();
-    points.sort_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
+    // Points equal under `total_cmp` are bitwise identical, so an unstable sort gives the
+    // stable one's sequence.
+    points.sort_unstable_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
     points.dedup();
     let boxes: Vec<(Point, Point)> = world.obstacles().iter().map(|o| o.bbox()).collect();
     // A sweep in x instead of testing every box per point: `active` holds exactly the boxes
