@@ -15,7 +15,7 @@
 use scenarios::math::{orient, segments_cross_properly};
 use scenarios::{Point, World};
 
-use crate::visgraph::contacts::{classify, contacts_allow, push_rays, within_box};
+use crate::visgraph::contacts::{classify, contacts_allow, push_rays, record_contacts, within_box};
 use crate::visgraph::edge_grid::{Edge, EdgeGrid};
 use crate::visgraph::sectors::Ray;
 
@@ -39,6 +39,8 @@ pub struct Visibility {
     contacts: Vec<(Point, Ray)>,
     collinear: Vec<Edge>,
     rays: Vec<Ray>,
+    order: Vec<(u64, u64, u64)>,
+    touched: Vec<u32>,
 }
 
 impl Visibility {
@@ -77,6 +79,8 @@ impl Visibility {
             contacts: Vec::new(),
             collinear: Vec::new(),
             rays: Vec::new(),
+            order: Vec::new(),
+            touched: Vec::new(),
         }
     }
 
@@ -141,7 +145,21 @@ impl Visibility {
         });
         if !clear {
             Sight::Crossed(crossed)
-        } else if contacts_allow(&mut self.contacts, &self.collinear, &mut self.rays, p, q) {
+        } else {
+            self.contacts_verdict(p, q)
+        }
+    }
+
+    /// The verdict of the contact rules on the contacts recorded for `p q`.
+    fn contacts_verdict(&mut self, p: Point, q: Point) -> Sight {
+        let Visibility {
+            contacts,
+            collinear,
+            rays,
+            order,
+            ..
+        } = self;
+        if contacts_allow(contacts, collinear, rays, order, p, q) {
             Sight::Free
         } else {
             Sight::Touched
@@ -154,7 +172,10 @@ impl Visibility {
     /// does not enter), so when every contact lies at such an end the segment is free unless an
     /// edge crosses it properly, and the contacts need no sorting or ray analysis. Any other
     /// contact (an edge vertex inside the segment, or an end that is not a node on an edge)
-    /// falls back to the full check.
+    /// gets the contact rules of [`Visibility::check`]. The walk keeps every edge that meets
+    /// the segment, and only then are their contacts recorded as that check's walk records
+    /// them (same edges, same order, same `orient` values), so the rules run without a second
+    /// walk.
     pub fn check_tangent(&mut self, p: Point, q: Point, p_node: bool, q_node: bool) -> Sight {
         if p == q {
             return Sight::Free;
@@ -162,7 +183,13 @@ impl Visibility {
         let stamp = self.next_stamp();
         let mut crossed = u32::MAX;
         let mut unsure = false;
-        let Visibility { grid, marks, .. } = self;
+        let Visibility {
+            grid,
+            marks,
+            touched,
+            ..
+        } = self;
+        touched.clear();
         let edges = grid.edges();
         let clear = grid.along_segment(p, q, |ids| {
             for &id in ids {
@@ -177,7 +204,10 @@ impl Visibility {
                         crossed = id;
                         return false;
                     }
-                    Touch::Unsure => unsure = true,
+                    Touch::Contact(at_nodes) => {
+                        touched.push(id);
+                        unsure |= !at_nodes;
+                    }
                 }
             }
             true
@@ -185,7 +215,26 @@ impl Visibility {
         if !clear {
             Sight::Crossed(crossed)
         } else if unsure {
-            self.check(p, q)
+            let Visibility {
+                grid,
+                touched,
+                contacts,
+                collinear,
+                ..
+            } = self;
+            contacts.clear();
+            collinear.clear();
+            for &id in touched.iter() {
+                let e = &grid.edges()[id as usize];
+                let o = [
+                    orient(p, q, e.a),
+                    orient(p, q, e.b),
+                    orient(e.a, e.b, p),
+                    orient(e.a, e.b, q),
+                ];
+                record_contacts(e, p, q, o, contacts, collinear);
+            }
+            self.contacts_verdict(p, q)
         } else {
             Sight::Free
         }
@@ -213,12 +262,13 @@ impl Visibility {
 
 /// How an edge meets a segment, for [`Visibility::check_tangent`].
 enum Touch {
-    /// No contact, or contacts only at a node end.
+    /// It misses the segment, wholly on one side of the other's line.
     Apart,
     /// A proper crossing.
     Crosses,
-    /// Some other contact: the full rules decide.
-    Unsure,
+    /// Some contact (or a rounding-level near miss) to record, and whether every contact lies
+    /// at a node end (where the departure rule cannot block).
+    Contact(bool),
 }
 
 /// Classifies edge `e` against `p q` with the `orient` values [`classify`] uses.
@@ -239,15 +289,12 @@ fn touch(e: &Edge, p: Point, q: Point, p_node: bool, q_node: bool) -> Touch {
     if oa * ob < 0.0 && op * oq < 0.0 {
         return Touch::Crosses;
     }
-    // Some contact exists (or a rounding-level near miss): allow it only at a node end.
+    // Some contact exists (or a rounding-level near miss): harmless only at a node end.
     let at_node = |x: Point| (p_node && x == p) || (q_node && x == q);
     let vertex_ok = |x: Point, o: f64| o != 0.0 || !within_box(x, p, q) || at_node(x);
     let end_ok = |x: Point, o: f64| o != 0.0 || !within_box(x, e.a, e.b) || at_node(x);
-    if vertex_ok(e.a, oa) && vertex_ok(e.b, ob) && end_ok(p, op) && end_ok(q, oq) {
-        Touch::Apart
-    } else {
-        Touch::Unsure
-    }
+    let at_nodes = vertex_ok(e.a, oa) && vertex_ok(e.b, ob) && end_ok(p, op) && end_ok(q, oq);
+    Touch::Contact(at_nodes)
 }
 
 #[cfg(test)]
@@ -306,5 +353,112 @@ mod tests {
         assert_eq!(rays.len(), 4);
         assert!(rays.windows(2).all(|w| w[0].obstacle <= w[1].obstacle));
         assert!(!v.segment_is_free(Point::new(3., 7.), Point::new(7., 3.)));
+    }
+
+    /// The contact rules as a plain loop (every recorded contact, a stable sort, every collinear
+    /// edge at every contact point): the oracle of the buffered, sorted-key version.
+    fn plain_contacts_allow(
+        mut contacts: Vec<(Point, Ray)>,
+        collinear: &[Edge],
+        p: Point,
+        q: Point,
+    ) -> bool {
+        use crate::visgraph::contacts::for_rays;
+        use crate::visgraph::sectors::{blocks_departure, blocks_passage};
+        contacts.sort_by(|(x, r), (y, s)| {
+            x.x.total_cmp(&y.x)
+                .then(x.y.total_cmp(&y.y))
+                .then(r.obstacle.cmp(&s.obstacle))
+        });
+        let d = q - p;
+        contacts.chunk_by(|a, b| a.0 == b.0).all(|group| {
+            let x = group[0].0;
+            let mut rays: Vec<Ray> = group.iter().map(|(_, r)| *r).collect();
+            if !collinear.is_empty() {
+                for e in collinear {
+                    for_rays(e, x, |r| rays.push(r));
+                }
+                rays.sort_by_key(|r| r.obstacle);
+            }
+            let blocked = if x == p {
+                blocks_departure(&rays, d)
+            } else if x == q {
+                blocks_departure(&rays, -d)
+            } else {
+                blocks_passage(&rays, d)
+            };
+            !blocked
+        })
+    }
+
+    /// The segment predicate without the grid: every edge classified, then the plain rules.
+    fn plain_free(v: &Visibility, p: Point, q: Point) -> bool {
+        let (mut contacts, mut collinear) = (Vec::new(), Vec::new());
+        p == q
+            || (v
+                .grid()
+                .edges()
+                .iter()
+                .all(|e| classify(e, p, q, &mut contacts, &mut collinear))
+                && plain_contacts_allow(contacts, &collinear, p, q))
+    }
+
+    /// Seeded worlds of overlapping integer rectangles and triangles, some past the border.
+    fn overlapping_world(seed: u64) -> World {
+        let mut st = seed;
+        let mut r = |n: u64| {
+            st = st
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            ((st >> 33) % n) as f64
+        };
+        let mut obstacles = Vec::new();
+        for _ in 0..3 + r(8) as usize {
+            let (x, y) = (r(13) - 1.0, r(13) - 1.0);
+            let ob = if r(3) == 0.0 {
+                let v = vec![
+                    Point::new(x, y),
+                    Point::new(r(13), r(13)),
+                    Point::new(r(13), y),
+                ];
+                Obstacle::new(v).ok()
+            } else {
+                Obstacle::rectangle(x, y, x + 1.0 + r(6), y + 1.0 + r(6)).ok()
+            };
+            obstacles.extend(ob);
+        }
+        World::new(12.0, 12.0, 1.0, obstacles).unwrap()
+    }
+
+    #[test]
+    fn checks_equal_the_plain_predicate_on_overlapping_worlds() {
+        use crate::visgraph::node::convex_nodes;
+        let mut tangent_pairs = 0;
+        for seed in 0..150 {
+            let world = overlapping_world(seed);
+            let mut v = Visibility::new(&world);
+            let nodes = convex_nodes(&world, &mut v);
+            let mut points: Vec<Point> = nodes.iter().map(|n| n.pos).collect();
+            points.extend((0..=24).map(|k| Point::new(k as f64 / 2.0, (k * 7 % 25) as f64 / 2.0)));
+            points.retain(|&p| world.is_free(p));
+            for &a in &points {
+                for &b in &points {
+                    let plain = plain_free(&v, a, b);
+                    assert_eq!(v.segment_is_free(a, b), plain, "seed {seed}: {a:?} {b:?}");
+                }
+            }
+            for (i, n) in nodes.iter().enumerate() {
+                for m in &nodes[i + 1..] {
+                    let r = m.pos - n.pos;
+                    if n.is_tangent(r) && m.is_tangent(r) {
+                        tangent_pairs += 1;
+                        let full = v.check(n.pos, m.pos);
+                        let fast = v.check_tangent(n.pos, m.pos, true, true);
+                        assert_eq!(fast, full, "seed {seed}: {:?} {:?}", n.pos, m.pos);
+                    }
+                }
+            }
+        }
+        assert!(tangent_pairs > 1000, "only {tangent_pairs} bitangent pairs");
     }
 }
