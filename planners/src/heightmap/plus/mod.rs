@@ -24,15 +24,18 @@
 //!    (material on the left or on the right of the path), since that decides where a taut path
 //!    may turn next. A segment is checked only when the search takes it (lazy edge
 //!    evaluation), so the first time the goal is taken its path is the shortest over the
-//!    corners generated. That is not always the shortest of the world: a region that no
-//!    segment from a node runs into first is never generated from it. When the queue runs dry,
-//!    a second, eager pass runs in which every node closed generates every region found so
-//!    far (a visibility graph over the corners discovered, edges checked lazily).
+//!    corners generated. That lazy pass may miss the region a shortest path bends round: a
+//!    node generates only the regions its blocked segments run into first. So a second, eager
+//!    pass follows, in which every node closed generates every region found so far (a
+//!    visibility graph over the corners discovered, edges checked lazily), queuing only
+//!    entries shorter than the first path (without a bound when the lazy pass ran dry); the
+//!    shorter path is kept. It is exact over the regions found, and a region no segment runs
+//!    into is never found.
 //! 4. **String pulling** ([`tighten`]): a waypoint whose neighbours see each other is dropped,
 //!    and the passes repeat until none can be dropped.
-//! 5. **Fallback** ([`grid_search`]): when the eager pass runs out of candidates too, or a
-//!    pass runs out of its budget ([`CHECK_BUDGET`] segment checks; the eager pass is then not
-//!    run), an 8-connected A* over the free cells (no corner cutting) gives a path through cell
+//! 5. **Fallback** ([`grid_search`]): when neither pass finds a path, or the lazy pass runs out
+//!    of its budget ([`CHECK_BUDGET`] segment checks; the eager pass is then not run), an
+//!    8-connected A* over the free cells (no corner cutting) gives a path through cell
 //!    centres; it is string-pulled, each waypoint slides to a nearby raster corner where that
 //!    is shorter, and string pulling runs again.
 //!    It is counted in `fallbacks`. Its segments pass the raster walk, so it is valid in the

@@ -99,6 +99,8 @@ pub struct Search {
     generated: HashSet<(u32, u32)>,
     /// The regions generated in this query, in order.
     known: Vec<u32>,
+    /// Entries of `f` at or above this are not queued.
+    bound: f64,
     /// The obstacles a blocked segment touches.
     touched: Vec<u32>,
     start: Point,
@@ -108,9 +110,12 @@ pub struct Search {
 impl Search {
     /// Runs the corner search from `start` to `goal` on `ctx`, checking segments with `seg`
     /// and marking in `handled` the regions whose corners it generates; counts its work in
-    /// `k`. The path is the shortest over the corners generated, which need not be the
-    /// shortest in the world: a node generates only the corners of the regions its blocked
-    /// segments run into first, and of its own obstacles.
+    /// `k`. A lazy pass generates, from each node, only the regions its blocked segments run
+    /// into first and its own obstacles, so it may miss the region a shortest path bends
+    /// round. An eager pass follows, in which every node closed generates every region found
+    /// so far: after a lazy path of length `L` it queues only entries with `f < L` and keeps
+    /// the lazy path when it finds nothing shorter; when the lazy pass ran dry it searches
+    /// without a bound. Neither pass is exact: a region no segment runs into is never found.
     pub fn run(
         &mut self,
         ctx: &Context,
@@ -122,10 +127,21 @@ impl Search {
     ) -> Found {
         self.known.clear();
         let before = k.segment_checks;
+        self.bound = f64::INFINITY;
         match self.pass(ctx, seg, handled, start, goal, false, k) {
             // The queue ran dry (the budget was not spent): some corner was never generated.
+            // Then the eager pass searches all that is found; after a path, it looks only
+            // for a shorter one.
             Found::Nothing if k.segment_checks - before < CHECK_BUDGET => {
                 self.pass(ctx, seg, handled, start, goal, true, k)
+            }
+            Found::Path(path) => {
+                self.bound = length(&path) - ctx.model.tol;
+                match self.pass(ctx, seg, handled, start, goal, true, k) {
+                    Found::Path(better) => Found::Path(better),
+                    Found::Cancelled => Found::Cancelled,
+                    Found::Nothing => Found::Path(path),
+                }
             }
             found => found,
         }
@@ -253,11 +269,12 @@ impl Search {
     /// still be refused.
     fn push(&mut self, n: u32, p: Point, parent: u32, g: f64) {
         self.touch(n);
-        if self.closed[n as usize] {
+        let f = g + (self.goal - p).norm();
+        if self.closed[n as usize] || f >= self.bound {
             return;
         }
         self.heap.push(Entry {
-            f: g + (self.goal - p).norm(),
+            f,
             g,
             node: n,
             parent,
@@ -392,4 +409,8 @@ impl Search {
 
 fn cross(a: Vector, b: Vector) -> f64 {
     a.x * b.y - a.y * b.x
+}
+
+fn length(path: &[Point]) -> f64 {
+    path.windows(2).map(|s| (s[1] - s[0]).norm()).sum()
 }
