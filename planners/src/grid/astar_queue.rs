@@ -16,9 +16,9 @@
 use crate::grid::astar_search::DIAGONAL;
 
 /// The `f` range of one bucket.
-const WIDTH: u64 = 1 << 10;
+const WIDTH: u64 = 1 << 15;
 /// The buckets in the circle (a multiple of 64 above `2 * DIAGONAL / WIDTH + 2`).
-const BUCKETS: u64 = 2048;
+const BUCKETS: u64 = 64;
 const _: () = assert!(2 * DIAGONAL / WIDTH + 2 < BUCKETS && BUCKETS.is_multiple_of(64));
 /// The words of the occupancy bitmap.
 const WORDS: usize = (BUCKETS / 64) as usize;
@@ -141,31 +141,42 @@ impl OpenList {
     }
 }
 
-/// Sorts `keys` ascending. When they share their top 48 bits (one `f`, as a bucket nearly
-/// always holds) and their low 80 bits span less than 2^64, the sort runs on the `u64`
-/// offsets of the low bits from their least value in `narrow` (a scratch buffer): an offset
-/// preserves the order, and the sort moves half the bytes. Otherwise it sorts the `u128`s.
+/// Sorts `keys` ascending. Each field of a packed key (`f`, `h`, node) is replaced by its
+/// offset from the field's least value among `keys`; when the offsets' bit widths sum to at most
+/// 64, the offsets packed in that field order form a `u64` that orders as the key does, and the
+/// sort runs on those in `narrow` (a scratch buffer), moving half the bytes. Otherwise it sorts
+/// the `u128`s.
 fn sort_keys(keys: &mut [u128], narrow: &mut Vec<u64>) {
-    const LOW: u128 = (1 << 80) - 1;
     let Some(&first) = keys.first() else {
         return;
     };
-    let (mut lo, mut hi, mut same) = (first & LOW, first & LOW, true);
+    let fields = |k: u128| [(k >> 80) as u64, ((k >> 32) as u64) & ((1 << 48) - 1), k as u32 as u64];
+    let (mut lo, mut hi) = (fields(first), fields(first));
     for &k in keys.iter() {
-        same &= (k ^ first) >> 80 == 0;
-        lo = lo.min(k & LOW);
-        hi = hi.max(k & LOW);
+        let v = fields(k);
+        for i in 0..3 {
+            lo[i] = lo[i].min(v[i]);
+            hi[i] = hi[i].max(v[i]);
+        }
     }
-    if !same || hi - lo > u64::MAX as u128 {
+    let bits = |i: usize| 64 - (hi[i] - lo[i]).leading_zeros();
+    let (bh, bn) = (bits(1), bits(2));
+    if bits(0) + bh + bn > 64 {
         keys.sort_unstable();
         return;
     }
     narrow.clear();
-    narrow.extend(keys.iter().map(|&k| ((k & LOW) - lo) as u64));
+    narrow.extend(keys.iter().map(|&k| {
+        let v = fields(k);
+        ((v[0] - lo[0]) << bh << bn) | ((v[1] - lo[1]) << bn) | (v[2] - lo[2])
+    }));
     narrow.sort_unstable();
-    let top = first & !LOW;
-    for (k, &offset) in keys.iter_mut().zip(narrow.iter()) {
-        *k = top | (lo + offset as u128);
+    let mask = |b: u32| if b == 0 { 0 } else { u64::MAX >> (64 - b) };
+    for (k, &c) in keys.iter_mut().zip(narrow.iter()) {
+        let node = (c & mask(bn)) + lo[2];
+        let h = ((c >> bn) & mask(bh)) + lo[1];
+        let f = (c >> bn >> bh) + lo[0];
+        *k = ((f as u128) << 80) | ((h as u128) << 32) | node as u128;
     }
 }
 
