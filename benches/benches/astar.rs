@@ -131,9 +131,37 @@ fn movingai(c: &mut Criterion) {
     group.finish();
 }
 
+/// A start cell and a goal cell, `(i, j)` each.
+type Pair = ((usize, usize), (usize, usize));
+
+/// The connected component of every cell of `lattice` under its moves (`usize::MAX` for a
+/// blocked cell), by breadth-first flooding: the bench picks connected pairs without searching.
+fn components(lattice: &Lattice) -> Vec<usize> {
+    let offsets = lattice.offsets();
+    let mut label = vec![usize::MAX; lattice.len()];
+    let mut queue = std::collections::VecDeque::new();
+    for seed in 0..lattice.len() {
+        if label[seed] != usize::MAX || lattice.free_index(lattice.cell_of(seed)).is_none() {
+            continue;
+        }
+        label[seed] = seed;
+        queue.push_back(seed);
+        while let Some(k) = queue.pop_front() {
+            for (d, off) in offsets.iter().enumerate() {
+                let n = k.wrapping_add_signed(*off);
+                if lattice.moves(k) & (1 << d) != 0 && label[n] == usize::MAX {
+                    label[n] = seed;
+                    queue.push_back(n);
+                }
+            }
+        }
+    }
+    label
+}
+
 /// Up to 16 far-apart free cell pairs of `grid` joined by a path, from a seeded walk over its
 /// cells (start in the left third, goal in the right third).
-fn far_pairs(lattice: &Lattice, grid: &Grid, seed: u64) -> Vec<((usize, usize), (usize, usize))> {
+fn far_pairs(lattice: &Lattice, grid: &Grid, seed: u64) -> Vec<Pair> {
     let (n, m) = (grid.cols(), grid.rows());
     let mut state = seed.max(1);
     let mut next = |bound: usize| {
@@ -142,13 +170,16 @@ fn far_pairs(lattice: &Lattice, grid: &Grid, seed: u64) -> Vec<((usize, usize), 
         state ^= state >> 27;
         (state.wrapping_mul(0x2545_F491_4F6C_DD1D) >> 33) as usize % bound
     };
-    let mut buffers = SearchBuffers::new();
+    let label = components(lattice);
     let mut pairs = Vec::new();
     for _ in 0..256 {
         let s = (next(n / 3), next(m));
         let g = (n - 1 - next(n / 3), next(m));
-        let free = lattice.free_index(s).is_some() && lattice.free_index(g).is_some();
-        if free && grid_search(lattice, s, g, &mut buffers).is_some() {
+        let connected = match (lattice.free_index(s), lattice.free_index(g)) {
+            (Some(a), Some(b)) => label[a] == label[b],
+            _ => false,
+        };
+        if connected {
             pairs.push((s, g));
         }
         if pairs.len() == 16 {
@@ -156,6 +187,21 @@ fn far_pairs(lattice: &Lattice, grid: &Grid, seed: u64) -> Vec<((usize, usize), 
         }
     }
     pairs
+}
+
+/// Searches every pair of `pairs` (all connected) on `lattice`; returns the expansions summed.
+/// Not inlined, so that `valgrind --tool=callgrind --toggle-collect=astar::large_queries`
+/// counts the instructions of these searches alone.
+#[inline(never)]
+fn large_queries(lattice: &Lattice, pairs: &[Pair], buffers: &mut SearchBuffers) -> u64 {
+    let mut expansions = 0;
+    for &(s, g) in pairs {
+        let (cost, cells) = grid_search(lattice, s, g, buffers).expect("connected");
+        debug_assert!((path_cost(&cells) - cost).abs() < 1e-6);
+        black_box(cost);
+        expansions += buffers.expansions();
+    }
+    expansions
 }
 
 fn large768(c: &mut Criterion<CpuTime>) {
@@ -170,16 +216,7 @@ fn large768(c: &mut Criterion<CpuTime>) {
         let pairs = far_pairs(&lattice, &grid, 11);
         assert_eq!(pairs.len(), 16, "{name}: 16 connected far pairs");
         let mut buffers = SearchBuffers::new();
-        let run = |buffers: &mut SearchBuffers| {
-            let mut expansions = 0;
-            for &(s, g) in &pairs {
-                let (cost, cells) = grid_search(&lattice, s, g, buffers).expect("connected");
-                debug_assert!((path_cost(&cells) - cost).abs() < 1e-6);
-                black_box(cost);
-                expansions += buffers.expansions();
-            }
-            expansions
-        };
+        let run = |buffers: &mut SearchBuffers| large_queries(&lattice, &pairs, buffers);
         let expansions = run(&mut buffers);
         eprintln!("astar/large768/{name}: {expansions} expansions per iteration");
         group.throughput(Throughput::Elements(expansions));

@@ -6,22 +6,32 @@
 //! at least the `f` of the last pop and at most `2 * DIAGONAL` above it (`h` changes by at most
 //! the move's cost). So the live keys span fewer than [`BUCKETS`] buckets, and a circular array
 //! of them never wraps onto a live one. A key pushed for a later bucket waits, unsorted, in that
-//! bucket's vector; when every lower bucket is empty, the vector is sorted on the whole key
-//! (lowest at the end) and becomes the stack that pops come from. A key pushed into the current
-//! bucket is placed by insertion from the top of the stack: it nearly always has the popped
-//! key's `f` and a lower `h` (a successor on an `f` plateau), so it lands at or near the top.
-//! Each key is moved once, and the pop order is that of one binary heap on the whole key,
-//! entry for entry.
+//! bucket's vector; when every lower bucket is empty, the keys of the vector that the caller's
+//! `live` test accepts are sorted on the whole key (lowest at the end) and become the stack
+//! that pops come from. A key pushed into the current bucket is placed by insertion from the
+//! top of the stack.
+//!
+//! Decisions:
+//! - Width: an octile move changes `f` by 0 or by at least `2 * STRAIGHT - DIAGONAL` (275807),
+//!   so with `WIDTH` = 2^15 a key pushed into the current bucket has the popped key's `f` and a
+//!   lower `h`, and lands at or near the top of the stack. Wider buckets hold more keys per sort
+//!   and fewer vectors in flight (fewer cache misses on their ends); 2^15 keeps a bucket's field
+//!   offsets within the 64 bits of the narrow sort ([`sort_keys`]) on 768 x 768 maps, where
+//!   2^17 was measured slower.
+//! - Dropping: the search passes a test that a key is stale (its node closed or reached again
+//!   at a lower `g`). Such a key would be skipped when popped; dropping it before the sort
+//!   shrinks the sort and the pops, and batches the node loads of a whole bucket.
+//! - Each key is moved once, and the keys popped are, in order, those one binary heap on the
+//!   whole key pops, less dropped ones.
 
 use crate::grid::astar_search::DIAGONAL;
 
 /// The `f` range of one bucket.
 const WIDTH: u64 = 1 << 15;
-/// The buckets in the circle (a multiple of 64 above `2 * DIAGONAL / WIDTH + 2`).
+/// The buckets in the circle, one bit each in a `u64` occupancy word (above
+/// `2 * DIAGONAL / WIDTH + 2`, the most buckets live keys span).
 const BUCKETS: u64 = 64;
-const _: () = assert!(2 * DIAGONAL / WIDTH + 2 < BUCKETS && BUCKETS.is_multiple_of(64));
-/// The words of the occupancy bitmap.
-const WORDS: usize = (BUCKETS / 64) as usize;
+const _: () = assert!(2 * DIAGONAL / WIDTH + 2 < BUCKETS);
 
 /// The `f` of a packed key.
 fn f_of(key: u128) -> u64 {
@@ -38,10 +48,8 @@ pub struct OpenList {
     stack: Vec<u128>,
     /// `buckets[n % BUCKETS]`: the waiting keys of bucket `n`, for `n > current`, bit-inverted.
     buckets: Vec<Vec<u128>>,
-    /// Bit `s % 64` of word `s / 64` set when slot `s` of `buckets` is non-empty.
-    occupied: [u64; WORDS],
-    /// How many slots are non-empty.
-    waiting: usize,
+    /// Bit `s` set when slot `s` of `buckets` is non-empty.
+    occupied: u64,
     /// True before the first push after a clear (then `current` is set by that push).
     fresh: bool,
     /// Scratch space of [`sort_keys`].
@@ -54,8 +62,7 @@ impl Default for OpenList {
             current: 0,
             stack: Vec::new(),
             buckets: vec![Vec::new(); BUCKETS as usize],
-            occupied: [0; WORDS],
-            waiting: 0,
+            occupied: 0,
             fresh: true,
             narrow: Vec::new(),
         }
@@ -66,19 +73,17 @@ impl OpenList {
     /// Empties the list, keeping its allocations.
     pub fn clear(&mut self) {
         self.stack.clear();
-        for w in 0..WORDS {
-            while self.occupied[w] != 0 {
-                let bit = self.occupied[w].trailing_zeros() as usize;
-                self.buckets[w * 64 + bit].clear();
-                self.occupied[w] &= self.occupied[w] - 1;
-            }
+        while self.occupied != 0 {
+            self.buckets[self.occupied.trailing_zeros() as usize].clear();
+            self.occupied &= self.occupied - 1;
         }
-        self.waiting = 0;
         self.fresh = true;
     }
 
     /// Adds `key`. Its `f` must be at least the `f` of the last pop and at most `2 * DIAGONAL`
-    /// above it (any `f` for the first push after a clear).
+    /// above it; any `f` for the first push after a [`OpenList::clear`], which must follow a
+    /// pop that returned `None` (dropped keys may have moved the current bucket past the last
+    /// key popped).
     #[inline(always)]
     pub fn push(&mut self, key: u128) {
         let n = f_of(key) / WIDTH;
@@ -96,48 +101,62 @@ impl OpenList {
             }
         } else {
             let slot = (n % BUCKETS) as usize;
-            if self.buckets[slot].is_empty() {
-                self.occupied[slot / 64] |= 1 << (slot % 64);
-                self.waiting += 1;
-            }
+            self.occupied |= 1 << slot;
             self.buckets[slot].push(inverted);
         }
     }
 
-    /// Removes and returns the lowest key, `None` when the list is empty.
+    /// Removes and returns the lowest key, `None` when the list is empty. When a bucket becomes
+    /// current, its keys for which `live` is false are dropped before it is sorted: a caller
+    /// passes a test that a key would be discarded if popped, so the keys left pop in the same
+    /// order.
     #[inline]
-    pub fn pop(&mut self) -> Option<u128> {
-        if let Some(k) = self.stack.pop() {
-            return Some(!k);
+    pub fn pop(&mut self, mut live: impl FnMut(u128) -> bool) -> Option<u128> {
+        loop {
+            if let Some(k) = self.stack.pop() {
+                return Some(!k);
+            }
+            self.advance(&mut live)?;
         }
-        self.advance()?;
-        self.stack.pop().map(|k| !k)
     }
 
-    /// Makes the next non-empty bucket the current one, its keys the sorted stack. `None` when
-    /// every bucket is empty.
+    /// Makes the next non-empty bucket the current one, its keys that pass `live` the sorted
+    /// stack (possibly empty). `None` when every bucket is empty.
     #[cold]
-    fn advance(&mut self) -> Option<()> {
-        if self.waiting == 0 {
+    fn advance(&mut self, live: &mut impl FnMut(u128) -> bool) -> Option<()> {
+        if self.occupied == 0 {
             return None;
         }
-        let mut slot = ((self.current + 1) % BUCKETS) as usize;
-        let found = loop {
-            let word = self.occupied[slot / 64] >> (slot % 64);
-            if word != 0 {
-                break slot + word.trailing_zeros() as usize;
-            }
-            slot = (slot / 64 + 1) % WORDS * 64;
-        };
-        let step = (found as u64 + BUCKETS - self.current % BUCKETS) % BUCKETS;
-        self.current += step;
-        self.occupied[found / 64] &= !(1 << (found % 64));
-        self.waiting -= 1;
+        // The slots after the current one in circular order, nearest in bit 0.
+        let after = self
+            .occupied
+            .rotate_right(((self.current + 1) % BUCKETS) as u32);
+        self.current += 1 + u64::from(after.trailing_zeros());
+        let found = (self.current % BUCKETS) as usize;
+        self.occupied &= !(1 << found);
         // The emptied stack's allocation becomes the bucket's.
         let spare = std::mem::take(&mut self.stack);
         self.stack = std::mem::replace(&mut self.buckets[found], spare);
+        self.stack.retain(|&k| live(!k));
         sort_keys(&mut self.stack, &mut self.narrow);
         Some(())
+    }
+}
+
+/// Buckets of at most this many keys are sorted by insertion: a bucket holds a few keys on
+/// average, and for those the passes of the narrow sort cost more than they save.
+const SMALL: usize = 16;
+
+/// Sorts `keys` ascending by insertion.
+fn insertion_sort(keys: &mut [u128]) {
+    for i in 1..keys.len() {
+        let key = keys[i];
+        let mut j = i;
+        while j > 0 && keys[j - 1] > key {
+            keys[j] = keys[j - 1];
+            j -= 1;
+        }
+        keys[j] = key;
     }
 }
 
@@ -147,10 +166,18 @@ impl OpenList {
 /// sort runs on those in `narrow` (a scratch buffer), moving half the bytes. Otherwise it sorts
 /// the `u128`s.
 fn sort_keys(keys: &mut [u128], narrow: &mut Vec<u64>) {
-    let Some(&first) = keys.first() else {
+    if keys.len() <= SMALL {
+        insertion_sort(keys);
         return;
+    }
+    let first = keys[0];
+    let fields = |k: u128| {
+        [
+            (k >> 80) as u64,
+            ((k >> 32) as u64) & ((1 << 48) - 1),
+            k as u32 as u64,
+        ]
     };
-    let fields = |k: u128| [(k >> 80) as u64, ((k >> 32) as u64) & ((1 << 48) - 1), k as u32 as u64];
     let (mut lo, mut hi) = (fields(first), fields(first));
     for &k in keys.iter() {
         let v = fields(k);
@@ -189,10 +216,12 @@ mod tests {
         ((f as u128) << 80) | ((h as u128) << 32) | node as u128
     }
 
-    /// A monotone run of pushes and pops (each push's `f` at least the last popped `f`) pops
-    /// exactly what a plain binary heap of the same keys pops.
-    #[test]
-    fn pops_like_a_binary_heap() {
+    /// Runs searches of monotone pushes and pops on an [`OpenList`] popping with `live` and on
+    /// a plain binary heap: each starts from one key, then every pop (of a key `live` accepts,
+    /// the others skipped in both) is followed by pushes whose `f` is at least the popped one,
+    /// until the lists run out or 20000 pops. Asserts that the pops agree; returns the pops of
+    /// each, skipped ones included.
+    fn against_a_binary_heap(live: fn(u128) -> bool) -> (usize, usize) {
         let mut state = 0x9E37_79B9_7F4A_7C15u64;
         let mut rand = |bound: u64| {
             state ^= state << 13;
@@ -201,25 +230,48 @@ mod tests {
             state % bound
         };
         let (mut open, mut plain) = (OpenList::default(), BinaryHeap::new());
-        for round in 0..3 {
-            let mut last = 0;
+        let (mut open_pops, mut plain_pops) = (0, 0);
+        for round in 0..3u32 {
+            open.clear();
+            plain.clear();
+            let start = key(1 << 20, 1, u32::MAX);
+            open.push(start);
+            plain.push(std::cmp::Reverse(start));
             for step in 0..20_000u32 {
-                for _ in 0..rand(4) {
+                let got = std::iter::from_fn(|| open.pop(live))
+                    .inspect(|_| open_pops += 1)
+                    .find(|&k| live(k));
+                let want = std::iter::from_fn(|| plain.pop().map(|r| r.0))
+                    .inspect(|_| plain_pops += 1)
+                    .find(|&k| live(k));
+                assert_eq!(got, want, "round {round}, step {step}");
+                let Some(last) = want.map(f_of) else {
+                    break;
+                };
+                for _ in 0..1 + rand(4) {
                     let f = last + rand(3) * rand(1 << (round * 8 + 3));
                     let k = key(f, rand(1 << 40), step);
                     open.push(k);
                     plain.push(std::cmp::Reverse(k));
                 }
-                let want = plain.pop().map(|r| r.0);
-                assert_eq!(open.pop(), want);
-                if let Some(k) = want {
-                    last = f_of(k);
-                }
             }
-            open.clear();
-            plain.clear();
-            assert_eq!(open.pop(), None);
         }
+        (open_pops, plain_pops)
+    }
+
+    /// With every key live, the list pops exactly what a plain binary heap pops.
+    #[test]
+    fn pops_like_a_binary_heap() {
+        let (open_pops, plain_pops) = against_a_binary_heap(|_| true);
+        assert_eq!(open_pops, plain_pops);
+    }
+
+    /// Keys that fail `live` are dropped when their bucket becomes current (so fewer pops), and
+    /// the live keys keep the heap's order.
+    #[test]
+    fn dead_keys_are_dropped_and_live_ones_keep_the_order() {
+        let (open_pops, plain_pops) = against_a_binary_heap(|k| k % 3 != 0);
+        assert!(open_pops < plain_pops, "{open_pops} vs {plain_pops}");
     }
 
     /// The narrow sort of one `f`'s keys, and the wide fallback (two `f`s, or low bits spanning

@@ -17,6 +17,11 @@
 //! their cache misses overlap instead of each waiting behind the unpredictable branch on the
 //! previous one; the successors are then pushed in direction order, as testing them one at a
 //! time would.
+//!
+//! Stale keys: a node is pushed again whenever its `g` improves, so the open list holds keys of
+//! nodes already closed or reached at a lower `g` (the key's `g` is its `f - h`). A pop skips
+//! them; the open list also drops them when their bucket becomes current, which gives the same
+//! expansions in the same order.
 
 use crate::cancel::Poll;
 use crate::grid::astar_queue::OpenList;
@@ -102,6 +107,11 @@ fn key(f: u64, h: u64, node: usize) -> u128 {
     ((f as u128) << 80) | ((h as u128) << 32) | node as u128
 }
 
+/// The `g` of a packed key, `f - h`.
+fn g_of(key: u128) -> u64 {
+    ((key >> 80) as u64) - (((key >> 32) as u64) & ((1 << 48) - 1))
+}
+
 /// A* from cell `start` to cell `goal` on `lattice` (8-connected, no corner cutting, octile
 /// heuristic). Returns the octile cost of the cell path (straight moves cost `c`, diagonal
 /// `sqrt2 c`, `c` the cell size) and the cells from `start` to `goal`, both included; `start ==
@@ -125,7 +135,17 @@ pub fn grid_search(
     buffers.nodes[s] = Node::new(0, open, 0);
     buffers.open.push(key(h0, h0, s));
     let mut poll = Poll::new();
-    while let Some(top) = buffers.open.pop() {
+    // A key is stale when its node is closed or was reached again at a lower `g` (the key's
+    // `g` is its `f - h`); a stale key would be skipped when popped, so the queue may drop it.
+    loop {
+        let nodes = &buffers.nodes;
+        let live = |key: u128| {
+            let node = nodes[key as u32 as usize];
+            node.stamp() == open && node.g() == g_of(key)
+        };
+        let Some(top) = buffers.open.pop(live) else {
+            break;
+        };
         if poll.stop() {
             return None;
         }
