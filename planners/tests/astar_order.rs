@@ -1,7 +1,8 @@
 //! `astar`'s search order against a plain binary-heap A* with the same integer costs and tie
 //! rule (lowest `f`, then lowest `h`, then lowest cell index): identical cells, cost and
 //! expansion count on seeded random grids of several sizes, densities and shapes (one column
-//! and one row included), and on an open 300 x 300 grid with its long `f` plateaus.
+//! and one row included), on an open 300 x 300 grid with its long `f` plateaus, and on
+//! 768 x 768 grids (random and rooms).
 
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
@@ -139,4 +140,29 @@ fn open_plateaus_keep_the_order() {
             ((150, 0), (151, 299)),
         ],
     );
+}
+
+/// 768 x 768 grids, the size of the large MovingAI game maps (the bench's size): wide `h`
+/// ranges, large buckets and many stale keys, on a 20% random grid and on the raster of a
+/// world of 60 rectangular obstacles.
+#[test]
+fn large_maps_keep_the_order() {
+    use scenarios::generators::{Family, GenParams, generate};
+    let mut params = GenParams::new(Family::Rectangles, 60, 3);
+    (params.width, params.height) = (768.0, 768.0);
+    let rooms = scenarios::rasterise(&generate(&params).expect("rectangles").world);
+    let pairs = [
+        ((5, 700), (760, 40)),
+        ((100, 3), (700, 760)),
+        ((0, 384), (767, 380)),
+    ];
+    for grid in [random_grid(768, 768, 0.2, 5), rooms] {
+        let free = |&(s, t): &Pair| {
+            let blocked = |c: (usize, usize)| grid.is_blocked(c.0 as i64, c.1 as i64);
+            !blocked(s) && !blocked(t)
+        };
+        let open: Vec<Pair> = pairs.iter().copied().filter(free).collect();
+        assert!(!open.is_empty(), "some pair has free endpoints");
+        assert_same_order(&grid, &open);
+    }
 }
