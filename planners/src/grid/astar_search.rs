@@ -36,32 +36,48 @@ const COST: [u64; 8] = [
     STRAIGHT, DIAGONAL, STRAIGHT, DIAGONAL, STRAIGHT, DIAGONAL, STRAIGHT, DIAGONAL,
 ];
 
-/// One node's search state packed in a `u64`: `g << 17 | stamp << 3 | dir` (`g` < 2^47,
-/// a 14-bit generation stamp, the 3-bit direction of the move that reached it). Eight bytes a
-/// cell halve the memory traffic of a struct; the state is valid only when `stamp` is the
-/// current generation's.
-#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+/// One node's search state packed in a `u64`: `tag << 50 | g << 3 | dir` (`tag` =
+/// `STAMP_MASK - generation`, 14 bits; `g` < 2^47; the 3-bit direction of the move that reached
+/// it). The state belongs to the current search only when its tag is the current generation's;
+/// a closed node keeps its tag and direction with `g` = 0. So a move reaching a node at `g`
+/// improves it exactly when the state is above [`Node::bound`] (an older generation has a
+/// larger tag, an untouched cell is `u64::MAX`): one comparison per neighbour. Eight bytes a
+/// cell halve the memory traffic of a struct.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
 struct Node(u64);
 
 const STAMP_BITS: u32 = 14;
 const STAMP_MASK: u64 = (1 << STAMP_BITS) - 1;
+/// The `g` field below the tag.
+const G_MASK: u64 = (1 << 47) - 1;
 
 impl Node {
-    fn new(g: u64, stamp: u32, dir: usize) -> Self {
-        Node((g << 17) | ((stamp as u64) << 3) | dir as u64)
+    /// An untouched cell: above every bound.
+    const FRESH: Node = Node(u64::MAX);
+
+    fn new(generation: u32, g: u64, dir: usize) -> Self {
+        Node(((STAMP_MASK - generation as u64) << 50) | (g << 3) | dir as u64)
     }
-    fn g(self) -> u64 {
-        self.0 >> 17
+    /// The largest state a move reaching the node at `g` in `generation` does not improve:
+    /// that generation's state with this `g` and any direction.
+    fn bound(generation: u32, g: u64) -> u64 {
+        Node::new(generation, g, 7).0
     }
-    fn stamp(self) -> u32 {
-        ((self.0 >> 3) & STAMP_MASK) as u32
+    /// True when the node is open in `generation` at exactly `g` (a closed node has `g` = 0;
+    /// only the start is reached at `g` = 0, and it has a single key).
+    fn open_at(self, generation: u32, g: u64) -> bool {
+        self.0 >> 3 == Node::new(generation, g, 0).0 >> 3
+    }
+    /// The node closed: tag and direction kept, `g` = 0.
+    fn closed(self) -> Self {
+        Node(self.0 & !(G_MASK << 3))
     }
     fn dir(self) -> usize {
         (self.0 & 7) as usize
     }
 }
 
-/// Reusable search state: per-cell nodes stamped with a generation (a query bumps the
+/// Reusable search state: per-cell nodes tagged with a generation (a query bumps the
 /// generation instead of clearing), the open list, and the last query's expansion count.
 #[derive(Debug, Clone, Default)]
 pub struct SearchBuffers {
@@ -82,17 +98,17 @@ impl SearchBuffers {
         self.expansions
     }
 
-    /// Starts a new generation over `len` cells: returns the `(open, closed)` stamps.
-    fn begin(&mut self, len: usize) -> (u32, u32) {
-        if self.nodes.len() != len || self.generation >= STAMP_MASK as u32 - 2 {
+    /// Starts a new generation over `len` cells and returns it (1 to `STAMP_MASK - 1`).
+    fn begin(&mut self, len: usize) -> u32 {
+        if self.nodes.len() != len || self.generation + 1 >= STAMP_MASK as u32 {
             self.nodes.clear();
-            self.nodes.resize(len, Node::default());
+            self.nodes.resize(len, Node::FRESH);
             self.generation = 0;
         }
-        self.generation += 2;
+        self.generation += 1;
         self.open.clear();
         self.expansions = 0;
-        (self.generation - 1, self.generation)
+        self.generation
     }
 }
 
@@ -127,39 +143,36 @@ pub fn grid_search(
 ) -> Option<(f64, Vec<(usize, usize)>)> {
     let s = lattice.free_index(start)?;
     let t = lattice.free_index(goal)?;
-    let (open, closed) = buffers.begin(lattice.len());
+    let generation = buffers.begin(lattice.len());
     let offsets = lattice.offsets();
     let (gi, gj) = (goal.0 as i64, goal.1 as i64);
     let cols = lattice.cols() as u32;
     let h0 = octile(start.0 as i64, start.1 as i64, gi, gj);
-    buffers.nodes[s] = Node::new(0, open, 0);
+    buffers.nodes[s] = Node::new(generation, 0, 0);
     buffers.open.push(key(h0, h0, s));
     let mut poll = Poll::new();
-    // A key is stale when its node is closed or was reached again at a lower `g` (the key's
-    // `g` is its `f - h`); a stale key would be skipped when popped, so the queue may drop it.
+    // A key is live when its node is open at the key's `g` (its `f - h`); any other key is
+    // stale (its node closed, or reached again at a lower `g`) and would be skipped when
+    // popped, so the queue may drop it.
     loop {
         let nodes = &buffers.nodes;
-        let live = |key: u128| {
-            let node = nodes[key as u32 as usize];
-            node.stamp() == open && node.g() == g_of(key)
-        };
+        let live = |key: u128| nodes[key as u32 as usize].open_at(generation, g_of(key));
         let Some(top) = buffers.open.pop(live) else {
             break;
         };
         if poll.stop() {
             return None;
         }
-        let k = (top as u32) as usize;
+        let (k, g) = ((top as u32) as usize, g_of(top));
         let node = buffers.nodes[k];
-        if node.stamp() == closed {
+        if !node.open_at(generation, g) {
             continue;
         }
-        buffers.nodes[k] = Node::new(node.g(), closed, node.dir());
+        buffers.nodes[k] = node.closed();
         buffers.expansions += 1;
         if k == t {
-            return Some(reconstruct(lattice, buffers, s, t));
+            return Some(reconstruct(lattice, buffers, s, t, g));
         }
-        let g = node.g();
         // u32 division: indices and columns stay below 2^27.
         let (ci, cj) = ((k as u32 % cols) as i64, (k as u32 / cols) as i64);
         let mut mask = improvable(
@@ -167,15 +180,17 @@ pub fn grid_search(
             k,
             lattice.moves(k),
             &offsets,
-            g,
-            (open, closed),
+            [
+                Node::bound(generation, g + STRAIGHT),
+                Node::bound(generation, g + DIAGONAL),
+            ],
         );
         while mask != 0 {
             let d = mask.trailing_zeros() as usize;
             mask &= mask - 1;
             let n = k.wrapping_add_signed(offsets[d]);
             let ng = g + COST[d];
-            buffers.nodes[n] = Node::new(ng, open, d);
+            buffers.nodes[n] = Node::new(generation, ng, d);
             let (di, dj) = DIRECTIONS[d];
             let h = octile(ci + di, cj + dj, gi, gj);
             buffers.open.push(key(ng + h, h, n));
@@ -184,31 +199,22 @@ pub fn grid_search(
     None
 }
 
-/// The moves of `moves` (a move mask of cell `k`) whose target a move from `k` at cost `g`
-/// improves: neither closed nor open with a `g` at most the move's. `stamps` are the current
-/// `(open, closed)` generation stamps. The eight neighbour states are read first, with no
-/// branch on their values, so their loads overlap; the decisions are those of testing each
-/// move in turn, since the eight targets are distinct cells.
+/// The moves of `moves` (a move mask of cell `k`) whose target the move improves: whose state
+/// is above `bounds[d % 2]`, the [`Node::bound`] of the move's `g` (straight, diagonal). The
+/// eight neighbour states are read first, with no branch on their values, so their loads
+/// overlap; the decisions are those of testing each move in turn, since the eight targets are
+/// distinct cells.
 #[inline(always)]
-fn improvable(
-    nodes: &[Node],
-    k: usize,
-    moves: u8,
-    offsets: &[isize; 8],
-    g: u64,
-    (open, closed): (u32, u32),
-) -> u8 {
-    // An index outside the grid (a border cell's offset) reads as a state that never improves;
+fn improvable(nodes: &[Node], k: usize, moves: u8, offsets: &[isize; 8], bounds: [u64; 2]) -> u8 {
+    // An index outside the grid (a border cell's offset) reads as 0, which never improves;
     // its move bit is clear anyway.
-    let states: [Node; 8] = std::array::from_fn(|d| {
+    let states: [u64; 8] = std::array::from_fn(|d| {
         let n = k.wrapping_add_signed(offsets[d]);
-        nodes.get(n).copied().unwrap_or(Node::new(0, closed, 0))
+        nodes.get(n).map_or(0, |node| node.0)
     });
     let mut better = 0u8;
-    for (d, next) in states.iter().enumerate() {
-        let stamp = next.stamp();
-        let skip = stamp == closed || (stamp == open && next.g() <= g + COST[d]);
-        better |= u8::from(!skip) << d;
+    for (d, &state) in states.iter().enumerate() {
+        better |= u8::from(state > bounds[d % 2]) << d;
     }
     better & moves
 }
@@ -219,6 +225,7 @@ fn reconstruct(
     buffers: &SearchBuffers,
     s: usize,
     t: usize,
+    g: u64,
 ) -> (f64, Vec<(usize, usize)>) {
     let offsets = lattice.offsets();
     let (mut straight, mut diagonal) = (0u64, 0u64);
@@ -235,10 +242,7 @@ fn reconstruct(
         cells.push(lattice.cell_of(k));
     }
     cells.reverse();
-    debug_assert_eq!(
-        buffers.nodes[t].g(),
-        straight * STRAIGHT + diagonal * DIAGONAL
-    );
+    debug_assert_eq!(g, straight * STRAIGHT + diagonal * DIAGONAL);
     let cost = (straight as f64 + diagonal as f64 * std::f64::consts::SQRT_2) * lattice.cell_size();
     (cost, cells)
 }
@@ -273,6 +277,8 @@ mod tests {
         let mut buf = SearchBuffers::new();
         grid_search(&lattice, (0, 0), (3, 3), &mut buf).expect("open");
         buf.generation = STAMP_MASK as u32 - 3;
+        // The first search's nodes carry generation 1's tag, the largest, so the generations
+        // up to the wrap read them as untouched; then the wrap resets every node.
         for _ in 0..3 {
             let (cost, _) = grid_search(&lattice, (3, 0), (0, 3), &mut buf).expect("open");
             assert!((cost - 3.0 * std::f64::consts::SQRT_2).abs() < 1e-12);
