@@ -137,10 +137,23 @@ impl OpenList {
         // The emptied stack's allocation becomes the bucket's.
         let spare = std::mem::take(&mut self.stack);
         self.stack = std::mem::replace(&mut self.buckets[found], spare);
-        self.stack.retain(|&k| live(!k));
+        retain_live(&mut self.stack, live);
         sort_keys(&mut self.stack, &mut self.narrow);
         Some(())
     }
+}
+
+/// Keeps the keys of `stack` (bit-inverted) that pass `live`, in order. Branch-free: every key
+/// is copied down and the write position advances only for a live one, so the loads `live`
+/// makes for successive keys overlap instead of waiting behind a mispredicted branch.
+fn retain_live(stack: &mut Vec<u128>, live: &mut impl FnMut(u128) -> bool) {
+    let mut kept = 0;
+    for read in 0..stack.len() {
+        let k = stack[read];
+        stack[kept] = k;
+        kept += usize::from(live(!k));
+    }
+    stack.truncate(kept);
 }
 
 /// Buckets of at most this many keys are sorted by insertion: a bucket holds a few keys on
