@@ -4,10 +4,15 @@
 //! times 16 far-apart queries per iteration on two 768 x 768 maps, the size of the large
 //! MovingAI game maps (the fixtures hold none that large): a seeded random grid with 20% of the
 //! cells blocked, and the raster of a seeded `rectangles` world of 60 open-room obstacles.
+//! Its pairs are drawn from a seeded walk and kept when a component labelling joins them, so
+//! no search runs outside the timed one; that search is the non-inlined `large_queries`, whose
+//! instructions `valgrind --tool=callgrind --toggle-collect=astar::large_queries` counts
+//! (`--test astar/large768/<map>` runs it once untimed for each map, then once for `<map>`).
 //! That group measures the thread's CPU time ([`benches::cpu_time`]), not wall time, so a
-//! shared machine's other work does not count. Throughput is counted in expansions, so criterion's "elem/s" is expansions per second and
-//! 1e9 / that is the time per expansion in ns. Every fixture's answer is checked once before
-//! it is timed: MovingAI costs against the `.scen` optimum.
+//! shared machine's other work does not count. Throughput is counted in expansions, so
+//! criterion's "elem/s" is expansions per second and 1e9 / that is the time per expansion in
+//! ns. Every fixture's answer is checked once before it is timed: MovingAI costs against the
+//! `.scen` optimum.
 
 use std::hint::black_box;
 use std::path::Path;

@@ -16,8 +16,8 @@
 //!   so with `WIDTH` = 2^15 a key pushed into the current bucket has the popped key's `f` and a
 //!   lower `h`, and lands at or near the top of the stack. Wider buckets hold more keys per sort
 //!   and fewer vectors in flight (fewer cache misses on their ends); 2^15 keeps a bucket's field
-//!   offsets within the 64 bits of the narrow sort ([`sort_keys`]) on 768 x 768 maps, where
-//!   2^17 was measured slower.
+//!   offsets within the 64 bits of the narrow sort ([`sort_keys`]) on 768 x 768 maps; 2^16 and
+//!   2^17 measure no faster there.
 //! - Dropping: the search passes a test that a key is stale (its node closed or reached again
 //!   at a lower `g`). Such a key would be skipped when popped; dropping it before the sort
 //!   shrinks the sort and the pops, and batches the node loads of a whole bucket.
@@ -156,8 +156,8 @@ fn retain_live(stack: &mut Vec<u128>, live: &mut impl FnMut(u128) -> bool) {
     stack.truncate(kept);
 }
 
-/// Buckets of at most this many keys are sorted by insertion: a bucket holds a few keys on
-/// average, and for those the passes of the narrow sort cost more than they save.
+/// Buckets of at most this many keys are sorted by insertion on the whole key, skipping the
+/// three passes of the narrow sort, which cost more than they save on so few keys.
 const SMALL: usize = 16;
 
 /// Sorts `keys` ascending by insertion.
