@@ -214,11 +214,9 @@ mod tests {
         let mut vis = Visibility::new(&world);
         let m = Model::new(&world);
         let c = Corners::new(&world, &m, &mut vis);
-        let inner = c
-            .of(0)
-            .iter()
-            .find(|v| v.pos == Point::new(6.0, 6.0))
-            .unwrap();
+        let vertex_at =
+            |x: f64, y: f64| *c.of(0).iter().find(|v| v.pos == Point::new(x, y)).unwrap();
+        let inner = vertex_at(6.0, 6.0);
         assert_eq!(inner.node, NONE);
         assert_eq!(c.region_of[0], c.region_of[1]);
         assert_ne!(c.region_of[0], c.region_of[2]);
@@ -230,11 +228,7 @@ mod tests {
         );
         let n = c.of(2)[0].node;
         assert_eq!(c.owners(n).collect::<Vec<_>>(), vec![2]);
-        let outer = c
-            .of(0)
-            .iter()
-            .find(|v| v.pos == Point::new(2.0, 2.0))
-            .unwrap();
+        let outer = vertex_at(2.0, 2.0);
         assert_ne!(outer.node, NONE);
         assert!(outer.is_own_tangent(Vector::new(1.0, -1.0)));
         assert!(!outer.is_own_tangent(Vector::new(1.0, 1.0)));
