@@ -3,10 +3,9 @@
 //! says blocked.
 //!
 //! The raster is conservative (a cell is blocked when its open square meets an obstacle's
-//! interior), so a segment the walk finds clear is free in the exact world; a segment it finds
-//! blocked meets, in the regions the walk lists, every obstacle it could enter, and the exact
-//! predicate then decides it. The regions listed are what the corner search generates corners
-//! from.
+//! interior), so a segment the walk finds clear is free in the exact world; the walk stops at
+//! the first blocked cell, and the exact predicate then decides the segment, naming the
+//! obstacle whose edge it crosses first: the corner search generates that obstacle's region.
 
 use crate::heightmap::model::{Model, Scan};
 use crate::planner::Counters;
@@ -17,8 +16,8 @@ use scenarios::{Point, World};
 /// Reusable state of the two-stage segment test.
 #[derive(Debug, Clone)]
 pub struct Segments {
-    /// The raster walk; after [`Segments::clear`] its `met` lists the regions met in order.
-    pub scan: Scan,
+    /// The raster walk.
+    scan: Scan,
     vis: Visibility,
     /// How many obstacles the world has (edge owners from here on are the border).
     obstacles: u32,
@@ -64,9 +63,8 @@ impl Segments {
     }
 
     /// True when the segment `a -> b` lies in the exact free space. Contract: `a` and `b` are
-    /// free points. The raster walk runs over the whole segment, so `scan.met` then lists every
-    /// region it meets (empty when the raster alone cleared it). Counts one segment check and
-    /// the cells walked.
+    /// free points. Counts one segment check and the cells walked (up to the first blocked
+    /// cell).
     pub fn clear(&mut self, m: &Model, a: Point, b: Point, ends: Ends, k: &mut Counters) -> bool {
         self.test(m, a, b, ends, k) == Verdict::Clear
     }
