@@ -16,11 +16,11 @@
 use crate::heightmap::model::Model;
 use crate::heightmap::supercover::Occupancy;
 use crate::visgraph::node::{Node, convex_nodes};
-use crate::visgraph::sectors::{cross, strictly_inside};
+use crate::visgraph::sectors::cross;
 use crate::visgraph::visibility::Visibility;
 use scenarios::{Point, Vector, World};
 
-/// No node, or no covering obstacle.
+/// No node, or no region.
 pub const NONE: u32 = u32::MAX;
 
 /// One obstacle vertex.
@@ -39,8 +39,13 @@ impl Vertex {
     /// True when the line through this vertex with direction `r` keeps its own obstacle on one
     /// side there (it is a tangent point of its obstacle for that line).
     pub fn is_own_tangent(&self, r: Vector) -> bool {
-        self.own
-            .is_some_and(|(c1, c2)| !strictly_inside(c1, c2, r) && !strictly_inside(c1, c2, -r))
+        self.own.is_some_and(|hull| {
+            let own = Node {
+                pos: self.pos,
+                hull,
+            };
+            own.is_tangent(r)
+        })
     }
 }
 

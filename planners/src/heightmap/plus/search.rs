@@ -9,6 +9,7 @@ use crate::cancel;
 use crate::heightmap::model::{Marks, Model};
 use crate::planner::Counters;
 use crate::visgraph::node::Node;
+use crate::visgraph::sectors::cross;
 use scenarios::{Point, Vector};
 
 use super::CHECK_BUDGET;
@@ -405,10 +406,6 @@ impl Search {
         out.reverse();
         out
     }
-}
-
-fn cross(a: Vector, b: Vector) -> f64 {
-    a.x * b.y - a.y * b.x
 }
 
 fn length(path: &[Point]) -> f64 {
