@@ -224,18 +224,24 @@ impl<'w> Validator<'w> {
             }
         }
         for k in 1..path.len().saturating_sub(1) {
-            let (prev, here, next) = (path[k - 1], path[k], path[k + 1]);
             // A waypoint ending a segment in free cells has no edge listed near it.
             scratch.edges_near = !(free[k - 1] || free[k]);
-            if (here - prev).norm() > 0.0
-                && (next - here).norm() > 0.0
-                && self.gap_at(here, prev, next, &mut scratch)
-            {
-                return Err(format!(
-                    "turns through a zero-width gap at waypoint {k} {}",
-                    fmt(here)
-                ));
-            }
+            self.check_turn(path, k, &mut scratch)?;
+        }
+        Ok(())
+    }
+
+    /// Checks that `path` does not turn through a zero-width gap at interior waypoint `k`.
+    fn check_turn(&self, path: &[Point], k: usize, scratch: &mut Scratch) -> Result<(), String> {
+        let (prev, here, next) = (path[k - 1], path[k], path[k + 1]);
+        if (here - prev).norm() > 0.0
+            && (next - here).norm() > 0.0
+            && self.gap_at(here, prev, next, scratch)
+        {
+            return Err(format!(
+                "turns through a zero-width gap at waypoint {k} {}",
+                fmt(here)
+            ));
         }
         Ok(())
     }
@@ -1416,16 +1422,7 @@ mod tests {
             v.check_split_segment(pair[0], pair[1], &mut params, &mut scratch)?;
         }
         for k in 1..path.len().saturating_sub(1) {
-            let (prev, here, next) = (path[k - 1], path[k], path[k + 1]);
-            if (here - prev).norm() > 0.0
-                && (next - here).norm() > 0.0
-                && v.gap_at(here, prev, next, &mut scratch)
-            {
-                return Err(format!(
-                    "turns through a zero-width gap at waypoint {k} {}",
-                    fmt(here)
-                ));
-            }
+            v.check_turn(path, k, &mut scratch)?;
         }
         Ok(())
     }
