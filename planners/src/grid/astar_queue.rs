@@ -229,19 +229,23 @@ mod tests {
         ((f as u128) << 80) | ((h as u128) << 32) | node as u128
     }
 
+    /// A seeded xorshift stream: each call returns the next value below its `bound`.
+    fn xorshift(mut state: u64) -> impl FnMut(u64) -> u64 {
+        move |bound| {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state % bound
+        }
+    }
+
     /// Runs searches of monotone pushes and pops on an [`OpenList`] popping with `live` and on
     /// a plain binary heap: each starts from one key, then every pop (of a key `live` accepts,
     /// the others skipped in both) is followed by pushes whose `f` is at least the popped one,
     /// until the lists run out or 20000 pops. Asserts that the pops agree; returns the pops of
     /// each, skipped ones included.
     fn against_a_binary_heap(live: fn(u128) -> bool) -> (usize, usize) {
-        let mut state = 0x9E37_79B9_7F4A_7C15u64;
-        let mut rand = |bound: u64| {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state % bound
-        };
+        let mut rand = xorshift(0x9E37_79B9_7F4A_7C15u64);
         let (mut open, mut plain) = (OpenList::default(), BinaryHeap::new());
         let (mut open_pops, mut plain_pops) = (0, 0);
         for round in 0..3u32 {
@@ -291,13 +295,7 @@ mod tests {
     /// more than 2^64), both order keys as a plain sort does.
     #[test]
     fn sort_keys_matches_a_plain_sort() {
-        let mut state = 0x2545_F491_4F6C_DD1Du64;
-        let mut rand = |bound: u64| {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            state % bound
-        };
+        let mut rand = xorshift(0x2545_F491_4F6C_DD1Du64);
         let mut narrow = Vec::new();
         for case in 0..400u64 {
             let len = rand(70) as usize;
