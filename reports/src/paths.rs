@@ -99,6 +99,52 @@ pub fn read_paths(path: &Path) -> Result<Vec<PathLine>, ReportError> {
 /// a few lines holds only those; blank lines are skipped, and a bad line is an error naming the
 /// file and its 1-based line.
 pub fn for_each_path(path: &Path, mut visit: impl FnMut(PathLine)) -> Result<(), ReportError> {
+    for_each_text(path, |text, at| {
+        visit(PathLine::parse(text).map_err(at)?);
+        Ok(())
+    })
+}
+
+/// A [`PathLine`] without its waypoints, which are skipped unparsed (they are most of a line).
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+pub struct PathHead {
+    /// Scenario id.
+    pub scenario: String,
+    /// Query index.
+    pub query: usize,
+    /// Planner name.
+    pub planner: String,
+    /// Outcome.
+    pub status: Status,
+    /// Euclidean length, if a path was returned.
+    pub length: Option<f64>,
+}
+
+/// Like [`for_each_path`], handing `visit` each line's [`PathHead`], and its whole
+/// [`PathLine`] only when `wanted` accepts the head.
+pub fn for_each_head(
+    path: &Path,
+    mut wanted: impl FnMut(&PathHead) -> bool,
+    mut visit: impl FnMut(PathHead, Option<PathLine>),
+) -> Result<(), ReportError> {
+    for_each_text(path, |text, at| {
+        let head: PathHead = serde_json::from_str(text).map_err(at)?;
+        let line = if wanted(&head) {
+            Some(PathLine::parse(text).map_err(at)?)
+        } else {
+            None
+        };
+        visit(head, line);
+        Ok(())
+    })
+}
+
+/// Hands `visit` each non-blank line of `path` without its newline, with a function that turns
+/// a parse error into one naming the file and the line.
+fn for_each_text(
+    path: &Path,
+    mut visit: impl FnMut(&str, &dyn Fn(serde_json::Error) -> ReportError) -> Result<(), ReportError>,
+) -> Result<(), ReportError> {
     use std::io::BufRead;
     let file = std::fs::File::open(path).map_err(|e| ReportError::io(path, "cannot read", e))?;
     let mut reader = std::io::BufReader::new(file);
@@ -114,12 +160,12 @@ pub fn for_each_path(path: &Path, mut visit: impl FnMut(PathLine)) -> Result<(),
         if text.trim().is_empty() {
             continue;
         }
-        let line = PathLine::parse(text.trim_end()).map_err(|e| ReportError::Parse {
+        let at = |e: serde_json::Error| ReportError::Parse {
             file: path.display().to_string(),
             line: k,
             message: e.to_string(),
-        })?;
-        visit(line);
+        };
+        visit(text.trim_end(), &at)?;
     }
     Ok(())
 }
@@ -184,5 +230,40 @@ mod tests {
         assert!(text.contains("[[null,1.0]]"), "{text}");
         let back = PathLine::parse(text.trim_end()).unwrap();
         assert!(back.path[0].x.is_nan() && back.path[0].y == 1.0);
+    }
+
+    #[test]
+    fn heads_skip_the_waypoints_and_wanted_lines_come_whole() {
+        let dir = std::env::temp_dir().join(format!("pathbench-heads-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let file = dir.join("paths.jsonl");
+        let text = concat!(
+            r#"{"scenario":"m-1","query":0,"planner":"astar","status":"ok","length":2.5,"path":[[0,0],[1.5,2]]}"#,
+            "\n",
+            r#"{"scenario":"m-1","query":1,"planner":"astar","status":"ok","length":1.0,"path":[[0,0],[1,0]]}"#,
+            "\n\n{oops\n"
+        );
+        std::fs::write(&file, text).unwrap();
+        let mut seen = Vec::new();
+        let err = for_each_head(
+            &file,
+            |h| h.query == 1,
+            |h, line| seen.push((h.query, h.length, line.map(|l| l.path))),
+        )
+        .unwrap_err()
+        .to_string();
+        assert_eq!(
+            seen,
+            vec![
+                (0, Some(2.5), None),
+                (
+                    1,
+                    Some(1.0),
+                    Some(vec![Point::new(0.0, 0.0), Point::new(1.0, 0.0)])
+                ),
+            ]
+        );
+        assert!(err.contains("paths.jsonl:4:"), "{err}");
+        std::fs::remove_dir_all(&dir).unwrap();
     }
 }

@@ -15,7 +15,7 @@ use std::path::Path;
 
 use crate::error::ReportError;
 use crate::gallery::{GalleryItem, draw_gallery};
-use crate::paths::{PathLine, for_each_path};
+use crate::paths::{PathLine, for_each_head};
 use crate::record::{RunRecord, read_runs};
 use crate::run_folder::{Manifest, manifest_file, scenario_file};
 use crate::{failures, html, maps, paired, plots, summary};
@@ -177,20 +177,28 @@ fn gallery_items(
     paths_file: &Path,
     shade: Shading<'_>,
 ) -> Result<Vec<GalleryItem>, ReportError> {
+    // Two passes over the heads: which pairs have paths, then the chosen pairs' whole lines.
     let mut with_paths: BTreeSet<PairKey> = BTreeSet::new();
-    for_each_path(paths_file, |l| {
-        with_paths.insert((l.scenario, l.query));
-    })?;
+    for_each_head(
+        paths_file,
+        |_| false,
+        |h, _| {
+            with_paths.insert((h.scenario, h.query));
+        },
+    )?;
     let chosen = select_gallery(records, &with_paths);
     drop(with_paths);
-    let wanted: BTreeSet<&PairKey> = chosen.iter().collect();
+    let wanted: BTreeSet<(&str, usize)> = chosen.iter().map(|(s, q)| (s.as_str(), *q)).collect();
     let mut groups: BTreeMap<PairKey, Vec<PathLine>> = BTreeMap::new();
-    for_each_path(paths_file, |l| {
-        let key = (l.scenario.clone(), l.query);
-        if wanted.contains(&key) {
-            groups.entry(key).or_default().push(l);
-        }
-    })?;
+    for_each_head(
+        paths_file,
+        |h| wanted.contains(&(h.scenario.as_str(), h.query)),
+        |h, line| {
+            if let Some(l) = line {
+                groups.entry((h.scenario, h.query)).or_default().push(l);
+            }
+        },
+    )?;
     let planners = plots::planner_names(records);
     let mut items = Vec::new();
     for key in chosen {

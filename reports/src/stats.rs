@@ -70,24 +70,113 @@ pub fn max(values: &[f64]) -> Option<f64> {
 
 /// A seeded percentile bootstrap 95% interval of the median of `values`: `resamples` resamples
 /// with replacement (a PCG stream from `seed`, so a report is the same every time it is drawn),
-/// the 2.5% and 97.5% quantiles of their medians. `None` for an empty sample.
+/// the 2.5% and 97.5% quantiles of their medians. `None` for an empty sample, or when a
+/// resample holds only NaNs.
+///
+/// A resample is kept as counts per rank of the sorted sample, and its median read off the
+/// running count: linear per resample instead of a sort, and the same order statistics, so
+/// the same bits as sorting each resample ([`median`]).
 pub fn bootstrap_median_ci(values: &[f64], resamples: usize, seed: u64) -> Option<(f64, f64)> {
     use rand_core::{Rng, SeedableRng};
     if values.is_empty() || resamples == 0 {
         return None;
     }
+    let ranked = Ranked::new(values);
     let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(seed);
-    let n = values.len() as u64;
-    let mut sample = vec![0.0; values.len()];
+    let n = Modulus::new(values.len() as u64);
+    let mut counts = vec![0u32; ranked.sorted.len()];
     let mut medians = Vec::with_capacity(resamples);
     for _ in 0..resamples {
-        for slot in sample.iter_mut() {
+        counts.fill(0);
+        let mut kept = 0;
+        for _ in 0..values.len() {
             // Modulo bias is below n / 2^64: nothing at report sizes.
-            *slot = values[(rng.next_u64() % n) as usize];
+            let rank = ranked.rank[n.of(rng.next_u64()) as usize];
+            if rank != Ranked::NAN {
+                counts[rank as usize] += 1;
+                kept += 1;
+            }
         }
-        medians.push(median(&sample)?);
+        medians.push(ranked.median(&counts, kept)?);
     }
     Some((quantile(&medians, 0.025)?, quantile(&medians, 0.975)?))
+}
+
+/// `a % d` for a fixed `d` by multiplications (Lemire, Kaser and Kurz, "Faster remainder by
+/// direct computation", 2019): with `m = ceil(2^128 / d)`, the remainder is the high 64 bits of
+/// `(m a mod 2^128) d`, exact for every 64-bit `a`. A division costs several times more, and the
+/// bootstrap takes one remainder per value drawn.
+#[derive(Debug, Clone, Copy)]
+struct Modulus {
+    d: u64,
+    /// `ceil(2^128 / d)`; 0 for `d = 1`, where it does not fit and every remainder is 0.
+    m: u128,
+}
+
+impl Modulus {
+    /// `d` at least 1.
+    fn new(d: u64) -> Self {
+        let m = if d == 1 {
+            0
+        } else {
+            u128::MAX / u128::from(d) + 1
+        };
+        Modulus { d, m }
+    }
+
+    fn of(self, a: u64) -> u64 {
+        let low = self.m.wrapping_mul(u128::from(a));
+        let d = u128::from(self.d);
+        let carry = ((low as u64 as u128) * d) >> 64;
+        (((low >> 64) * d + carry) >> 64) as u64
+    }
+}
+
+/// A sample's non-NaN values sorted, and each value's position among them.
+struct Ranked {
+    sorted: Vec<f64>,
+    /// Per input value, its index in `sorted`, or [`Ranked::NAN`].
+    rank: Vec<u32>,
+}
+
+impl Ranked {
+    const NAN: u32 = u32::MAX;
+
+    fn new(values: &[f64]) -> Self {
+        let mut order: Vec<u32> = (0..values.len() as u32)
+            .filter(|&i| !values[i as usize].is_nan())
+            .collect();
+        order.sort_by(|&a, &b| values[a as usize].total_cmp(&values[b as usize]));
+        let mut rank = vec![Self::NAN; values.len()];
+        for (r, &i) in order.iter().enumerate() {
+            rank[i as usize] = r as u32;
+        }
+        let sorted = order.iter().map(|&i| values[i as usize]).collect();
+        Ranked { sorted, rank }
+    }
+
+    /// The type-7 median of the resample that holds `counts[r]` copies of `sorted[r]`,
+    /// `kept` values in all; `None` when `kept` is 0.
+    fn median(&self, counts: &[u32], kept: usize) -> Option<f64> {
+        if kept == 0 {
+            return None;
+        }
+        let h = 0.5 * (kept - 1) as f64;
+        let lo = h.floor() as usize;
+        let hi = (lo + 1).min(kept - 1);
+        let (mut x_lo, mut seen) = (None, 0usize);
+        for (r, &c) in counts.iter().enumerate() {
+            seen += c as usize;
+            if x_lo.is_none() && seen > lo {
+                x_lo = Some(self.sorted[r]);
+            }
+            if seen > hi {
+                let (a, b) = (x_lo?, self.sorted[r]);
+                return Some(a + (h - lo as f64) * (b - a));
+            }
+        }
+        None
+    }
 }
 
 /// The Wilson score 95% interval `(lo, hi)` for `successes` out of `n` trials. `successes` is
@@ -138,6 +227,87 @@ mod tests {
         assert_eq!(bootstrap_median_ci(&values, 1000, 7), Some((lo, hi)));
         assert_eq!(bootstrap_median_ci(&[2.0], 10, 1), Some((2.0, 2.0)));
         assert_eq!(bootstrap_median_ci(&[], 10, 1), None);
+    }
+
+    /// The bootstrap as defined: every resample sorted ([`median`]).
+    fn bootstrap_by_sorting(values: &[f64], resamples: usize, seed: u64) -> Option<(f64, f64)> {
+        use rand_core::{Rng, SeedableRng};
+        let mut rng = rand_pcg::Pcg64Mcg::seed_from_u64(seed);
+        let n = values.len() as u64;
+        let mut medians = Vec::new();
+        for _ in 0..resamples {
+            let sample: Vec<f64> = (0..values.len())
+                .map(|_| values[(rng.next_u64() % n) as usize])
+                .collect();
+            medians.push(median(&sample)?);
+        }
+        Some((quantile(&medians, 0.025)?, quantile(&medians, 0.975)?))
+    }
+
+    #[test]
+    fn the_modulus_by_multiplication_equals_the_remainder() {
+        let mut x = 0x2545_f491_4f6c_dd1d_u64;
+        for d in [
+            1,
+            2,
+            3,
+            7,
+            10,
+            64,
+            1000,
+            1023,
+            4097,
+            u32::MAX as u64,
+            u64::MAX / 3,
+            u64::MAX,
+        ] {
+            let m = Modulus::new(d);
+            for a in [0, 1, d - 1, d, d.wrapping_add(1), u64::MAX, u64::MAX - 1] {
+                assert_eq!(m.of(a), a % d, "{a} % {d}");
+            }
+            for _ in 0..10_000 {
+                x ^= x << 13;
+                x ^= x >> 7;
+                x ^= x << 17;
+                assert_eq!(m.of(x), x % d, "{x} % {d}");
+            }
+        }
+    }
+
+    #[test]
+    fn the_bootstrap_equals_sorting_every_resample() {
+        let mut x = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut next = move || {
+            x ^= x << 13;
+            x ^= x >> 7;
+            x ^= x << 17;
+            x
+        };
+        for len in [1, 2, 3, 10, 101, 1000] {
+            // Continuous values, heavy ties, signed zeros and a few NaNs.
+            let samples: [Vec<f64>; 3] = [
+                (0..len)
+                    .map(|_| (next() % 1_000_000) as f64 / 7.0)
+                    .collect(),
+                (0..len).map(|_| (next() % 4) as f64).collect(),
+                (0..len)
+                    .map(|i| match next() % 5 {
+                        0 if i > 0 => f64::NAN,
+                        1 => -0.0,
+                        2 => 0.0,
+                        _ => (next() % 100) as f64 - 50.0,
+                    })
+                    .collect(),
+            ];
+            for values in &samples {
+                for seed in [1, 7] {
+                    let fast = bootstrap_median_ci(values, 200, seed);
+                    let plain = bootstrap_by_sorting(values, 200, seed);
+                    let bits = |c: Option<(f64, f64)>| c.map(|(a, b)| (a.to_bits(), b.to_bits()));
+                    assert_eq!(bits(fast), bits(plain), "len {len} seed {seed}");
+                }
+            }
+        }
     }
 
     fn close(a: f64, b: f64) -> bool {
