@@ -264,11 +264,12 @@ fn merge_paths(
         }
         all.extend(read_path_lines(&path).map_err(|e| Error::io(&path, "cannot read", e))?);
     }
-    let mut lines: Vec<((String, usize, usize), String)> = committed_lines(all, keys)
+    type Order = (String, usize, usize, Option<u64>);
+    let mut lines: Vec<(Order, String)> = committed_lines(all, keys)
         .into_iter()
         .map(|(p, line)| {
             let rank = order.get(p.planner.as_str()).copied().unwrap_or(usize::MAX);
-            ((p.scenario, p.query, rank), line)
+            ((p.scenario, p.query, rank, p.seed_run), line)
         })
         .collect();
     lines.sort();

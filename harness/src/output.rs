@@ -214,6 +214,7 @@ pub fn path_line(record: &RunRecord, path: Option<&[Point]>) -> PathLine {
         status: record.status,
         length: record.length,
         path: path.unwrap_or(&[]).to_vec(),
+        seed_run: record.seed_run,
     }
 }
 
@@ -467,6 +468,38 @@ mod tests {
                 .all(|l| l.contains("\"p:time=0.1,seed=1\",1,")),
             "{text}"
         );
+    }
+
+    #[test]
+    fn repair_keeps_the_path_line_of_every_seeded_run() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut sink = RecordSink::open(dir.path()).unwrap();
+        let mut rec: RunRecord = serde_json::from_value(serde_json::json!({
+            "scenario": "s", "family": "f", "obstacles": 1, "cell_size": 1.0, "seed": 1,
+            "query": 0, "planner": "p", "status": "ok", "reason": "",
+            "length": 1.0, "optimal": null, "ratio": null, "waypoints": 2, "turning": null,
+            "clearance": null, "model_ns": 0, "query_ns": 0, "model_mean_ns": 0,
+            "query_mean_ns": 0, "repeats": 0, "expansions": 0, "segment_checks": 0,
+            "obstacles_handled": 0, "corner_points": 0, "cells_walked": 0, "peak_bytes": null,
+            "scen_optimal": null, "calibration_ns": 0, "seed_run": 1
+        }))
+        .unwrap();
+        let path = [Point::new(0.0, 0.0), Point::new(1.0, 0.0)];
+        sink.write(&rec, Some(&path)).unwrap();
+        rec.seed_run = Some(2);
+        sink.write(&rec, Some(&path)).unwrap();
+        drop(sink);
+        let file = dir.path().join("paths.jsonl");
+        let mut text = std::fs::read_to_string(&file).unwrap();
+        text.push_str("{\"scenario\":\"s\",\"qu");
+        std::fs::write(&file, &text).unwrap();
+        repair(dir.path()).unwrap();
+        let seeds: Vec<Option<u64>> = read_path_lines(&file)
+            .unwrap()
+            .iter()
+            .map(|l| PathLine::parse(l).unwrap().seed_run)
+            .collect();
+        assert_eq!(seeds, [Some(1), Some(2)]);
     }
 
     #[test]

@@ -96,8 +96,9 @@ impl Reference {
     }
 }
 
-/// A set of `(scenario, query, planner)` keys already recorded.
-pub type DoneSet = HashSet<(String, usize, String)>;
+/// The keys of the runs already recorded ([`RunRecord::key`]: a randomised planner's seeded
+/// runs are distinct runs).
+pub type DoneSet = HashSet<reports::record::RunKey>;
 
 /// Runs planners on sweep items.
 pub struct Runner {
@@ -134,25 +135,30 @@ impl Runner {
     pub fn pending_of(&self, id: &str, queries: usize) -> usize {
         self.planners
             .iter()
-            .map(|p| self.pending_in(id, queries, p.name()).len() * self.runs_of(p.as_ref()))
+            .flat_map(|p| {
+                self.runs_of(p)
+                    .into_iter()
+                    .map(|(seed, _)| self.pending_in(id, queries, p.name(), seed).len())
+            })
             .sum()
     }
 
-    /// Rows per query of `planner`: `repeats` seeded runs (at least one) for a randomised
-    /// planner ([`Planner::seeded`]), one row of timed repeats for a deterministic one.
-    fn runs_of(&self, planner: &dyn Planner) -> usize {
-        match planner.seeded(0) {
-            Some(_) => self.repeats.max(1) as usize,
-            None => 1,
+    /// The runs of `planner` per query, each a row: `repeats` seeded runs (at least one) for a
+    /// randomised planner ([`Planner::seeded`]), with their seeds; one run of timed repeats,
+    /// without a seed, for a deterministic one.
+    fn runs_of(&self, planner: &Arc<dyn Planner>) -> Vec<(Option<u64>, Arc<dyn Planner>)> {
+        if planner.seeded(0).is_none() {
+            return vec![(None, planner.clone())];
         }
+        (0..self.repeats.max(1))
+            .map_while(|run| planner.seeded(run))
+            .map(|(seed, seeded)| (Some(seed), seeded))
+            .collect()
     }
 
-    fn pending_queries(&self, item: &SweepItem, planner: &str) -> Vec<usize> {
-        self.pending_in(&item.scenario.id, item.scenario.queries.len(), planner)
-    }
-
-    /// The queries of scenario `id` (of `queries`) that `planner` has not recorded.
-    fn pending_in(&self, id: &str, queries: usize, planner: &str) -> Vec<usize> {
+    /// The queries of scenario `id` (of `queries`) whose run of `planner` with `seed` is not
+    /// recorded.
+    fn pending_in(&self, id: &str, queries: usize, planner: &str, seed: Option<u64>) -> Vec<usize> {
         if self.done.is_empty() {
             return (0..queries).collect();
         }
@@ -160,7 +166,7 @@ impl Runner {
             .filter(|&q| {
                 !self
                     .done
-                    .contains(&(id.to_string(), q, planner.to_string()))
+                    .contains(&(id.to_string(), q, planner.to_string(), seed))
             })
             .collect()
     }
@@ -180,10 +186,7 @@ impl Runner {
             if self.stop.load(Ordering::SeqCst) {
                 return;
             }
-            let pending = self.pending_queries(item, planner.name());
-            if pending.is_empty() {
-                continue;
-            }
+            let runs = self.runs_of(planner);
             let validator = match planner.precision() {
                 Precision::F64 => &validator,
                 Precision::F32 => {
@@ -204,31 +207,28 @@ impl Runner {
                     && scen_checked(item, planner.name(), self.reference.name()),
                 seed_run: None,
             };
-            let (runnable, unreachable): (Vec<usize>, Vec<usize>) =
-                pending.iter().partition(|&&q| blocked[q].is_none());
-            for q in unreachable {
-                let why = blocked[q].as_deref().unwrap_or_default();
-                sink(ctx.bare(q, Status::Unsolvable, why, Timing::default()));
-            }
-            if runnable.is_empty() {
-                continue;
-            }
-            if planner.seeded(0).is_none() {
-                self.run_planner(&ctx, planner, &world, &runnable, sink);
-                continue;
-            }
-            // A randomised planner: each repeat is an independent seeded run and a row of its
-            // own, timed by its single call.
-            ctx.repeats = 0;
-            for run in 0..self.repeats.max(1) {
+            for (seed, run) in runs {
                 if self.stop.load(Ordering::SeqCst) {
                     return;
                 }
-                let Some((seed, seeded)) = planner.seeded(run) else {
-                    break;
-                };
-                ctx.seed_run = Some(seed);
-                self.run_planner(&ctx, &seeded, &world, &runnable, sink);
+                // A randomised planner's repeat is an independent seeded run and a row of its
+                // own, timed by its single call; an unsolvable query is a row of each run.
+                if seed.is_some() {
+                    ctx.repeats = 0;
+                }
+                ctx.seed_run = seed;
+                let id = &item.scenario.id;
+                let pending =
+                    self.pending_in(id, item.scenario.queries.len(), planner.name(), seed);
+                let (runnable, unreachable): (Vec<usize>, Vec<usize>) =
+                    pending.iter().partition(|&&q| blocked[q].is_none());
+                for q in unreachable {
+                    let why = blocked[q].as_deref().unwrap_or_default();
+                    sink(ctx.bare(q, Status::Unsolvable, why, Timing::default()));
+                }
+                if !runnable.is_empty() {
+                    self.run_planner(&ctx, &run, &world, &runnable, sink);
+                }
             }
         }
     }
@@ -904,6 +904,29 @@ mod tests {
             assert_eq!(o.record.time_first_s, Some(seed as f64 * 1e-9));
             assert_eq!(o.progress, [(0.5, 2.0), (1.0, 1.0)]);
         }
+    }
+
+    #[test]
+    fn a_resumed_randomised_planner_runs_only_its_missing_seeds() {
+        let mut runner = runner(Some(Duration::from_secs(5)));
+        runner.reference = Arc::new(VisGraph);
+        runner.planners = vec![Arc::new(Dice(None))];
+        runner.repeats = 3;
+        let done = |q: usize, seed: u64| ("open".to_string(), q, "dice".to_string(), Some(seed));
+        runner.done = [done(0, 10), done(0, 11), done(2, 12)].into();
+        assert_eq!(runner.pending(&item()), 9);
+        let out = Mutex::new(Vec::new());
+        runner.run_item(&item(), &|o| out.lock().unwrap().push(o));
+        let mut ran: Vec<_> = out
+            .into_inner()
+            .unwrap()
+            .iter()
+            .map(|o| (o.record.query, o.record.seed_run.unwrap()))
+            .collect();
+        ran.sort();
+        let owed = [(0, 12), (1, 10), (1, 11), (1, 12), (2, 10), (2, 11)];
+        assert_eq!(ran[..6], owed);
+        assert_eq!(ran[6..], [(3, 10), (3, 11), (3, 12)]);
     }
 
     #[test]

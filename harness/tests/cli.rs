@@ -43,7 +43,7 @@ fn deterministic(r: &RunRecord) -> String {
     format!("{r:?}")
 }
 
-fn keyed(dir: &Path) -> BTreeMap<(String, usize, String), String> {
+fn keyed(dir: &Path) -> BTreeMap<reports::record::RunKey, String> {
     read_runs(&dir.join("runs.csv"))
         .unwrap()
         .iter()

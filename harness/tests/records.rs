@@ -11,7 +11,7 @@ use reports::{COLUMNS, PathLine, RunRecord};
 use scenarios::Point;
 
 /// A run's `(scenario, query, planner)`.
-type Key = (String, usize, String);
+type Key = reports::record::RunKey;
 
 /// A writer whose shared byte budget runs out: it writes what the budget allows, then fails,
 /// as a process killed (or a disk filled) between two bytes would.

@@ -170,10 +170,7 @@ pub fn compare(
             Some(rc) => run_changes(rb, rc, &mut changes),
             None => changes.push(change(
                 rb,
-                format!(
-                    "{} query {}: missing from the current run",
-                    rb.scenario, rb.query
-                ),
+                format!("{}: missing from the current run", run_label(rb)),
                 true,
             )),
         }
@@ -182,12 +179,7 @@ pub fn compare(
         if !b.contains_key(key) {
             changes.push(change(
                 rc,
-                format!(
-                    "{} query {}: new run ({})",
-                    rc.scenario,
-                    rc.query,
-                    rc.status.name()
-                ),
+                format!("{}: new run ({})", run_label(rc), rc.status.name()),
                 false,
             ));
         }
@@ -197,6 +189,14 @@ pub fn compare(
         times: times(base, cur, time_tolerance),
         changes,
     })
+}
+
+/// `scenario query q`, and `seed s` for a randomised planner's run (each seed is a run).
+fn run_label(r: &RunRecord) -> String {
+    match r.seed_run {
+        Some(seed) => format!("{} query {} seed {seed}", r.scenario, r.query),
+        None => format!("{} query {}", r.scenario, r.query),
+    }
 }
 
 fn change(r: &RunRecord, what: String, worse: bool) -> Change {
@@ -209,7 +209,7 @@ fn change(r: &RunRecord, what: String, worse: bool) -> Change {
 }
 
 fn run_changes(b: &RunRecord, c: &RunRecord, out: &mut Vec<Change>) {
-    let at = format!("{} query {}", b.scenario, b.query);
+    let at = run_label(b);
     if b.status != c.status {
         let broke = matches!(c.status, Status::Invalid | Status::Panic | Status::Timeout);
         let worse = (b.status == Status::Ok) || broke;
@@ -272,7 +272,7 @@ fn length_change(b: Option<f64>, c: Option<f64>) -> Option<(String, bool)> {
     Some((format!("{} -> {}", show(b), show(c)), worse))
 }
 
-type Index = BTreeMap<(String, usize, String), RunRecord>;
+type Index = BTreeMap<crate::record::RunKey, RunRecord>;
 
 fn groups(b: &Index, c: &Index) -> Vec<GroupRow> {
     let mut rows: BTreeMap<(String, String), GroupRow> = BTreeMap::new();
@@ -449,6 +449,34 @@ mod tests {
         assert!(cmp.regressed());
         let cmp = compare(&folder(vec![], 1.0), &folder(vec![], 1.0), 2.0).unwrap();
         assert!(cmp.changes.is_empty());
+    }
+
+    #[test]
+    fn each_seeded_run_is_compared_with_its_own_seed() {
+        let seeded = |seed: u64, length: f64| {
+            let mut r = record("mixed", 10, "ompl-rrtstar", Status::Ok, Some(length), 1_000);
+            r.seed_run = Some(seed);
+            r
+        };
+        let b = vec![seeded(1, 1.2), seeded(2, 1.5)];
+        // Seed 1 got longer; seed 2 is unchanged: one change, and it names its seed.
+        let c = vec![seeded(1, 1.4), seeded(2, 1.5)];
+        let cmp = compare(&folder(b.clone(), 1.0), &folder(c, 1.0), 2.0).unwrap();
+        assert_eq!(cmp.changes.len(), 1, "{:?}", cmp.changes);
+        assert!(
+            cmp.changes[0].what.contains("seed 1: length"),
+            "{:?}",
+            cmp.changes
+        );
+        assert_eq!(cmp.groups[0].runs, (2, 2));
+        // A seed run missing from the current folder is reported as missing.
+        let cmp = compare(&folder(b, 1.0), &folder(vec![seeded(2, 1.5)], 1.0), 2.0).unwrap();
+        assert_eq!(cmp.changes.len(), 1);
+        assert!(
+            cmp.changes[0].what.contains("seed 1: missing"),
+            "{:?}",
+            cmp.changes
+        );
     }
 
     #[test]

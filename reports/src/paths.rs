@@ -1,5 +1,5 @@
 //! `paths.jsonl`: one [`PathLine`] a line, `{"scenario", "query", "planner", "status",
-//! "length", "path": [[x, y], ...]}`. The harness writes it ([`PathLine::to_line`]), reads it
+//! "length", "path": [[x, y], ...]}`, and `"seed_run"` for a randomised planner's run. The harness writes it ([`PathLine::to_line`]), reads it
 //! back when it resumes, repairs or merges a folder ([`PathLine::parse`]), and the reports read
 //! it for the gallery ([`read_paths`]): one struct for all of them.
 
@@ -28,15 +28,23 @@ pub struct PathLine {
     /// `null` (JSON has no NaN) and read back as NaN.
     #[serde(default, with = "waypoints")]
     pub path: Vec<Point>,
+    /// The seed of a randomised planner's run (each is a row of its own); absent for a
+    /// deterministic planner.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seed_run: Option<u64>,
 }
 
-/// The `(scenario, query, planner)` key of a run, as [`crate::RunRecord::key`] gives it.
-pub type RunKey = (String, usize, String);
+pub use crate::record::RunKey;
 
 impl PathLine {
-    /// The line's run key.
+    /// The line's run key, as [`crate::RunRecord::key`] gives it.
     pub fn key(&self) -> RunKey {
-        (self.scenario.clone(), self.query, self.planner.clone())
+        (
+            self.scenario.clone(),
+            self.query,
+            self.planner.clone(),
+            self.seed_run,
+        )
     }
 
     /// The JSON text of the line, newline included.
@@ -205,15 +213,25 @@ mod tests {
             status: Status::Ok,
             length: Some(0.1 + 0.2),
             path: vec![Point::new(0.5, 1.0 / 3.0), Point::new(9.0, 1e-300)],
+            seed_run: None,
         };
         let text = line.to_line();
         assert!(text.ends_with("}\n") && text.lines().count() == 1, "{text}");
         assert!(text.starts_with(r#"{"scenario":"mixed-n10-s1","query":3,"planner":"astar","#));
         assert_eq!(PathLine::parse(text.trim_end()).unwrap(), line);
+        assert!(!text.contains("seed_run"), "{text}");
         assert_eq!(
             line.key(),
-            ("mixed-n10-s1".to_string(), 3, "astar".to_string())
+            ("mixed-n10-s1".to_string(), 3, "astar".to_string(), None)
         );
+        let seeded = PathLine {
+            seed_run: Some(42),
+            ..line
+        };
+        let text = seeded.to_line();
+        assert!(text.contains(r#""seed_run":42"#), "{text}");
+        assert_eq!(PathLine::parse(text.trim_end()).unwrap(), seeded);
+        assert_eq!(seeded.key().3, Some(42));
     }
 
     #[test]
@@ -225,6 +243,7 @@ mod tests {
             status: Status::Invalid,
             length: None,
             path: vec![Point::new(f64::NAN, 1.0)],
+            seed_run: None,
         };
         let text = line.to_line();
         assert!(text.contains("[[null,1.0]]"), "{text}");

@@ -21,8 +21,7 @@ use crate::stats::median;
 /// How close to the optimum "within 5%" is: cost at most this times the optimum.
 pub const WITHIN: f64 = 1.05;
 
-/// A run's key in `progress.csv`: scenario, query, planner, seed of the run.
-pub type RunKey = (String, usize, String, Option<u64>);
+pub use crate::record::RunKey;
 
 /// `progress.csv` of a run folder: per run, its `(seconds, best cost)` samples in time order.
 pub type Progress = BTreeMap<RunKey, Vec<(f64, f64)>>;
@@ -65,9 +64,9 @@ pub fn read_progress(dir: &Path) -> Result<Progress, ReportError> {
     Ok(out)
 }
 
-/// The key of `r`'s progress.
+/// The key of `r`'s progress ([`RunRecord::key`]).
 pub fn key_of(r: &RunRecord) -> RunKey {
-    (r.scenario.clone(), r.query, r.planner.clone(), r.seed_run)
+    r.key()
 }
 
 /// A run's curve: `(seconds, best cost / optimal)` at each improvement; `None` without an

@@ -234,10 +234,19 @@ where
     text.parse().map_err(serde::de::Error::custom)
 }
 
+/// The key that identifies a run within a sweep: scenario, query, planner, and the seed of a
+/// randomised planner's run (`None` for a deterministic planner, whose query has one row).
+pub type RunKey = (String, usize, String, Option<u64>);
+
 impl RunRecord {
-    /// The key that identifies a run within a sweep: `(scenario, query, planner)`.
-    pub fn key(&self) -> (String, usize, String) {
-        (self.scenario.clone(), self.query, self.planner.clone())
+    /// The run's [`RunKey`].
+    pub fn key(&self) -> RunKey {
+        (
+            self.scenario.clone(),
+            self.query,
+            self.planner.clone(),
+            self.seed_run,
+        )
     }
 }
 
