@@ -62,10 +62,15 @@ pub struct ExportArgs {
 pub enum SlurmCommand {
     /// Write DIR/slurm/shards.sbatch (a job array, one shard per task) and
     /// DIR/slurm/merge.sbatch (run once every shard succeeded), and submit both with sbatch.
+    // --shard, --shard-count and --resume are hidden here: the job script sets them, and they
+    // are refused when given.
     #[command(
         after_help = "--out DIR is required: the submission folder (shards in \
-                            DIR/shards/K, the merged run in DIR/merged). --shard, --shard-count \
-                            and --resume are refused: the job script sets them."
+                            DIR/shards/K, the merged run in DIR/merged). The job script sets \
+                            --shard and --resume.",
+        mut_arg("shard", |a| a.hide(true)),
+        mut_arg("shard_count", |a| a.hide(true)),
+        mut_arg("resume", |a| a.hide(true))
     )]
     Submit(Box<SlurmSubmitArgs>),
     /// Show which shards of a submission are done, running, pending, failed or missing.

@@ -204,6 +204,19 @@ fn slurm_submit_refuses_flags_it_sets_and_bad_directives() {
         assert!(err.contains(needle), "{args:?}: {err}");
         assert!(!t.join("s").exists());
     }
+    // The help lists none of the flags it refuses.
+    let help = pathbench(t, &[], None)
+        .args(["slurm", "submit", "--help"])
+        .output()
+        .unwrap();
+    let (help, _) = checked(help, 0);
+    for flag in ["  --shard ", "  --shard-count", "  --resume"] {
+        assert!(!help.contains(flag), "{flag} in\n{help}");
+    }
+    assert!(
+        help.contains("--array-size") && help.contains("--preset"),
+        "{help}"
+    );
 }
 
 #[test]
