@@ -317,8 +317,12 @@ pub struct ImportArgs {
     #[arg(long)]
     pub min_distance: Option<f64>,
     /// Given pairs instead of random ones: one `sx sy gx gy` a line, in the map's frame.
-    #[arg(long, conflicts_with_all = ["min_distance"])]
+    #[arg(long, conflicts_with_all = ["min_distance", "robot_radius"])]
     pub queries_file: Option<PathBuf>,
+    /// Draw the random pairs where a disc robot of radius R fits: in one free component of the
+    /// obstacles grown by R (plan with the same `--robot-radius`) [default: 0, a point robot].
+    #[arg(long, value_name = "R")]
+    pub robot_radius: Option<f64>,
     /// ROS maps: what unknown cells become.
     #[arg(long, default_value = "occupied", value_parser = ["free", "occupied"])]
     pub unknown: String,

@@ -30,6 +30,10 @@ pub struct QuerySource {
     pub min_distance: Option<f64>,
     /// A file of given pairs in the map frame, instead of random ones.
     pub file: Option<PathBuf>,
+    /// Random pairs are drawn where a disc robot of this radius fits (in the free cells of the
+    /// obstacles grown by it, start and goal in one component of them); 0 for a point robot.
+    /// Given pairs are kept as they are.
+    pub robot_radius: f64,
 }
 
 /// Imports the map at `path` with `opts` and asks `queries` on it; `field` names the flag or
@@ -56,13 +60,32 @@ pub fn import_scenario(
                 }
                 None => default_min_distance(&imported.world),
             };
-            random_queries(&imported.world, queries.count, queries.seed, d)
-                .map_err(|m| Error::input(path, m))?
+            let grown;
+            let space = if queries.robot_radius > 0.0 {
+                grown = imported.world.grown(queries.robot_radius).map_err(|e| {
+                    Error::input(
+                        path,
+                        format!("cannot grow the obstacles by {}: {e}", queries.robot_radius),
+                    )
+                })?;
+                &grown
+            } else {
+                &imported.world
+            };
+            random_queries(space, queries.count, queries.seed, d).map_err(|m| {
+                match queries.robot_radius {
+                    r if r > 0.0 => Error::input(path, format!("{m} (for a robot of radius {r})")),
+                    _ => Error::input(path, m),
+                }
+            })?
         }
     };
     let mut metadata = imported.metadata;
     if queries.file.is_none() {
         metadata.insert("query_seed".into(), json!(queries.seed));
+        if queries.robot_radius > 0.0 {
+            metadata.insert("query_robot_radius".into(), json!(queries.robot_radius));
+        }
     }
     let seed = if queries.file.is_some() {
         0
@@ -126,11 +149,13 @@ fn parse_workspace(text: &str) -> Result<[f64; 4], Error> {
 /// `pathbench import FILE`: the scenario JSON, to `--out` or standard output.
 pub fn import(args: &ImportArgs) -> Result<(), Error> {
     let opts = options(args)?;
+    crate::config::check_robot_radius(args.robot_radius)?;
     let source = QuerySource {
         count: args.queries,
         seed: args.seed,
         min_distance: args.min_distance,
         file: args.queries_file.clone(),
+        robot_radius: args.robot_radius.unwrap_or(0.0),
     };
     let scenario = import_scenario(&args.file, &opts, &source, "--queries")?;
     let limit = args.max_memory.unwrap_or(scenarios::DEFAULT_MAX_MEMORY_MB);
@@ -158,8 +183,14 @@ pub fn import(args: &ImportArgs) -> Result<(), Error> {
 }
 
 /// A config's `maps` entry as a sweep item: `path` is its file as resolved by the caller, the
-/// seed `default_seed` unless the entry gives one.
-pub fn map_item(spec: &MapSpec, path: &Path, default_seed: u64) -> Result<SweepItem, Error> {
+/// seed `default_seed` unless the entry gives one, its random queries drawn where a disc robot
+/// of `robot_radius` (0: a point robot) fits.
+pub fn map_item(
+    spec: &MapSpec,
+    path: &Path,
+    default_seed: u64,
+    robot_radius: f64,
+) -> Result<SweepItem, Error> {
     let unknown = match spec.unknown.as_deref() {
         None => Unknown::Occupied,
         Some(name) => Unknown::from_name(name.trim()).ok_or_else(|| {
@@ -179,6 +210,7 @@ pub fn map_item(spec: &MapSpec, path: &Path, default_seed: u64) -> Result<SweepI
         seed: spec.seed.unwrap_or(default_seed),
         min_distance: spec.min_distance,
         file: None,
+        robot_radius,
     };
     let scenario = import_scenario(path, &opts, &source, "maps.queries")?;
     let obstacles = scenario.world.obstacles().len();

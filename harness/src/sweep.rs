@@ -274,7 +274,12 @@ pub fn build_items(cfg: &SweepConfig, base: &Path) -> Result<Vec<ItemSource>, Er
     }
     for spec in &cfg.map_files {
         let path = resolve(base, &spec.file);
-        files.push(crate::import::map_item(spec, &path, cfg.seed)?);
+        files.push(crate::import::map_item(
+            spec,
+            &path,
+            cfg.seed,
+            cfg.robot_radius(),
+        )?);
     }
     for it in files {
         check_memory(&it, max_memory_mb)?;

@@ -204,6 +204,56 @@ fn a_config_runs_its_maps_entries() {
     assert!(manifest.contains("\"map_files\""), "{manifest}");
 }
 
+#[test]
+fn queries_are_drawn_where_the_robot_fits() {
+    let tmp = tempfile::tempdir().unwrap();
+    let map = fixture("rosmaps/turtlebot3_world.yaml");
+    let blocked = |radius: &str| {
+        let scen = tmp.path().join(format!("q{radius}.json"));
+        let s = scen.to_str().unwrap();
+        let import = [
+            "import",
+            &map,
+            "--queries",
+            "20",
+            "--robot-radius",
+            radius,
+            "--out",
+            s,
+        ];
+        run_ok(&import);
+        let out = tmp.path().join(format!("run{radius}"));
+        let o = out.to_str().unwrap();
+        let run = [
+            "run",
+            s,
+            "--planners",
+            "astar",
+            "--robot-radius",
+            "0.3",
+            "--repeats",
+            "1",
+        ];
+        run_ok(&[&run[..], &["--reference-timeout", "0", "--out", o]].concat());
+        let rows = read_runs(&out.join("runs.csv")).unwrap();
+        assert_eq!(rows.len(), 20);
+        rows.iter()
+            .filter(|r| r.reason.starts_with("endpoint_blocked"))
+            .count()
+    };
+    // A point robot's pairs mostly stand where a robot of radius 0.3 cannot; its own never do.
+    assert!(blocked("0") > 10);
+    assert_eq!(blocked("0.3"), 0);
+    let scen: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(tmp.path().join("q0.3.json")).unwrap())
+            .unwrap();
+    assert_eq!(
+        scen["metadata"]["query_robot_radius"], 0.3,
+        "{}",
+        scen["metadata"]
+    );
+}
+
 /// Runs `import FILE`, expecting exit 2 and an error naming `file` and `field`, no panic.
 fn assert_bad(file: &Path, names: &str, field: &str) {
     let out = bin()
