@@ -1,7 +1,7 @@
 //! The calibration workload: a fixed computation timed in the same process as a sweep, so that
 //! `compare` can divide every planner's time by it and judge speed as ratios that survive a
 //! slower or busier machine. It mixes what planners do: a breadth-first search over a seeded
-//! 256 x 256 grid (memory-bound, branchy) and a sort of 20 000 seeded integers.
+//! 128 x 128 grid (memory-bound, branchy) and a sort of 20 000 seeded integers.
 
 use std::collections::VecDeque;
 use std::hint::black_box;
