@@ -432,20 +432,25 @@ mod tests {
         assert!(err.to_string().contains("manifest.json:2: "), "{err}");
     }
 
-    #[test]
-    fn progress_lines_without_a_row_are_dropped_on_repair() {
-        let dir = tempfile::tempdir().unwrap();
-        let mut sink = RecordSink::open(dir.path()).unwrap();
-        let mut rec: RunRecord = serde_json::from_value(serde_json::json!({
+    /// An `ok` run of `planner` on scenario `s`, query 0, seed run 1, without a path.
+    fn seeded_record(planner: &str) -> RunRecord {
+        serde_json::from_value(serde_json::json!({
             "scenario": "s", "family": "f", "obstacles": 1, "cell_size": 1.0, "seed": 1,
-            "query": 0, "planner": "p:time=0.1,seed=1", "status": "ok", "reason": "",
+            "query": 0, "planner": planner, "status": "ok", "reason": "",
             "length": null, "optimal": null, "ratio": null, "waypoints": 0, "turning": null,
             "clearance": null, "model_ns": 0, "query_ns": 0, "model_mean_ns": 0,
             "query_mean_ns": 0, "repeats": 0, "expansions": 0, "segment_checks": 0,
             "obstacles_handled": 0, "corner_points": 0, "cells_walked": 0, "peak_bytes": null,
             "scen_optimal": null, "calibration_ns": 0, "seed_run": 1
         }))
-        .unwrap();
+        .unwrap()
+    }
+
+    #[test]
+    fn progress_lines_without_a_row_are_dropped_on_repair() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut sink = RecordSink::open(dir.path()).unwrap();
+        let mut rec = seeded_record("p:time=0.1,seed=1");
         sink.write_progress(&rec, &[(0.1, 3.0), (0.2, 2.0)])
             .unwrap();
         sink.write(&rec, None).unwrap();
@@ -474,16 +479,8 @@ mod tests {
     fn repair_keeps_the_path_line_of_every_seeded_run() {
         let dir = tempfile::tempdir().unwrap();
         let mut sink = RecordSink::open(dir.path()).unwrap();
-        let mut rec: RunRecord = serde_json::from_value(serde_json::json!({
-            "scenario": "s", "family": "f", "obstacles": 1, "cell_size": 1.0, "seed": 1,
-            "query": 0, "planner": "p", "status": "ok", "reason": "",
-            "length": 1.0, "optimal": null, "ratio": null, "waypoints": 2, "turning": null,
-            "clearance": null, "model_ns": 0, "query_ns": 0, "model_mean_ns": 0,
-            "query_mean_ns": 0, "repeats": 0, "expansions": 0, "segment_checks": 0,
-            "obstacles_handled": 0, "corner_points": 0, "cells_walked": 0, "peak_bytes": null,
-            "scen_optimal": null, "calibration_ns": 0, "seed_run": 1
-        }))
-        .unwrap();
+        let mut rec = seeded_record("p");
+        (rec.length, rec.waypoints) = (Some(1.0), 2);
         let path = [Point::new(0.0, 0.0), Point::new(1.0, 0.0)];
         sink.write(&rec, Some(&path)).unwrap();
         rec.seed_run = Some(2);
