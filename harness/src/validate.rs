@@ -28,7 +28,10 @@
 //! changes no verdict, contact or distance, only the work. A segment whose box, grown by the
 //! margin, lies in cells that list no edge and that no obstacle holds (most of a grid
 //! planner's path) meets no boundary and no obstacle: the check passes it and the penetration
-//! adds no depth without splitting it, and the gap test at its ends looks no edge up.
+//! adds no depth without splitting it, and the gap test at its ends looks no edge up. A check
+//! that goes through a whole path keeps its segments' free-cell flags with the waypoints, and
+//! a penetration of the same waypoints (bit for bit) takes them instead of testing the cells
+//! again (the runner asks for both of every path).
 //!
 //! The clearances ([`clearance`], [`mean_clearance`]) take their candidate obstacles from a
 //! grid of cells that lists, per cell, the obstacles and the outline segments that can be
@@ -48,7 +51,7 @@ mod edge_index;
 mod nearest_grid;
 
 use std::f64::consts::{PI, TAU};
-use std::sync::{Arc, OnceLock};
+use std::sync::{Arc, Mutex, OnceLock};
 
 use parry2d_f64::math::{Pose, Vector};
 use parry2d_f64::query::PointQuery;
@@ -87,6 +90,25 @@ pub struct Validator<'w> {
     /// The obstacle vertices, all rings.
     vertices: u64,
     precision: Precision,
+    /// The free-cell flags of the last path [`Validator::check`] went through in full, for a
+    /// [`Validator::penetration`] of the same path.
+    free_memo: Mutex<FreeMemo>,
+}
+
+/// A path (its waypoints) and, per segment, whether it lies in free cells
+/// ([`Validator::in_free_cells`]).
+#[derive(Default)]
+struct FreeMemo {
+    path: Vec<Point>,
+    free: Vec<bool>,
+}
+
+impl FreeMemo {
+    /// True when it holds the flags of `path`: the same waypoints, bit for bit.
+    fn holds(&self, path: &[Point]) -> bool {
+        let bits = |p: &Point| (p.x.to_bits(), p.y.to_bits());
+        self.path.len() == path.len() && self.path.iter().map(bits).eq(path.iter().map(bits))
+    }
 }
 
 /// How many `f32` epsilons of the world's coordinate scale an `f32` planner's path may stray
@@ -133,6 +155,7 @@ impl<'w> Validator<'w> {
             nearest: Arc::new(OnceLock::new()),
             tol: tolerance_for(world, precision),
             precision,
+            free_memo: Mutex::default(),
             vertices: world
                 .obstacles()
                 .iter()
@@ -153,6 +176,7 @@ impl<'w> Validator<'w> {
             tol: tolerance_for(self.world, precision),
             vertices: self.vertices,
             precision,
+            free_memo: Mutex::default(),
         }
     }
 
@@ -228,7 +252,32 @@ impl<'w> Validator<'w> {
             scratch.edges_near = !(free[k - 1] || free[k]);
             self.check_turn(path, k, &mut scratch)?;
         }
+        self.remember_free(path, free);
         Ok(())
+    }
+
+    /// Keeps `free`, the free-cell flags of `path`'s segments, for [`Validator::free_flags`];
+    /// skipped when another thread holds the memo.
+    fn remember_free(&self, path: &[Point], free: Vec<bool>) {
+        if let Ok(mut memo) = self.free_memo.try_lock() {
+            memo.path.clear();
+            memo.path.extend_from_slice(path);
+            memo.free = free;
+        }
+    }
+
+    /// The free-cell flags of `path`'s segments, in order: those [`Validator::check`] found
+    /// for the same waypoints when it holds them, else computed.
+    fn free_flags(&self, path: &[Point]) -> Vec<bool> {
+        if let Ok(mut memo) = self.free_memo.try_lock()
+            && memo.holds(path)
+        {
+            memo.path.clear();
+            return std::mem::take(&mut memo.free);
+        }
+        path.windows(2)
+            .map(|pair| self.in_free_cells(pair[0], pair[1]))
+            .collect()
     }
 
     /// Checks that `path` does not turn through a zero-width gap at interior waypoint `k`.
@@ -338,10 +387,10 @@ impl<'w> Validator<'w> {
             .map(|&p| self.outside_depth(p))
             .fold(0.0, f64::max);
         let mut scratch = Scratch::default();
-        for pair in path.windows(2) {
+        let free = self.free_flags(path);
+        for (pair, free) in path.windows(2).zip(free) {
             let (a, b) = (pair[0], pair[1]);
-            if self.in_free_cells(a, b) || !self.split(a, b, &mut scratch.ids, &mut scratch.params)
-            {
+            if free || !self.split(a, b, &mut scratch.ids, &mut scratch.params) {
                 continue;
             }
             for piece in scratch.params.windows(2) {
@@ -691,6 +740,7 @@ pub fn clearance(world: &World, validator: &Validator<'_>, path: &[Point]) -> Op
     let mut best = border_distance(world, *first);
     let mut candidates = Vec::new();
     let grid = validator.nearest();
+    let pose = outline_query_pose();
     for pair in path.windows(2) {
         let (a, b) = (pair[0], pair[1]);
         best = best
@@ -703,7 +753,7 @@ pub fn clearance(world: &World, validator: &Validator<'_>, path: &[Point]) -> Op
             Some((floor, _)) if floor > best + validator.margin() => {}
             Some((_, cells)) => {
                 let reach = best + 2.0 * grid.slack();
-                if let Some(d) = segment_clearance_by_edges(grid, &seg, cells, reach) {
+                if let Some(d) = segment_clearance_by_edges(grid, &pose, &seg, cells, reach) {
                     best = best.min(d);
                     continue;
                 }
@@ -744,11 +794,11 @@ pub fn clearance(world: &World, validator: &Validator<'_>, path: &[Point]) -> Op
 /// cell lists' bound ([`nearest_grid::CellEdges`]) and the box gap prune by the smaller of the two.
 fn segment_clearance_by_edges(
     grid: &NearestGrid,
+    pose: &Pose,
     seg: &parry2d_f64::shape::Segment,
     cells: [usize; 4],
     reach: f64,
 ) -> Option<f64> {
-    let pose = Pose::IDENTITY.inv_mul(&Pose::IDENTITY).inverse();
     let (seg_lo, seg_hi) = (seg.a.min(seg.b), seg.a.max(seg.b));
     let (r, slack) = (grid.half_diagonal(), grid.slack());
     let mut nearest = LeastApart::default();
@@ -771,7 +821,7 @@ fn segment_clearance_by_edges(
                 continue;
             }
             nearest.push(parry2d_f64::query::details::distance_segment_segment(
-                &pose, edge, seg,
+                pose, edge, seg,
             ));
         }
     });
@@ -782,6 +832,12 @@ fn segment_clearance_by_edges(
         return Some(f64::INFINITY);
     }
     nearest.least(grid.slack())
+}
+
+/// The pose at which parry's segment-to-outline query measures each outline segment against
+/// the path segment (both shapes at the identity).
+fn outline_query_pose() -> Pose {
+    Pose::IDENTITY.inv_mul(&Pose::IDENTITY).inverse()
 }
 
 /// How many raster cells wide a cell of the nearest-obstacle grid is.
@@ -863,10 +919,11 @@ pub fn mean_clearance(world: &World, validator: &Validator<'_>, path: &[Point]) 
 /// (at least 2 waypoints; `total` its length, above 0), in order along the path.
 fn for_each_sample(path: &[Point], total: f64, mut visit: impl FnMut(Point)) {
     let (mut seg, mut start) = (0, 0.0);
+    // The length of segment `seg`, measured once per segment.
+    let mut len = (path[1] - path[0]).norm();
     for k in 0..CLEARANCE_SAMPLES {
         let at = (k as f64 + 0.5) / CLEARANCE_SAMPLES as f64 * total;
         loop {
-            let len = (path[seg + 1] - path[seg]).norm();
             if start + len >= at || seg + 2 == path.len() {
                 let t = if len > 0.0 {
                     ((at - start) / len).clamp(0.0, 1.0)
@@ -878,6 +935,7 @@ fn for_each_sample(path: &[Point], total: f64, mut visit: impl FnMut(Point)) {
             }
             start += len;
             seg += 1;
+            len = (path[seg + 1] - path[seg]).norm();
         }
     }
 }
@@ -1399,6 +1457,13 @@ mod tests {
                     let depth = v.penetration(&path);
                     let want = penetration_by_splits(&v, &path);
                     assert_eq!(depth.to_bits(), want.to_bits(), "case {case}: {path:?}");
+                    // With the free-cell memo of another path of the same length, and with none.
+                    let other: Vec<Point> = path.iter().rev().copied().collect();
+                    let _ = v.check(&other, b, a);
+                    let again = v.penetration(&path);
+                    assert_eq!(again.to_bits(), want.to_bits(), "case {case}: {path:?}");
+                    let fresh = v.at_precision(precision).penetration(&path);
+                    assert_eq!(fresh.to_bits(), want.to_bits(), "case {case}: {path:?}");
                     deep += usize::from(depth > 0.0);
                 }
             }

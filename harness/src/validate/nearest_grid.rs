@@ -158,6 +158,13 @@ impl NearestGrid {
                         self.lo.x + (i as f64 + 0.5) * self.side,
                         self.lo.y + (j as f64 + 0.5) * self.side,
                     );
+                    // The distance from `q` to the segment's box bounds its distance from
+                    // below; the slack dwarfs the rounding of both.
+                    let gap = (lo - q).max(q - hi).max(Vector::ZERO);
+                    let far = windows[c] + self.slack;
+                    if gap.length_squared() > far * far {
+                        continue;
+                    }
                     let d = point_segment_distance(seg, q);
                     if d <= windows[c] {
                         lists[c].push((d, id as u32));
