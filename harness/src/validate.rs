@@ -28,7 +28,8 @@
 //! changes no verdict, contact or distance, only the work. A segment whose box, grown by the
 //! margin, lies in cells that list no edge and that no obstacle holds (most of a grid
 //! planner's path) meets no boundary and no obstacle: the check passes it and the penetration
-//! adds no depth without splitting it, and the gap test at its ends looks no edge up. A check
+//! adds no depth without splitting it, and the gap test at its ends looks no edge up (away from
+//! the workspace's border, where nothing else is material, it is not run at all). A check
 //! that goes through a whole path keeps its segments' free-cell flags with the waypoints, and
 //! a penetration of the same waypoints (bit for bit) takes them instead of testing the cells
 //! again (the runner asks for both of every path).
@@ -248,8 +249,13 @@ impl<'w> Validator<'w> {
             }
         }
         for k in 1..path.len().saturating_sub(1) {
-            // A waypoint ending a segment in free cells has no edge listed near it.
-            scratch.edges_near = !(free[k - 1] || free[k]);
+            // A waypoint ending a segment in free cells has no edge listed near it: only the
+            // outside of the workspace can be material around it.
+            let free_end = free[k - 1] || free[k];
+            if free_end && !self.near_border(path[k]) {
+                continue;
+            }
+            scratch.edges_near = !free_end;
             self.check_turn(path, k, &mut scratch)?;
         }
         self.remember_free(path, free);
@@ -507,6 +513,13 @@ impl<'w> Validator<'w> {
         touches(side_one) && touches(side_two)
     }
 
+    /// True when `x` lies within the tolerance of the workspace's border, where
+    /// [`Validator::material_sectors`] finds the outside of the workspace around it.
+    fn near_border(&self, x: Point) -> bool {
+        let (w, h) = (self.world.width(), self.world.height());
+        x.x <= self.tol || x.x >= w - self.tol || x.y <= self.tol || x.y >= h - self.tol
+    }
+
     /// The angle by which a side of the path at `x` (arms towards `from` and `to`) may overlap
     /// a material sector without counting. `f64` paths: [`ARC_SLIVER`], as exact geometry
     /// leaves. Coarser paths: also the angle the tolerance subtends over the shorter arm (an arm
@@ -534,8 +547,8 @@ impl<'w> Validator<'w> {
         sectors: &mut Vec<(f64, f64)>,
     ) {
         sectors.clear();
-        let (near_lo, near_hi) = box_of(x, x, self.margin());
         if edges_near {
+            let (near_lo, near_hi) = box_of(x, x, self.margin());
             self.index.near(near_lo, near_hi, ids);
         } else {
             ids.clear();
@@ -1446,8 +1459,19 @@ mod tests {
                         }
                         path
                     } else {
+                        // Anywhere, every other waypoint on the workspace's border.
                         (0..2 + (rand() * 5.0) as usize)
-                            .map(|_| p(rand() * s, rand() * s))
+                            .map(|k| {
+                                let (t, side) = (rand() * s, (rand() * 8.0) as usize);
+                                match side {
+                                    _ if k % 2 == 1 => p(t, rand() * s),
+                                    0 => p(0.0, t),
+                                    1 => p(s, t),
+                                    2 => p(t, 0.0),
+                                    3 => p(t, s),
+                                    _ => p(t, rand() * s),
+                                }
+                            })
                             .collect()
                     };
                     let (a, b) = (path[0], path[path.len() - 1]);
@@ -1473,6 +1497,21 @@ mod tests {
             invalid > 50 && deep > 50,
             "{invalid} invalid, {deep} with depth"
         );
+    }
+
+    #[test]
+    fn a_turn_on_the_border_in_free_cells_is_judged_as_without_them() {
+        let w = world(vec![]);
+        let v = Validator::new(&w);
+        // Bent inwards by half the tolerance: the outside of the workspace lies on both sides.
+        let bent = vec![p(0.0, 1.0), p(0.5 * v.tolerance(), 5.0), p(0.0, 9.0)];
+        let straight = vec![p(0.0, 1.0), p(0.0, 5.0), p(0.0, 9.0)];
+        for path in [bent, straight] {
+            let got = v.check(&path, path[0], path[2]);
+            assert_eq!(got, check_by_splits(&v, &path), "{path:?}");
+        }
+        let bent = [p(0.0, 1.0), p(0.5 * v.tolerance(), 5.0), p(0.0, 9.0)];
+        assert!(v.check(&bent, bent[0], bent[2]).is_err());
     }
 
     /// [`Validator::check`] splitting every segment (no free-cell shortcut), from the
