@@ -28,7 +28,11 @@
 //! changes no verdict, contact or distance, only the work. A segment whose box, grown by the
 //! margin, lies in cells that list no edge and that no obstacle holds (most of a grid
 //! planner's path) meets no boundary and no obstacle: the check passes it and the penetration
-//! adds no depth without splitting it, and the gap test at its ends looks no edge up.
+//! adds no depth without splitting it, and the gap test at its ends looks no edge up (away from
+//! the workspace's border, where nothing else is material, it is not run at all). A check
+//! that goes through a whole path keeps its segments' free-cell flags with the waypoints, and
+//! a penetration of the same waypoints (bit for bit) takes them instead of testing the cells
+//! again (the runner asks for both of every path).
 //!
 //! The clearances ([`clearance`], [`mean_clearance`]) take their candidate obstacles from a
 //! grid of cells that lists, per cell, the obstacles and the outline segments that can be
@@ -48,7 +52,7 @@ mod edge_index;
 mod nearest_grid;
 
 use std::f64::consts::{PI, TAU};
-use std::sync::{Arc, OnceLock};
+use std::sync::{Arc, Mutex, OnceLock};
 
 use parry2d_f64::math::{Pose, Vector};
 use parry2d_f64::query::PointQuery;
@@ -87,6 +91,25 @@ pub struct Validator<'w> {
     /// The obstacle vertices, all rings.
     vertices: u64,
     precision: Precision,
+    /// The free-cell flags of the last path [`Validator::check`] went through in full, for a
+    /// [`Validator::penetration`] of the same path.
+    free_memo: Mutex<FreeMemo>,
+}
+
+/// A path (its waypoints) and, per segment, whether it lies in free cells
+/// ([`Validator::in_free_cells`]).
+#[derive(Default)]
+struct FreeMemo {
+    path: Vec<Point>,
+    free: Vec<bool>,
+}
+
+impl FreeMemo {
+    /// True when it holds the flags of `path`: the same waypoints, bit for bit.
+    fn holds(&self, path: &[Point]) -> bool {
+        let bits = |p: &Point| (p.x.to_bits(), p.y.to_bits());
+        self.path.len() == path.len() && self.path.iter().map(bits).eq(path.iter().map(bits))
+    }
 }
 
 /// How many `f32` epsilons of the world's coordinate scale an `f32` planner's path may stray
@@ -133,6 +156,7 @@ impl<'w> Validator<'w> {
             nearest: Arc::new(OnceLock::new()),
             tol: tolerance_for(world, precision),
             precision,
+            free_memo: Mutex::default(),
             vertices: world
                 .obstacles()
                 .iter()
@@ -153,6 +177,7 @@ impl<'w> Validator<'w> {
             tol: tolerance_for(self.world, precision),
             vertices: self.vertices,
             precision,
+            free_memo: Mutex::default(),
         }
     }
 
@@ -224,11 +249,41 @@ impl<'w> Validator<'w> {
             }
         }
         for k in 1..path.len().saturating_sub(1) {
-            // A waypoint ending a segment in free cells has no edge listed near it.
-            scratch.edges_near = !(free[k - 1] || free[k]);
+            // A waypoint ending a segment in free cells has no edge listed near it: only the
+            // outside of the workspace can be material around it.
+            let free_end = free[k - 1] || free[k];
+            if free_end && !self.near_border(path[k]) {
+                continue;
+            }
+            scratch.edges_near = !free_end;
             self.check_turn(path, k, &mut scratch)?;
         }
+        self.remember_free(path, free);
         Ok(())
+    }
+
+    /// Keeps `free`, the free-cell flags of `path`'s segments, for [`Validator::free_flags`];
+    /// skipped when another thread holds the memo.
+    fn remember_free(&self, path: &[Point], free: Vec<bool>) {
+        if let Ok(mut memo) = self.free_memo.try_lock() {
+            memo.path.clear();
+            memo.path.extend_from_slice(path);
+            memo.free = free;
+        }
+    }
+
+    /// The free-cell flags of `path`'s segments, in order: those [`Validator::check`] found
+    /// for the same waypoints when it holds them, else computed.
+    fn free_flags(&self, path: &[Point]) -> Vec<bool> {
+        if let Ok(mut memo) = self.free_memo.try_lock()
+            && memo.holds(path)
+        {
+            memo.path.clear();
+            return std::mem::take(&mut memo.free);
+        }
+        path.windows(2)
+            .map(|pair| self.in_free_cells(pair[0], pair[1]))
+            .collect()
     }
 
     /// Checks that `path` does not turn through a zero-width gap at interior waypoint `k`.
@@ -338,10 +393,10 @@ impl<'w> Validator<'w> {
             .map(|&p| self.outside_depth(p))
             .fold(0.0, f64::max);
         let mut scratch = Scratch::default();
-        for pair in path.windows(2) {
+        let free = self.free_flags(path);
+        for (pair, free) in path.windows(2).zip(free) {
             let (a, b) = (pair[0], pair[1]);
-            if self.in_free_cells(a, b) || !self.split(a, b, &mut scratch.ids, &mut scratch.params)
-            {
+            if free || !self.split(a, b, &mut scratch.ids, &mut scratch.params) {
                 continue;
             }
             for piece in scratch.params.windows(2) {
@@ -458,6 +513,13 @@ impl<'w> Validator<'w> {
         touches(side_one) && touches(side_two)
     }
 
+    /// True when `x` lies within the tolerance of the workspace's border, where
+    /// [`Validator::material_sectors`] finds the outside of the workspace around it.
+    fn near_border(&self, x: Point) -> bool {
+        let (w, h) = (self.world.width(), self.world.height());
+        x.x <= self.tol || x.x >= w - self.tol || x.y <= self.tol || x.y >= h - self.tol
+    }
+
     /// The angle by which a side of the path at `x` (arms towards `from` and `to`) may overlap
     /// a material sector without counting. `f64` paths: [`ARC_SLIVER`], as exact geometry
     /// leaves. Coarser paths: also the angle the tolerance subtends over the shorter arm (an arm
@@ -485,8 +547,8 @@ impl<'w> Validator<'w> {
         sectors: &mut Vec<(f64, f64)>,
     ) {
         sectors.clear();
-        let (near_lo, near_hi) = box_of(x, x, self.margin());
         if edges_near {
+            let (near_lo, near_hi) = box_of(x, x, self.margin());
             self.index.near(near_lo, near_hi, ids);
         } else {
             ids.clear();
@@ -691,6 +753,7 @@ pub fn clearance(world: &World, validator: &Validator<'_>, path: &[Point]) -> Op
     let mut best = border_distance(world, *first);
     let mut candidates = Vec::new();
     let grid = validator.nearest();
+    let pose = outline_query_pose();
     for pair in path.windows(2) {
         let (a, b) = (pair[0], pair[1]);
         best = best
@@ -703,7 +766,7 @@ pub fn clearance(world: &World, validator: &Validator<'_>, path: &[Point]) -> Op
             Some((floor, _)) if floor > best + validator.margin() => {}
             Some((_, cells)) => {
                 let reach = best + 2.0 * grid.slack();
-                if let Some(d) = segment_clearance_by_edges(grid, &seg, cells, reach) {
+                if let Some(d) = segment_clearance_by_edges(grid, &pose, &seg, cells, reach) {
                     best = best.min(d);
                     continue;
                 }
@@ -744,11 +807,11 @@ pub fn clearance(world: &World, validator: &Validator<'_>, path: &[Point]) -> Op
 /// cell lists' bound ([`nearest_grid::CellEdges`]) and the box gap prune by the smaller of the two.
 fn segment_clearance_by_edges(
     grid: &NearestGrid,
+    pose: &Pose,
     seg: &parry2d_f64::shape::Segment,
     cells: [usize; 4],
     reach: f64,
 ) -> Option<f64> {
-    let pose = Pose::IDENTITY.inv_mul(&Pose::IDENTITY).inverse();
     let (seg_lo, seg_hi) = (seg.a.min(seg.b), seg.a.max(seg.b));
     let (r, slack) = (grid.half_diagonal(), grid.slack());
     let mut nearest = LeastApart::default();
@@ -771,7 +834,7 @@ fn segment_clearance_by_edges(
                 continue;
             }
             nearest.push(parry2d_f64::query::details::distance_segment_segment(
-                &pose, edge, seg,
+                pose, edge, seg,
             ));
         }
     });
@@ -782,6 +845,12 @@ fn segment_clearance_by_edges(
         return Some(f64::INFINITY);
     }
     nearest.least(grid.slack())
+}
+
+/// The pose at which parry's segment-to-outline query measures each outline segment against
+/// the path segment (both shapes at the identity).
+fn outline_query_pose() -> Pose {
+    Pose::IDENTITY.inv_mul(&Pose::IDENTITY).inverse()
 }
 
 /// How many raster cells wide a cell of the nearest-obstacle grid is.
@@ -863,10 +932,11 @@ pub fn mean_clearance(world: &World, validator: &Validator<'_>, path: &[Point]) 
 /// (at least 2 waypoints; `total` its length, above 0), in order along the path.
 fn for_each_sample(path: &[Point], total: f64, mut visit: impl FnMut(Point)) {
     let (mut seg, mut start) = (0, 0.0);
+    // The length of segment `seg`, measured once per segment.
+    let mut len = (path[1] - path[0]).norm();
     for k in 0..CLEARANCE_SAMPLES {
         let at = (k as f64 + 0.5) / CLEARANCE_SAMPLES as f64 * total;
         loop {
-            let len = (path[seg + 1] - path[seg]).norm();
             if start + len >= at || seg + 2 == path.len() {
                 let t = if len > 0.0 {
                     ((at - start) / len).clamp(0.0, 1.0)
@@ -878,6 +948,7 @@ fn for_each_sample(path: &[Point], total: f64, mut visit: impl FnMut(Point)) {
             }
             start += len;
             seg += 1;
+            len = (path[seg + 1] - path[seg]).norm();
         }
     }
 }
@@ -1388,8 +1459,19 @@ mod tests {
                         }
                         path
                     } else {
+                        // Anywhere, every other waypoint on the workspace's border.
                         (0..2 + (rand() * 5.0) as usize)
-                            .map(|_| p(rand() * s, rand() * s))
+                            .map(|k| {
+                                let (t, side) = (rand() * s, (rand() * 8.0) as usize);
+                                match side {
+                                    _ if k % 2 == 1 => p(t, rand() * s),
+                                    0 => p(0.0, t),
+                                    1 => p(s, t),
+                                    2 => p(t, 0.0),
+                                    3 => p(t, s),
+                                    _ => p(t, rand() * s),
+                                }
+                            })
                             .collect()
                     };
                     let (a, b) = (path[0], path[path.len() - 1]);
@@ -1399,6 +1481,13 @@ mod tests {
                     let depth = v.penetration(&path);
                     let want = penetration_by_splits(&v, &path);
                     assert_eq!(depth.to_bits(), want.to_bits(), "case {case}: {path:?}");
+                    // With the free-cell memo of another path of the same length, and with none.
+                    let other: Vec<Point> = path.iter().rev().copied().collect();
+                    let _ = v.check(&other, b, a);
+                    let again = v.penetration(&path);
+                    assert_eq!(again.to_bits(), want.to_bits(), "case {case}: {path:?}");
+                    let fresh = v.at_precision(precision).penetration(&path);
+                    assert_eq!(fresh.to_bits(), want.to_bits(), "case {case}: {path:?}");
                     deep += usize::from(depth > 0.0);
                 }
             }
@@ -1408,6 +1497,21 @@ mod tests {
             invalid > 50 && deep > 50,
             "{invalid} invalid, {deep} with depth"
         );
+    }
+
+    #[test]
+    fn a_turn_on_the_border_in_free_cells_is_judged_as_without_them() {
+        let w = world(vec![]);
+        let v = Validator::new(&w);
+        // Bent inwards by half the tolerance: the outside of the workspace lies on both sides.
+        let bent = vec![p(0.0, 1.0), p(0.5 * v.tolerance(), 5.0), p(0.0, 9.0)];
+        let straight = vec![p(0.0, 1.0), p(0.0, 5.0), p(0.0, 9.0)];
+        for path in [bent, straight] {
+            let got = v.check(&path, path[0], path[2]);
+            assert_eq!(got, check_by_splits(&v, &path), "{path:?}");
+        }
+        let bent = [p(0.0, 1.0), p(0.5 * v.tolerance(), 5.0), p(0.0, 9.0)];
+        assert!(v.check(&bent, bent[0], bent[2]).is_err());
     }
 
     /// [`Validator::check`] splitting every segment (no free-cell shortcut), from the
