@@ -1,8 +1,8 @@
 //! `astar`'s search order against a plain binary-heap A* with the same integer costs and tie
 //! rule (lowest `f`, then lowest `h`, then lowest cell index): identical cells, cost and
 //! expansion count on seeded random grids of several sizes, densities and shapes (one column
-//! and one row included), on an open 300 x 300 grid with its long `f` plateaus, and on
-//! 768 x 768 grids (random and rooms).
+//! and one row included), on an open 300 x 300 grid with its long `f` plateaus, on 768 x 768
+//! grids (random and rooms), and on an 8000 x 20 grid, too large for the `u64` keys.
 
 use std::cmp::Reverse;
 use std::collections::BinaryHeap;
@@ -165,4 +165,34 @@ fn large_maps_keep_the_order() {
         assert!(!open.is_empty(), "some pair has free endpoints");
         assert_same_order(&grid, &open);
     }
+}
+
+/// An 8000 x 20 grid: its largest `h` and its cell indices need more than the 49 bits of the
+/// `u64` keys, so the search packs `u128` keys (`astar_search::Narrow::of`); they keep the order.
+#[test]
+fn wide_keys_keep_the_order() {
+    let grid = random_grid(8000, 20, 0.2, 9);
+    let pairs = [
+        ((0, 3), (7999, 17)),
+        ((40, 19), (7000, 0)),
+        ((5000, 10), (10, 10)),
+    ];
+    let free = |&(s, t): &Pair| {
+        let blocked = |c: (usize, usize)| grid.is_blocked(c.0 as i64, c.1 as i64);
+        !blocked(s) && !blocked(t)
+    };
+    let open: Vec<Pair> = pairs.iter().copied().filter(free).collect();
+    assert!(!open.is_empty(), "some pair has free endpoints");
+    assert_same_order(&grid, &open);
+    let mut search = AStarGrid::new(&grid).expect("160000 cells");
+    assert!(
+        search.search(open[0].0, open[0].1).is_some(),
+        "{:?} joined",
+        open[0]
+    );
+    assert!(
+        search.expansions() > 5000,
+        "{} expansions",
+        search.expansions()
+    );
 }

@@ -1,75 +1,101 @@
 //! The open list of the grid A* ([`crate::grid::astar_search`]): a circular bucket queue on
 //! `f`, buckets of [`WIDTH`] units, whose current bucket is a sorted stack.
 //!
-//! A key is the packed `f << 80 | h << 32 | node` of the search, popped lowest first. The
-//! heuristic is consistent and a move costs at most `DIAGONAL`, so every key pushed has an `f`
-//! at least the `f` of the last pop and at most `2 * DIAGONAL` above it (`h` changes by at most
-//! the move's cost). So the live keys span fewer than [`BUCKETS`] buckets, and a circular array
-//! of them never wraps onto a live one. A key pushed for a later bucket waits, unsorted, in that
-//! bucket's vector; when every lower bucket is empty, the keys of the vector that the caller's
-//! `live` test accepts are sorted on the whole key (lowest at the end) and become the stack
-//! that pops come from. A key pushed into the current bucket is placed by insertion from the
-//! top of the stack.
+//! A key is pushed with its bucket number `f / WIDTH`; within a bucket, keys pop lowest first
+//! (the search packs `f`, `h` and the node so that a key orders as its `(f, h, node)`; see
+//! [`Key`]). The heuristic is consistent and a move costs at most `DIAGONAL`, so every key
+//! pushed has an `f` at least the `f` of the last pop and at most `2 * DIAGONAL` above it (`h`
+//! changes by at most the move's cost). So the live keys span fewer than [`BUCKETS`] buckets,
+//! and a circular array of them never wraps onto a live one. A key pushed for a later bucket
+//! waits, unsorted, in that bucket's vector; when every lower bucket is empty, the keys of the
+//! vector that the caller's `live` test accepts are sorted (lowest at the end) and become the
+//! stack that pops come from. A key pushed into the current bucket is placed by insertion from
+//! the top of the stack.
 //!
 //! Decisions:
 //! - Width: an octile move changes `f` by 0 or by at least `2 * STRAIGHT - DIAGONAL` (275807),
 //!   so with `WIDTH` = 2^15 a key pushed into the current bucket has the popped key's `f` and a
 //!   lower `h`, and lands at or near the top of the stack. Wider buckets hold more keys per sort
-//!   and fewer vectors in flight (fewer cache misses on their ends); 2^15 keeps a bucket's field
-//!   offsets within the 64 bits of the narrow sort ([`sort_keys`]) on 768 x 768 maps; 2^16 and
-//!   2^17 measure no faster there.
+//!   and fewer vectors in flight (fewer cache misses on their ends); 2^16 and 2^17 measure no
+//!   faster on 768 x 768 maps, and 2^15 leaves the 49 bits below a `u64` key's in-bucket `f`
+//!   for `h` and the node on grids up to 768 x 768.
+//! - Keys: `u64` keys ([`Key`] for `u64`) hold the `f` offset within the bucket, so they fit
+//!   grids whose `h` and node index need at most 49 bits together and sort with no packing;
+//!   `u128` keys hold the whole `f` and fit every grid, and their sort narrows each bucket to
+//!   `u64`s when its field ranges allow ([`sort_keys`]).
 //! - Dropping: the search passes a test that a key is stale (its node closed or reached again
 //!   at a lower `g`). Such a key would be skipped when popped; dropping it before the sort
 //!   shrinks the sort and the pops, and batches the node loads of a whole bucket.
-//! - Each key is moved once, and the keys popped are, in order, those one binary heap on the
-//!   whole key pops, less dropped ones.
+//! - Each key is moved once, and the keys popped are, in order, those one binary heap on
+//!   `(bucket, key)` pops, less dropped ones.
+
+use std::fmt::Debug;
+use std::ops::Not;
 
 use crate::grid::astar_search::DIAGONAL;
 
 /// The `f` range of one bucket.
-const WIDTH: u64 = 1 << 15;
+pub const WIDTH: u64 = 1 << 15;
 /// The buckets in the circle, one bit each in a `u64` occupancy word (above
 /// `2 * DIAGONAL / WIDTH + 2`, the most buckets live keys span).
 const BUCKETS: u64 = 64;
 const _: () = assert!(2 * DIAGONAL / WIDTH + 2 < BUCKETS);
 
-/// The `f` of a packed key.
-fn f_of(key: u128) -> u64 {
-    (key >> 80) as u64
+/// A key of one bucket: unsigned, ordered as the search's `(f, h, node)` within a bucket.
+pub trait Key: Copy + Ord + Not<Output = Self> + Debug {
+    /// Sorts `keys` ascending; `scratch` is reusable space.
+    fn sort(keys: &mut [Self], scratch: &mut Vec<u64>);
 }
 
-/// The min-first open list of packed keys; see the module doc.
-#[derive(Debug, Clone)]
-pub struct OpenList {
-    /// The number (`f / WIDTH`) of the current bucket, whose keys are in `stack`.
-    current: u64,
-    /// The current bucket's keys bit-inverted, sorted ascending (the lowest key on top, at
-    /// the end).
-    stack: Vec<u128>,
-    /// `buckets[n % BUCKETS]`: the waiting keys of bucket `n`, for `n > current`, bit-inverted.
-    buckets: Vec<Vec<u128>>,
-    /// Bit `s` set when slot `s` of `buckets` is non-empty.
-    occupied: u64,
-    /// True before the first push after a clear (then `current` is set by that push).
-    fresh: bool,
-    /// Scratch space of [`sort_keys`].
-    narrow: Vec<u64>,
-}
-
-impl Default for OpenList {
-    fn default() -> Self {
-        OpenList {
-            current: 0,
-            stack: Vec::new(),
-            buckets: vec![Vec::new(); BUCKETS as usize],
-            occupied: 0,
-            fresh: true,
-            narrow: Vec::new(),
+impl Key for u64 {
+    fn sort(keys: &mut [u64], _: &mut Vec<u64>) {
+        if keys.len() <= SMALL {
+            insertion_sort(keys);
+        } else {
+            keys.sort_unstable();
         }
     }
 }
 
-impl OpenList {
+impl Key for u128 {
+    /// `keys` are bit-inverted `f << 80 | h << 32 | node` keys ([`sort_keys`]).
+    fn sort(keys: &mut [u128], scratch: &mut Vec<u64>) {
+        sort_keys(keys, scratch);
+    }
+}
+
+/// The min-first open list of keys; see the module doc.
+#[derive(Debug, Clone)]
+pub struct OpenList<K> {
+    /// The number (`f / WIDTH`) of the current bucket, whose keys are in `stack`.
+    current: u64,
+    /// The current bucket's keys bit-inverted, sorted ascending (the lowest key on top, at
+    /// the end).
+    stack: Vec<K>,
+    /// `buckets[n % BUCKETS]`: the waiting keys of bucket `n`, for `n > current`, bit-inverted.
+    buckets: Vec<Vec<K>>,
+    /// Bit `s` set when slot `s` of `buckets` is non-empty.
+    occupied: u64,
+    /// True before the first push after a clear (then `current` is set by that push).
+    fresh: bool,
+    /// Scratch space of [`Key::sort`].
+    scratch: Vec<u64>,
+}
+
+impl<K> Default for OpenList<K> {
+    fn default() -> Self {
+        OpenList {
+            current: 0,
+            stack: Vec::new(),
+            buckets: (0..BUCKETS).map(|_| Vec::new()).collect(),
+            occupied: 0,
+            fresh: true,
+            scratch: Vec::new(),
+        }
+    }
+}
+
+impl<K: Key> OpenList<K> {
     /// Empties the list, keeping its allocations.
     pub fn clear(&mut self) {
         self.stack.clear();
@@ -80,13 +106,12 @@ impl OpenList {
         self.fresh = true;
     }
 
-    /// Adds `key`. Its `f` must be at least the `f` of the last pop and at most `2 * DIAGONAL`
-    /// above it; any `f` for the first push after a [`OpenList::clear`], which must follow a
-    /// pop that returned `None` (dropped keys may have moved the current bucket past the last
-    /// key popped).
+    /// Adds `key` to bucket `n` (`f / WIDTH` of the key's `f`). That `f` must be at least the
+    /// `f` of the last pop and at most `2 * DIAGONAL` above it; any `f` for the first push after
+    /// a [`OpenList::clear`], which must follow a pop that returned `None` (dropped keys may
+    /// have moved the current bucket past the last key popped).
     #[inline(always)]
-    pub fn push(&mut self, key: u128) {
-        let n = f_of(key) / WIDTH;
+    pub fn push(&mut self, n: u64, key: K) {
         if self.fresh {
             (self.current, self.fresh) = (n, false);
         }
@@ -106,15 +131,15 @@ impl OpenList {
         }
     }
 
-    /// Removes and returns the lowest key, `None` when the list is empty. When a bucket becomes
-    /// current, its keys for which `live` is false are dropped before it is sorted: a caller
-    /// passes a test that a key would be discarded if popped, so the keys left pop in the same
-    /// order.
+    /// Removes the lowest `(bucket, key)` and returns it, `None` when the list is empty. When a
+    /// bucket becomes current, its keys for which `live(bucket, key)` is false are dropped
+    /// before it is sorted: a caller passes a test that a key would be discarded if popped, so
+    /// the keys left pop in the same order.
     #[inline]
-    pub fn pop(&mut self, mut live: impl FnMut(u128) -> bool) -> Option<u128> {
+    pub fn pop(&mut self, mut live: impl FnMut(u64, K) -> bool) -> Option<(u64, K)> {
         loop {
             if let Some(k) = self.stack.pop() {
-                return Some(!k);
+                return Some((self.current, !k));
             }
             self.advance(&mut live)?;
         }
@@ -123,7 +148,7 @@ impl OpenList {
     /// Makes the next non-empty bucket the current one, its keys that pass `live` the sorted
     /// stack (possibly empty). `None` when every bucket is empty.
     #[cold]
-    fn advance(&mut self, live: &mut impl FnMut(u128) -> bool) -> Option<()> {
+    fn advance(&mut self, live: &mut impl FnMut(u64, K) -> bool) -> Option<()> {
         if self.occupied == 0 {
             return None;
         }
@@ -137,8 +162,9 @@ impl OpenList {
         // The emptied stack's allocation becomes the bucket's.
         let spare = std::mem::take(&mut self.stack);
         self.stack = std::mem::replace(&mut self.buckets[found], spare);
-        retain_live(&mut self.stack, live);
-        sort_keys(&mut self.stack, &mut self.narrow);
+        let n = self.current;
+        retain_live(&mut self.stack, &mut |k| live(n, k));
+        K::sort(&mut self.stack, &mut self.scratch);
         Some(())
     }
 }
@@ -146,7 +172,7 @@ impl OpenList {
 /// Keeps the keys of `stack` (bit-inverted) that pass `live`, in order. Branch-free: every key
 /// is copied down and the write position advances only for a live one, so the loads `live`
 /// makes for successive keys overlap instead of waiting behind a mispredicted branch.
-fn retain_live(stack: &mut Vec<u128>, live: &mut impl FnMut(u128) -> bool) {
+fn retain_live<K: Key>(stack: &mut Vec<K>, live: &mut impl FnMut(K) -> bool) {
     let mut kept = 0;
     for read in 0..stack.len() {
         let k = stack[read];
@@ -156,12 +182,12 @@ fn retain_live(stack: &mut Vec<u128>, live: &mut impl FnMut(u128) -> bool) {
     stack.truncate(kept);
 }
 
-/// Buckets of at most this many keys are sorted by insertion on the whole key, skipping the
-/// three passes of the narrow sort, which cost more than they save on so few keys.
+/// Buckets of at most this many keys are sorted by insertion, skipping the passes of the
+/// general sorts, which cost more than they save on so few keys.
 const SMALL: usize = 16;
 
 /// Sorts `keys` ascending by insertion.
-fn insertion_sort(keys: &mut [u128]) {
+fn insertion_sort<K: Key>(keys: &mut [K]) {
     for i in 1..keys.len() {
         let key = keys[i];
         let mut j = i;
@@ -225,8 +251,36 @@ mod tests {
     use super::*;
     use std::collections::BinaryHeap;
 
+    /// A key's fields `(f, h, node)`.
+    type Fields = (u64, u64, u32);
+
     fn key(f: u64, h: u64, node: u32) -> u128 {
         ((f as u128) << 80) | ((h as u128) << 32) | node as u128
+    }
+
+    /// The `u128` layout: the whole `f`, bucket `f / WIDTH`.
+    fn wide((f, h, node): Fields) -> (u64, u128) {
+        (f / WIDTH, key(f, h, node))
+    }
+    fn unwide(_: u64, k: u128) -> Fields {
+        (
+            (k >> 80) as u64,
+            ((k >> 32) as u64) & ((1 << 48) - 1),
+            k as u32,
+        )
+    }
+
+    /// A `u64` layout: the `f` offset in its bucket above bit 49, `h` (below 2^29) above bit
+    /// 20, the node (below 2^20) in the low bits.
+    fn narrow((f, h, node): Fields) -> (u64, u64) {
+        (f / WIDTH, ((f % WIDTH) << 49) | (h << 20) | u64::from(node))
+    }
+    fn unnarrow(n: u64, k: u64) -> Fields {
+        (
+            n * WIDTH + (k >> 49),
+            (k >> 20) & ((1 << 29) - 1),
+            (k & ((1 << 20) - 1)) as u32,
+        )
     }
 
     /// A seeded xorshift stream: each call returns the next value below its `bound`.
@@ -239,64 +293,79 @@ mod tests {
         }
     }
 
-    /// Runs searches of monotone pushes and pops on an [`OpenList`] popping with `live` and on
-    /// a plain binary heap: each starts from one key, then every pop (of a key `live` accepts,
-    /// the others skipped in both) is followed by pushes whose `f` is at least the popped one,
-    /// until the lists run out or 20000 pops. Asserts that the pops agree; returns the pops of
-    /// each, skipped ones included.
-    fn against_a_binary_heap(live: fn(u128) -> bool) -> (usize, usize) {
+    /// Runs searches of monotone pushes and pops on an [`OpenList`] of keys packed by `pack`
+    /// (read back by `unpack`), popping with `live`, and on a plain binary heap of their
+    /// fields: each starts from one key, then every pop (of a key `live` accepts, the others
+    /// skipped in both) is followed by pushes whose `f` is at least the popped one, until the
+    /// lists run out or 20000 pops. `h` stays below `h_bound`, the node below 2^20. Asserts
+    /// that the pops agree; returns the pops of each, skipped ones included.
+    fn against_a_binary_heap<K: Key>(
+        pack: fn(Fields) -> (u64, K),
+        unpack: fn(u64, K) -> Fields,
+        h_bound: u64,
+        live: fn(Fields) -> bool,
+    ) -> (usize, usize) {
         let mut rand = xorshift(0x9E37_79B9_7F4A_7C15u64);
-        let (mut open, mut plain) = (OpenList::default(), BinaryHeap::new());
+        let (mut open, mut plain) = (OpenList::<K>::default(), BinaryHeap::new());
         let (mut open_pops, mut plain_pops) = (0, 0);
         for round in 0..3u32 {
             open.clear();
             plain.clear();
-            let start = key(1 << 20, 1, u32::MAX);
-            open.push(start);
+            let start = (1 << 20, 1, (1 << 20) - 1);
+            let (n, k) = pack(start);
+            open.push(n, k);
             plain.push(std::cmp::Reverse(start));
             for step in 0..20_000u32 {
-                let got = std::iter::from_fn(|| open.pop(live))
+                let got = std::iter::from_fn(|| open.pop(|n, k| live(unpack(n, k))))
                     .inspect(|_| open_pops += 1)
+                    .map(|(n, k)| unpack(n, k))
                     .find(|&k| live(k));
                 let want = std::iter::from_fn(|| plain.pop().map(|r| r.0))
                     .inspect(|_| plain_pops += 1)
                     .find(|&k| live(k));
                 assert_eq!(got, want, "round {round}, step {step}");
-                let Some(last) = want.map(f_of) else {
+                let Some((last, _, _)) = want else {
                     break;
                 };
                 for _ in 0..1 + rand(4) {
                     let f = last + rand(3) * rand(1 << (round * 8 + 3));
-                    let k = key(f, rand(1 << 40), step);
-                    open.push(k);
-                    plain.push(std::cmp::Reverse(k));
+                    let fields = (f, rand(h_bound), step % (1 << 20));
+                    let (n, k) = pack(fields);
+                    open.push(n, k);
+                    plain.push(std::cmp::Reverse(fields));
                 }
             }
         }
         (open_pops, plain_pops)
     }
 
-    /// With every key live, the list pops exactly what a plain binary heap pops.
+    /// With every key live, the list pops exactly what a plain binary heap pops, in both key
+    /// layouts.
     #[test]
     fn pops_like_a_binary_heap() {
-        let (open_pops, plain_pops) = against_a_binary_heap(|_| true);
+        let (open_pops, plain_pops) = against_a_binary_heap(wide, unwide, 1 << 40, |_| true);
+        assert_eq!(open_pops, plain_pops);
+        let (open_pops, plain_pops) = against_a_binary_heap(narrow, unnarrow, 1 << 29, |_| true);
         assert_eq!(open_pops, plain_pops);
     }
 
     /// Keys that fail `live` are dropped when their bucket becomes current (so fewer pops), and
-    /// the live keys keep the heap's order.
+    /// the live keys keep the heap's order, in both key layouts.
     #[test]
     fn dead_keys_are_dropped_and_live_ones_keep_the_order() {
-        let (open_pops, plain_pops) = against_a_binary_heap(|k| k % 3 != 0);
+        let live = |(f, h, _): Fields| (f ^ h) % 3 != 0;
+        let (open_pops, plain_pops) = against_a_binary_heap(wide, unwide, 1 << 40, live);
+        assert!(open_pops < plain_pops, "{open_pops} vs {plain_pops}");
+        let (open_pops, plain_pops) = against_a_binary_heap(narrow, unnarrow, 1 << 29, live);
         assert!(open_pops < plain_pops, "{open_pops} vs {plain_pops}");
     }
 
     /// The narrow sort of one `f`'s keys, and the wide fallback (two `f`s, or low bits spanning
-    /// more than 2^64), both order keys as a plain sort does.
+    /// more than 2^64), both order keys as a plain sort does; so does the `u64` keys' sort.
     #[test]
-    fn sort_keys_matches_a_plain_sort() {
+    fn sorts_match_a_plain_sort() {
         let mut rand = xorshift(0x2545_F491_4F6C_DD1Du64);
-        let mut narrow = Vec::new();
+        let mut scratch = Vec::new();
         for case in 0..400u64 {
             let len = rand(70) as usize;
             let h_range = [1 << 20, 1 << 31, 1 << 40][(case % 3) as usize];
@@ -309,7 +378,12 @@ mod tests {
             }
             let mut want = keys.clone();
             want.sort_unstable();
-            sort_keys(&mut keys, &mut narrow);
+            sort_keys(&mut keys, &mut scratch);
+            assert_eq!(keys, want, "case {case}");
+            let mut keys: Vec<u64> = keys.iter().map(|&k| (k >> 32) as u64 ^ k as u64).collect();
+            let mut want = keys.clone();
+            want.sort_unstable();
+            u64::sort(&mut keys, &mut scratch);
             assert_eq!(keys, want, "case {case}");
         }
     }

@@ -1,6 +1,6 @@
 //! The A* search core of [`crate::grid::astar`]: exact integer octile costs, an open list of packed
-//! `u128` keys ([`crate::grid::astar_queue`], a bucket queue on `f`), and generation-stamped flat
-//! node arrays so a query never clears the grid.
+//! keys ([`crate::grid::astar_queue`], a bucket queue on `f`), and generation-stamped flat node
+//! arrays so a query never clears the grid.
 //!
 //! Costs: a straight move costs [`STRAIGHT`] = 470832, a diagonal one [`DIAGONAL`] = 665857.
 //! `665857 / 470832` is a continued-fraction convergent of sqrt(2) (`665857^2 - 2 * 470832^2
@@ -9,9 +9,12 @@
 //! diagonal counts differ by less than 470832, and never tie falsely. The reported cost is
 //! computed from the move counts, `(straight + diagonal * sqrt2) * c`, never by scaling `g`.
 //!
-//! Heap key (min first): `f << 80 | h << 32 | node`: lowest `f` first and, among equal `f`, the
-//! lowest `h` (the largest `g`) first, then the lowest index, so the search is deterministic.
-//! `f` and `h` stay below 2^47 on grids of at most `MAX_GRID_CELLS` cells.
+//! Key order (min first): lowest `f` first and, among equal `f`, the lowest `h` (the largest
+//! `g`) first, then the lowest index, so the search is deterministic. Two packings ([`Layout`]),
+//! chosen per lattice: `u64` keys holding `f`'s offset within its bucket, `h` and the node
+//! ([`Narrow`], for grids whose `h` and node fit 49 bits, 768 x 768 included), which halve the
+//! bytes the open list moves and sort with no repacking; and `u128` keys `f << 80 | h << 32 |
+//! node` ([`Wide`]) for every other grid. Both give the same pops.
 //!
 //! Expansion: the eight neighbour states are loaded before any is tested (`improvable`), so
 //! their cache misses overlap instead of each waiting behind the unpredictable branch on the
@@ -24,7 +27,7 @@
 //! expansions in the same order.
 
 use crate::cancel::Poll;
-use crate::grid::astar_queue::OpenList;
+use crate::grid::astar_queue::{Key, OpenList, WIDTH};
 use crate::grid::lattice::{DIRECTIONS, Lattice, is_diagonal};
 
 /// Integer cost of a straight move.
@@ -83,7 +86,10 @@ impl Node {
 pub struct SearchBuffers {
     nodes: Vec<Node>,
     generation: u32,
-    open: OpenList,
+    /// The open list of grids that fit `u64` keys ([`Narrow`]).
+    narrow: OpenList<u64>,
+    /// The open list of the other grids ([`Wide`]).
+    wide: OpenList<u128>,
     expansions: u64,
 }
 
@@ -106,7 +112,6 @@ impl SearchBuffers {
             self.generation = 0;
         }
         self.generation += 1;
-        self.open.clear();
         self.expansions = 0;
         self.generation
     }
@@ -119,13 +124,85 @@ fn octile(i: i64, j: i64, gi: i64, gj: i64) -> u64 {
     STRAIGHT * (hi - lo) + DIAGONAL * lo
 }
 
-fn key(f: u64, h: u64, node: usize) -> u128 {
-    ((f as u128) << 80) | ((h as u128) << 32) | node as u128
+/// How the search packs a key `(f, h, node)` for the open list: into a bucket number
+/// `f / WIDTH` and a [`Key`] that orders as `(f, h, node)` within the bucket.
+trait Layout: Copy {
+    type K: Key;
+    /// The packed key of `(f, h, node)` and its bucket.
+    fn pack(self, f: u64, h: u64, node: usize) -> (u64, Self::K);
+    /// The node and the `g` (`f - h`) of the key `key` of bucket `n`.
+    fn unpack(self, n: u64, key: Self::K) -> (usize, u64);
+    /// The open list of these keys: `narrow` or `wide`.
+    fn open<'a>(
+        narrow: &'a mut OpenList<u64>,
+        wide: &'a mut OpenList<u128>,
+    ) -> &'a mut OpenList<Self::K>;
 }
 
-/// The `g` of a packed key, `f - h`.
-fn g_of(key: u128) -> u64 {
-    ((key >> 80) as u64) - (((key >> 32) as u64) & ((1 << 48) - 1))
+/// `u128` keys `f << 80 | h << 32 | node`: they fit every grid (`f` and `h` stay below 2^47
+/// on grids of at most `MAX_GRID_CELLS` cells).
+#[derive(Debug, Clone, Copy)]
+struct Wide;
+
+impl Layout for Wide {
+    type K = u128;
+    #[inline(always)]
+    fn pack(self, f: u64, h: u64, node: usize) -> (u64, u128) {
+        (
+            f / WIDTH,
+            ((f as u128) << 80) | ((h as u128) << 32) | node as u128,
+        )
+    }
+    #[inline(always)]
+    fn unpack(self, _: u64, key: u128) -> (usize, u64) {
+        let g = ((key >> 80) as u64) - (((key >> 32) as u64) & ((1 << 48) - 1));
+        (key as u32 as usize, g)
+    }
+    fn open<'a>(_: &'a mut OpenList<u64>, wide: &'a mut OpenList<u128>) -> &'a mut OpenList<u128> {
+        wide
+    }
+}
+
+/// `u64` keys `f % WIDTH << (h_bits + node_bits) | h << node_bits | node`, the bucket holding
+/// the rest of `f`: for grids whose largest `h` and node index need at most 49 bits together
+/// ([`Narrow::of`]), 768 x 768 included.
+#[derive(Debug, Clone, Copy)]
+struct Narrow {
+    node_bits: u32,
+    h_bits: u32,
+}
+
+impl Narrow {
+    /// The layout of `lattice`'s keys, `None` when its `h` and node fields need more than
+    /// `64 - log2(WIDTH)` bits.
+    fn of(lattice: &Lattice) -> Option<Self> {
+        let bits = |x: u64| 64 - x.leading_zeros();
+        let (cols, rows) = (lattice.cols() as i64, lattice.rows() as i64);
+        let node_bits = bits(lattice.len().saturating_sub(1) as u64);
+        let h_bits = bits(octile(0, 0, cols - 1, rows - 1));
+        (node_bits + h_bits + WIDTH.trailing_zeros() <= 64).then_some(Narrow { node_bits, h_bits })
+    }
+}
+
+impl Layout for Narrow {
+    type K = u64;
+    #[inline(always)]
+    fn pack(self, f: u64, h: u64, node: usize) -> (u64, u64) {
+        let offset = f % WIDTH;
+        (
+            f / WIDTH,
+            (offset << (self.h_bits + self.node_bits)) | (h << self.node_bits) | node as u64,
+        )
+    }
+    #[inline(always)]
+    fn unpack(self, n: u64, key: u64) -> (usize, u64) {
+        let f = n * WIDTH + (key >> (self.h_bits + self.node_bits));
+        let h = (key >> self.node_bits) & ((1 << self.h_bits) - 1);
+        ((key & ((1 << self.node_bits) - 1)) as usize, f - h)
+    }
+    fn open<'a>(narrow: &'a mut OpenList<u64>, _: &'a mut OpenList<u128>) -> &'a mut OpenList<u64> {
+        narrow
+    }
 }
 
 /// A* from cell `start` to cell `goal` on `lattice` (8-connected, no corner cutting, octile
@@ -141,42 +218,68 @@ pub fn grid_search(
     goal: (usize, usize),
     buffers: &mut SearchBuffers,
 ) -> Option<(f64, Vec<(usize, usize)>)> {
+    match Narrow::of(lattice) {
+        Some(narrow) => search(narrow, lattice, start, goal, buffers),
+        None => search(Wide, lattice, start, goal, buffers),
+    }
+}
+
+/// [`grid_search`] with the open list's keys packed by `layout`.
+fn search<L: Layout>(
+    layout: L,
+    lattice: &Lattice,
+    start: (usize, usize),
+    goal: (usize, usize),
+    buffers: &mut SearchBuffers,
+) -> Option<(f64, Vec<(usize, usize)>)> {
     let s = lattice.free_index(start)?;
     let t = lattice.free_index(goal)?;
     let generation = buffers.begin(lattice.len());
+    let SearchBuffers {
+        nodes,
+        narrow,
+        wide,
+        expansions,
+        ..
+    } = buffers;
+    let open = L::open(narrow, wide);
     let offsets = lattice.offsets();
     let (gi, gj) = (goal.0 as i64, goal.1 as i64);
     let cols = lattice.cols() as u32;
     let h0 = octile(start.0 as i64, start.1 as i64, gi, gj);
-    buffers.nodes[s] = Node::new(generation, 0, 0);
-    buffers.open.push(key(h0, h0, s));
+    nodes[s] = Node::new(generation, 0, 0);
+    let (n0, k0) = layout.pack(h0, h0, s);
+    open.clear();
+    open.push(n0, k0);
     let mut poll = Poll::new();
-    // A key is live when its node is open at the key's `g` (its `f - h`); any other key is
-    // stale (its node closed, or reached again at a lower `g`) and would be skipped when
-    // popped, so the queue may drop it.
     loop {
-        let nodes = &buffers.nodes;
-        let live = |key: u128| nodes[key as u32 as usize].open_at(generation, g_of(key));
-        let Some(top) = buffers.open.pop(live) else {
+        // A key is live when its node is open at the key's `g` (its `f - h`); any other key
+        // is stale (its node closed, or reached again at a lower `g`) and would be skipped
+        // when popped, so the queue may drop it.
+        let live = |n: u64, key: L::K| {
+            let (node, g) = layout.unpack(n, key);
+            nodes[node].open_at(generation, g)
+        };
+        let Some((n, top)) = open.pop(live) else {
             break;
         };
         if poll.stop() {
             return None;
         }
-        let (k, g) = ((top as u32) as usize, g_of(top));
-        let node = buffers.nodes[k];
+        let (k, g) = layout.unpack(n, top);
+        let node = nodes[k];
         if !node.open_at(generation, g) {
             continue;
         }
-        buffers.nodes[k] = node.closed();
-        buffers.expansions += 1;
+        nodes[k] = node.closed();
+        *expansions += 1;
         if k == t {
-            return Some(reconstruct(lattice, buffers, s, t, g));
+            return Some(reconstruct(lattice, nodes, s, t, g));
         }
         // u32 division: indices and columns stay below 2^27.
         let (ci, cj) = ((k as u32 % cols) as i64, (k as u32 / cols) as i64);
         let mut mask = improvable(
-            &buffers.nodes,
+            nodes,
             k,
             lattice.moves(k),
             &offsets,
@@ -190,10 +293,11 @@ pub fn grid_search(
             mask &= mask - 1;
             let n = k.wrapping_add_signed(offsets[d]);
             let ng = g + COST[d];
-            buffers.nodes[n] = Node::new(generation, ng, d);
+            nodes[n] = Node::new(generation, ng, d);
             let (di, dj) = DIRECTIONS[d];
             let h = octile(ci + di, cj + dj, gi, gj);
-            buffers.open.push(key(ng + h, h, n));
+            let (bucket, key) = layout.pack(ng + h, h, n);
+            open.push(bucket, key);
         }
     }
     None
@@ -222,7 +326,7 @@ fn improvable(nodes: &[Node], k: usize, moves: u8, offsets: &[isize; 8], bounds:
 /// Walks the parent directions back from `t` to `s`, counting straight and diagonal moves.
 fn reconstruct(
     lattice: &Lattice,
-    buffers: &SearchBuffers,
+    nodes: &[Node],
     s: usize,
     t: usize,
     g: u64,
@@ -232,7 +336,7 @@ fn reconstruct(
     let mut cells = vec![lattice.cell_of(t)];
     let mut k = t;
     while k != s {
-        let d = buffers.nodes[k].dir();
+        let d = nodes[k].dir();
         if is_diagonal(d) {
             diagonal += 1;
         } else {
@@ -269,6 +373,50 @@ mod tests {
             // Octile heuristic with large-g tie-breaking walks straight to the goal.
             assert_eq!(buf.expansions(), 10);
         }
+    }
+
+    /// The `u64` and `u128` key layouts give the same cells, cost and expansions.
+    #[test]
+    fn layouts_search_alike() {
+        let mut grid = Grid::new(120, 90, 1.0);
+        let mut state = 0x9E37_79B9_7F4A_7C15u64;
+        for j in 0..90 {
+            for i in 0..120 {
+                state ^= state << 13;
+                state ^= state >> 7;
+                state ^= state << 17;
+                grid.set_blocked(i, j, state.is_multiple_of(4));
+            }
+        }
+        let lattice = Lattice::new(&grid).expect("small grid");
+        let narrow = Narrow::of(&lattice).expect("a small grid fits u64 keys");
+        let (mut a, mut b) = (SearchBuffers::new(), SearchBuffers::new());
+        let mut searched = 0;
+        for q in 0..40 {
+            let (s, t) = (
+                ((q * 7) % 40, (q * 13) % 90),
+                (119 - (q * 3) % 40, (q * 29) % 90),
+            );
+            let want = search(Wide, &lattice, s, t, &mut a);
+            assert_eq!(
+                search(narrow, &lattice, s, t, &mut b),
+                want,
+                "{s:?} -> {t:?}"
+            );
+            assert_eq!(a.expansions(), b.expansions(), "{s:?} -> {t:?}");
+            searched += usize::from(want.is_some() && a.expansions() > 100);
+        }
+        assert!(searched > 10, "{searched} long searches");
+    }
+
+    /// Grids up to 768 x 768 fit `u64` keys; a 1000 x 1000 one and a long single row do not.
+    #[test]
+    fn narrow_keys_fit_up_to_768_square() {
+        let fits = |cols, rows| Narrow::of(&Lattice::new(&Grid::new(cols, rows, 1.0)).unwrap());
+        assert!(fits(768, 768).is_some());
+        assert!(fits(1, 1).is_some());
+        assert!(fits(1000, 1000).is_none());
+        assert!(fits(1 << 22, 1).is_none());
     }
 
     #[test]
