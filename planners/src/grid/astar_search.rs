@@ -163,24 +163,31 @@ impl Layout for Wide {
     }
 }
 
-/// `u64` keys `f % WIDTH << (h_bits + node_bits) | h << node_bits | node`, the bucket holding
-/// the rest of `f`: for grids whose largest `h` and node index need at most 49 bits together
-/// ([`Narrow::of`]), 768 x 768 included.
+/// The bits of a [`Narrow`] key below its `f` offset.
+const LOW_BITS: u32 = 64 - WIDTH.trailing_zeros();
+
+/// `u64` keys `f % WIDTH << 49 | h << node_bits | node`, the bucket holding the rest of `f`:
+/// for grids whose largest `h` and node index need at most 49 bits together ([`Narrow::of`]),
+/// 768 x 768 included. The `f` offset sits at a fixed shift, so packing and unpacking shift by
+/// a variable amount once each.
 #[derive(Debug, Clone, Copy)]
 struct Narrow {
     node_bits: u32,
-    h_bits: u32,
+    node_mask: u64,
 }
 
 impl Narrow {
     /// The layout of `lattice`'s keys, `None` when its `h` and node fields need more than
-    /// `64 - log2(WIDTH)` bits.
+    /// [`LOW_BITS`] bits.
     fn of(lattice: &Lattice) -> Option<Self> {
         let bits = |x: u64| 64 - x.leading_zeros();
         let (cols, rows) = (lattice.cols() as i64, lattice.rows() as i64);
         let node_bits = bits(lattice.len().saturating_sub(1) as u64);
         let h_bits = bits(octile(0, 0, cols - 1, rows - 1));
-        (node_bits + h_bits + WIDTH.trailing_zeros() <= 64).then_some(Narrow { node_bits, h_bits })
+        (node_bits + h_bits <= LOW_BITS).then_some(Narrow {
+            node_bits,
+            node_mask: (1 << node_bits) - 1,
+        })
     }
 }
 
@@ -191,17 +198,43 @@ impl Layout for Narrow {
         let offset = f % WIDTH;
         (
             f / WIDTH,
-            (offset << (self.h_bits + self.node_bits)) | (h << self.node_bits) | node as u64,
+            (offset << LOW_BITS) | (h << self.node_bits) | node as u64,
         )
     }
     #[inline(always)]
     fn unpack(self, n: u64, key: u64) -> (usize, u64) {
-        let f = n * WIDTH + (key >> (self.h_bits + self.node_bits));
-        let h = (key >> self.node_bits) & ((1 << self.h_bits) - 1);
-        ((key & ((1 << self.node_bits) - 1)) as usize, f - h)
+        let f = n * WIDTH + (key >> LOW_BITS);
+        let h = (key & ((1 << LOW_BITS) - 1)) >> self.node_bits;
+        ((key & self.node_mask) as usize, f - h)
     }
     fn open<'a>(narrow: &'a mut OpenList<u64>, _: &'a mut OpenList<u128>) -> &'a mut OpenList<u64> {
         narrow
+    }
+}
+
+/// Division by a fixed `u32` divisor `d` as a multiplication (Lemire, Kaser and Kurz, "Faster
+/// remainder by direct computation", 2019): `n / d` is `M * n` shifted right by 64, `M =
+/// floor((2^64 - 1) / d) + 1` (2^64 when `d` = 1), for every `u32` `n`. One multiplication instead of a division
+/// whose latency the expansion would wait on.
+#[derive(Debug, Clone, Copy)]
+struct Divisor {
+    d: u32,
+    m: u128,
+}
+
+impl Divisor {
+    /// The divisor `d` (positive).
+    fn new(d: u32) -> Self {
+        Divisor {
+            d,
+            m: u128::from(u64::MAX / u64::from(d)) + 1,
+        }
+    }
+    /// `(n % d, n / d)`.
+    #[inline(always)]
+    fn rem_quot(self, n: u32) -> (u32, u32) {
+        let q = ((self.m * u128::from(n)) >> 64) as u32;
+        (n - q * self.d, q)
     }
 }
 
@@ -245,7 +278,7 @@ fn search<L: Layout>(
     let open = L::open(narrow, wide);
     let offsets = lattice.offsets();
     let (gi, gj) = (goal.0 as i64, goal.1 as i64);
-    let cols = lattice.cols() as u32;
+    let cols = Divisor::new(lattice.cols() as u32);
     let h0 = octile(start.0 as i64, start.1 as i64, gi, gj);
     nodes[s] = Node::new(generation, 0, 0);
     let (n0, k0) = layout.pack(h0, h0, s);
@@ -256,9 +289,10 @@ fn search<L: Layout>(
         // A key is live when its node is open at the key's `g` (its `f - h`); any other key
         // is stale (its node closed, or reached again at a lower `g`) and would be skipped
         // when popped, so the queue may drop it.
-        let live = |n: u64, key: L::K| {
+        let view: &[Node] = nodes;
+        let live = move |n: u64, key: L::K| {
             let (node, g) = layout.unpack(n, key);
-            nodes[node].open_at(generation, g)
+            view[node].open_at(generation, g)
         };
         let Some((n, top)) = open.pop(live) else {
             break;
@@ -276,8 +310,9 @@ fn search<L: Layout>(
         if k == t {
             return Some(reconstruct(lattice, nodes, s, t, g));
         }
-        // u32 division: indices and columns stay below 2^27.
-        let (ci, cj) = ((k as u32 % cols) as i64, (k as u32 / cols) as i64);
+        // Indices and columns stay below 2^27.
+        let (ci, cj) = cols.rem_quot(k as u32);
+        let (ci, cj) = (i64::from(ci), i64::from(cj));
         let mut mask = improvable(
             nodes,
             k,
@@ -372,6 +407,37 @@ mod tests {
             assert_eq!(cells.len(), 10);
             // Octile heuristic with large-g tie-breaking walks straight to the goal.
             assert_eq!(buf.expansions(), 10);
+        }
+    }
+
+    /// The multiplicative division agrees with `/` and `%` at the `u32` extremes and on a
+    /// seeded sample.
+    #[test]
+    fn divisor_matches_division() {
+        let mut state = 0x2545_F491_4F6C_DD1Du64;
+        let mut next = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            state as u32
+        };
+        let mut divisors = vec![1, 2, 3, 7, 768, 1000, 1 << 27, u32::MAX];
+        divisors.extend((0..200).map(|_| next() >> (next() % 32)).filter(|&d| d > 0));
+        for d in divisors {
+            let div = Divisor::new(d);
+            for n in [
+                0,
+                1,
+                d - 1,
+                d,
+                u32::MAX - 1,
+                u32::MAX,
+                next(),
+                next() >> 5,
+                next() >> 12,
+            ] {
+                assert_eq!(div.rem_quot(n), (n % d, n / d), "{n} / {d}");
+            }
         }
     }
 
