@@ -73,11 +73,10 @@ pub struct OpenList<K> {
     /// the end).
     stack: Vec<K>,
     /// `buckets[n % BUCKETS]`: the waiting keys of bucket `n`, for `n > current`, bit-inverted.
-    buckets: Vec<Vec<K>>,
+    /// An array, so that a slot index needs no bounds test.
+    buckets: [Vec<K>; BUCKETS as usize],
     /// Bit `s` set when slot `s` of `buckets` is non-empty.
     occupied: u64,
-    /// True before the first push after a clear (then `current` is set by that push).
-    fresh: bool,
     /// Scratch space of [`Key::sort`].
     scratch: Vec<u64>,
 }
@@ -87,34 +86,31 @@ impl<K> Default for OpenList<K> {
         OpenList {
             current: 0,
             stack: Vec::new(),
-            buckets: (0..BUCKETS).map(|_| Vec::new()).collect(),
+            buckets: std::array::from_fn(|_| Vec::new()),
             occupied: 0,
-            fresh: true,
             scratch: Vec::new(),
         }
     }
 }
 
 impl<K: Key> OpenList<K> {
-    /// Empties the list, keeping its allocations.
-    pub fn clear(&mut self) {
+    /// Empties the list, keeping its allocations, and makes `key` its only key, in bucket `n`
+    /// (any), which becomes the current one.
+    pub fn restart(&mut self, n: u64, key: K) {
         self.stack.clear();
         while self.occupied != 0 {
             self.buckets[self.occupied.trailing_zeros() as usize].clear();
             self.occupied &= self.occupied - 1;
         }
-        self.fresh = true;
+        self.current = n;
+        self.stack.push(!key);
     }
 
     /// Adds `key` to bucket `n` (`f / WIDTH` of the key's `f`). That `f` must be at least the
-    /// `f` of the last pop and at most `2 * DIAGONAL` above it; any `f` for the first push after
-    /// a [`OpenList::clear`], which must follow a pop that returned `None` (dropped keys may
-    /// have moved the current bucket past the last key popped).
+    /// `f` of the last pop (or of the [`OpenList::restart`] key) and at most `2 * DIAGONAL`
+    /// above it.
     #[inline(always)]
     pub fn push(&mut self, n: u64, key: K) {
-        if self.fresh {
-            (self.current, self.fresh) = (n, false);
-        }
         debug_assert!(n >= self.current && n - self.current < BUCKETS);
         let inverted = !key;
         if n == self.current {
@@ -309,11 +305,10 @@ mod tests {
         let (mut open, mut plain) = (OpenList::<K>::default(), BinaryHeap::new());
         let (mut open_pops, mut plain_pops) = (0, 0);
         for round in 0..3u32 {
-            open.clear();
             plain.clear();
             let start = (1 << 20, 1, (1 << 20) - 1);
             let (n, k) = pack(start);
-            open.push(n, k);
+            open.restart(n, k);
             plain.push(std::cmp::Reverse(start));
             for step in 0..20_000u32 {
                 let got = std::iter::from_fn(|| open.pop(|n, k| live(unpack(n, k))))

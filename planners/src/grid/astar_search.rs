@@ -282,8 +282,7 @@ fn search<L: Layout>(
     let h0 = octile(start.0 as i64, start.1 as i64, gi, gj);
     nodes[s] = Node::new(generation, 0, 0);
     let (n0, k0) = layout.pack(h0, h0, s);
-    open.clear();
-    open.push(n0, k0);
+    open.restart(n0, k0);
     let mut poll = Poll::new();
     loop {
         // A key is live when its node is open at the key's `g` (its `f - h`); any other key
