@@ -121,7 +121,8 @@ impl SearchBuffers {
 fn octile(i: i64, j: i64, gi: i64, gj: i64) -> u64 {
     let (dx, dy) = ((i - gi).unsigned_abs(), (j - gj).unsigned_abs());
     let (lo, hi) = if dx < dy { (dx, dy) } else { (dy, dx) };
-    STRAIGHT * (hi - lo) + DIAGONAL * lo
+    // `STRAIGHT * (hi - lo) + DIAGONAL * lo`, one subtraction fewer.
+    STRAIGHT * hi + (DIAGONAL - STRAIGHT) * lo
 }
 
 /// How the search packs a key `(f, h, node)` for the open list: into a bucket number
