@@ -6,6 +6,7 @@
 use scenarios::{Point, Vector, math::orient};
 
 use crate::visgraph::edge_grid::Edge;
+use crate::visgraph::passage::PassageMemo;
 use crate::visgraph::sectors::{Ray, blocks_departure, blocks_passage};
 
 /// Rays of edge `e` at a point `x` on the closed edge (nothing when `x` is off it).
@@ -103,13 +104,16 @@ fn total_key(v: f64) -> u64 {
 /// the two ends. The contacts are visited in the order of a stable sort by point (`(x, y)`,
 /// `f64::total_cmp`) and obstacle; `order` is a reusable buffer for that sort (an unstable
 /// sort of integer keys that carry each contact's index, so it needs no scratch allocation).
+/// `memo`, given only for an axis-parallel segment whose coordinates are in the memo's range
+/// (with its direction class, see [`crate::visgraph::passage`]), holds the passage verdicts
+/// of earlier such segments at the same points and direction and receives the new ones.
 pub fn contacts_allow(
     contacts: &[(Point, Ray)],
     collinear: &[Edge],
     rays: &mut Vec<Ray>,
     order: &mut Vec<(u64, u64, u64)>,
-    p: Point,
-    q: Point,
+    (p, q): (Point, Point),
+    mut memo: Option<(&mut PassageMemo, u8)>,
 ) -> bool {
     if contacts.is_empty() {
         return true;
@@ -125,19 +129,29 @@ pub fn contacts_allow(
     order.sort_unstable();
     let d = q - p;
     let at = |o: &(u64, u64, u64)| contacts[(o.2 & 0xffff_ffff) as usize];
-    // The collinear edges' boxes, `[min x, max x, min y, max y]` as `within_box` takes them.
-    let boxes: Vec<[f64; 4]> = (collinear.iter())
-        .map(|e| {
-            [
-                e.a.x.min(e.b.x),
-                e.a.x.max(e.b.x),
-                e.a.y.min(e.b.y),
-                e.a.y.max(e.b.y),
-            ]
-        })
-        .collect();
+    // The collinear edges' boxes, `[min x, max x, min y, max y]` as `within_box` takes them,
+    // filled when a point first needs them.
+    let mut boxes: Vec<[f64; 4]> = Vec::new();
     for group in order.chunk_by(|a, b| at(a).0 == at(b).0) {
         let x = at(&group[0]).0;
+        let interior = x != p && x != q;
+        if let Some((m, class)) = memo.as_ref().filter(|_| interior) {
+            match m.get(x, *class) {
+                Some(true) => return false,
+                Some(false) => continue,
+                None => {}
+            }
+        }
+        if boxes.len() != collinear.len() {
+            boxes.extend(collinear.iter().map(|e| {
+                [
+                    e.a.x.min(e.b.x),
+                    e.a.x.max(e.b.x),
+                    e.a.y.min(e.b.y),
+                    e.a.y.max(e.b.y),
+                ]
+            }));
+        }
         rays.clear();
         rays.extend(group.iter().map(|o| at(o).1));
         if !collinear.is_empty() {
@@ -159,6 +173,9 @@ pub fn contacts_allow(
         } else {
             blocks_passage(rays, d)
         };
+        if let Some((m, class)) = memo.as_mut().filter(|_| interior) {
+            m.set(x, *class, blocked);
+        }
         if blocked {
             return false;
         }

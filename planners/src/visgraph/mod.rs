@@ -42,6 +42,7 @@ pub(crate) mod edge_grid;
 pub(crate) mod mesh;
 pub(crate) mod mesh_input;
 pub(crate) mod node;
+pub(crate) mod passage;
 pub(crate) mod search;
 pub(crate) mod sectors;
 pub(crate) mod tea;

@@ -17,6 +17,7 @@ use scenarios::{Point, World};
 
 use crate::visgraph::contacts::{classify, contacts_allow, push_rays, record_contacts, within_box};
 use crate::visgraph::edge_grid::{Edge, EdgeGrid};
+use crate::visgraph::passage::{PassageMemo, axis_class, in_range};
 use crate::visgraph::sectors::Ray;
 
 /// The verdict on one segment.
@@ -41,6 +42,10 @@ pub struct Visibility {
     rays: Vec<Ray>,
     order: Vec<(u64, u64, u64)>,
     touched: Vec<u32>,
+    /// True when every edge coordinate is in the passage memo's range
+    /// ([`crate::visgraph::passage::in_range`]).
+    memo_ok: bool,
+    passage: PassageMemo,
 }
 
 impl Visibility {
@@ -71,8 +76,12 @@ impl Visibility {
                 obstacle: n + k as u32,
             });
         }
+        let memo_ok =
+            (edges.iter()).all(|e| [e.a.x, e.a.y, e.b.x, e.b.y].into_iter().all(in_range));
         let grid = EdgeGrid::new(edges, w, h);
         Visibility {
+            memo_ok,
+            passage: PassageMemo::default(),
             marks: vec![0; grid.len()],
             grid,
             stamp: 0,
@@ -152,14 +161,17 @@ impl Visibility {
 
     /// The verdict of the contact rules on the contacts recorded for `p q`.
     fn contacts_verdict(&mut self, p: Point, q: Point) -> Sight {
+        let class = if self.memo_ok { axis_class(p, q) } else { None };
         let Visibility {
             contacts,
             collinear,
             rays,
             order,
+            passage,
             ..
         } = self;
-        if contacts_allow(contacts, collinear, rays, order, p, q) {
+        let memo = class.map(|c| (passage, c));
+        if contacts_allow(contacts, collinear, rays, order, (p, q), memo) {
             Sight::Free
         } else {
             Sight::Touched
@@ -428,6 +440,71 @@ mod tests {
             obstacles.extend(ob);
         }
         World::new(12.0, 12.0, 1.0, obstacles).unwrap()
+    }
+
+    /// Shelf blocks of four 6 x 2 rectangles overlapping by 1, `cols` x `rows` of them, a wall
+    /// overlapping the middle column, and a block touching the border: rows of collinear
+    /// edges and T-junctions, where the passage memo is hit.
+    fn shelf_world(cols: usize, rows: usize) -> World {
+        let mut obstacles = Vec::new();
+        for row in 0..rows {
+            for col in 0..cols {
+                let (x0, y0) = (2.0 + 25.0 * col as f64, 1.0 + 5.0 * row as f64);
+                for k in 0..4 {
+                    let x = x0 + 5.0 * k as f64;
+                    obstacles.push(Obstacle::rectangle(x, y0, x + 6.0, y0 + 2.0).unwrap());
+                }
+            }
+        }
+        let (w, h) = (25.0 * cols as f64 + 4.0, 5.0 * rows as f64 + 2.0);
+        let mid = 2.0 + 25.0 * (cols / 2) as f64 + 7.0;
+        obstacles.push(Obstacle::rectangle(mid, 2.0, mid + 2.0, h - 3.0).unwrap());
+        obstacles.push(Obstacle::rectangle(w - 2.0, h - 2.0, w + 1.0, h).unwrap());
+        World::new(w, h, 1.0, obstacles).unwrap()
+    }
+
+    #[test]
+    fn checks_equal_the_plain_predicate_on_shelf_rows() {
+        use crate::visgraph::node::convex_nodes;
+        let world = shelf_world(3, 4);
+        let mut v = Visibility::new(&world);
+        assert!(v.memo_ok);
+        let nodes = convex_nodes(&world, &mut v);
+        let mut points: Vec<Point> = nodes.iter().map(|n| n.pos).collect();
+        let (w, h) = (world.width() as i32, world.height() as i32);
+        points.extend((0..=w).flat_map(|x| (0..=h).map(move |y| Point::new(x as f64, y as f64))));
+        points.retain(|&p| world.is_free(p) && (p.x as i32 + p.y as i32) % 3 == 0);
+        let (mut free, mut blocked) = (0, 0);
+        for &a in &points {
+            for &b in &points {
+                let axis = a.x == b.x || a.y == b.y;
+                if !axis && (a.x as i32 * 7 + b.y as i32) % 5 != 0 {
+                    continue;
+                }
+                let plain = plain_free(&v, a, b);
+                assert_eq!(v.segment_is_free(a, b), plain, "{a:?} {b:?}");
+                (free, blocked) = (free + plain as u32, blocked + !plain as u32);
+            }
+        }
+        for n in &nodes {
+            for m in &nodes {
+                let r = m.pos - n.pos;
+                if n.pos != m.pos && n.is_tangent(r) && m.is_tangent(r) {
+                    let full = plain_free(&v, n.pos, m.pos);
+                    let fast = v.check_tangent(n.pos, m.pos, true, true) == Sight::Free;
+                    assert_eq!(fast, full, "{:?} {:?}", n.pos, m.pos);
+                }
+            }
+        }
+        assert!(
+            v.passage.verdicts.len() > 50,
+            "{} memo points",
+            v.passage.verdicts.len()
+        );
+        assert!(
+            free > 1000 && blocked > 1000,
+            "{free} free, {blocked} blocked"
+        );
     }
 
     #[test]
