@@ -78,10 +78,13 @@ impl Hasher for PointHasher {
 }
 
 /// The passage verdicts found so far: per point, two bits per direction class (known,
-/// blocked).
+/// blocked); and the same bits per edge end (`2 * edge + 0` for its start, `+ 1` for its
+/// end), copied from the points on first use, so the bitangent checks read them without
+/// hashing.
 #[derive(Debug, Clone, Default)]
 pub struct PassageMemo {
     pub(crate) verdicts: HashMap<(u64, u64), u8, BuildHasherDefault<PointHasher>>,
+    ends: Vec<u8>,
 }
 
 /// The key of point `x`, with `-0.0` taken as `0.0` (they are the same point to every rule).
@@ -90,6 +93,29 @@ fn key(x: Point) -> (u64, u64) {
 }
 
 impl PassageMemo {
+    /// An empty memo for `edges` edges.
+    pub fn new(edges: usize) -> Self {
+        PassageMemo {
+            verdicts: HashMap::default(),
+            ends: vec![0; 2 * edges],
+        }
+    }
+
+    /// [`PassageMemo::get`] at `x`, the start (`end == 0`) or end (`end == 1`) of edge `edge`.
+    pub fn get_end(&mut self, edge: u32, end: usize, x: Point, class: u8) -> Option<bool> {
+        let slot = &mut self.ends[2 * edge as usize + end];
+        let bits = *slot >> (2 * class);
+        if bits & 1 == 1 {
+            return Some(bits & 2 == 2);
+        }
+        let bits = self.verdicts.get(&key(x))? >> (2 * class);
+        if bits & 1 == 0 {
+            return None;
+        }
+        *slot |= (bits & 3) << (2 * class);
+        Some(bits & 2 == 2)
+    }
+
     /// Whether the passage rule blocks at `x` for direction class `class`, if known.
     pub fn get(&self, x: Point, class: u8) -> Option<bool> {
         let bits = self.verdicts.get(&key(x))? >> (2 * class);
@@ -123,7 +149,7 @@ mod tests {
 
     #[test]
     fn memo_keeps_each_class_apart_and_merges_signed_zeros() {
-        let mut m = PassageMemo::default();
+        let mut m = PassageMemo::new(0);
         let x = Point::new(0.0, 4.0);
         assert_eq!(m.get(x, 0), None);
         m.set(x, 0, true);
@@ -132,5 +158,19 @@ mod tests {
         assert_eq!(m.get(x, 3), Some(false));
         assert_eq!(m.get(x, 1), None);
         assert_eq!(m.get(Point::new(-0.0, 4.0), 0), Some(true));
+    }
+
+    #[test]
+    fn edge_ends_read_the_point_verdicts() {
+        let mut m = PassageMemo::new(3);
+        let x = Point::new(2.0, 4.0);
+        assert_eq!(m.get_end(1, 1, x, 2), None);
+        m.set(x, 2, false);
+        m.set(x, 1, true);
+        assert_eq!(m.get_end(1, 1, x, 2), Some(false));
+        assert_eq!(m.get_end(1, 1, x, 1), Some(true));
+        assert_eq!(m.get_end(1, 1, x, 0), None);
+        assert_eq!(m.get_end(2, 0, x, 1), Some(true));
+        assert_eq!(m.ends[3], 0b01_11_00, "classes 1 and 2 copied to the slot");
     }
 }

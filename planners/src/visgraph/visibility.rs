@@ -11,6 +11,12 @@
 //! or a segment end on an edge; the segment's open pieces between contacts then meet no
 //! boundary, so each is wholly free or wholly inside, and deciding the rules of
 //! [`crate::visgraph::sectors`] at every contact point decides the segment (`p` itself must be free).
+//!
+//! The passage rule's verdicts at contact points inside axis-parallel segments are remembered
+//! ([`crate::visgraph::passage`]: they depend on the point and the direction only), so on rows
+//! of collinear edges, where node pairs pass the same vertices again and again, each point is
+//! analysed once per direction; a bitangent check whose inside contacts are all remembered
+//! needs no contact records at all.
 
 use scenarios::math::{orient, segments_cross_properly};
 use scenarios::{Point, World};
@@ -81,7 +87,7 @@ impl Visibility {
         let grid = EdgeGrid::new(edges, w, h);
         Visibility {
             memo_ok,
-            passage: PassageMemo::default(),
+            passage: PassageMemo::new(grid.len()),
             marks: vec![0; grid.len()],
             grid,
             stamp: 0,
@@ -227,6 +233,9 @@ impl Visibility {
         if !clear {
             Sight::Crossed(crossed)
         } else if unsure {
+            if let Some(sight) = self.remembered_verdict(p, q, p_node && q_node) {
+                return sight;
+            }
             let Visibility {
                 grid,
                 touched,
@@ -250,6 +259,31 @@ impl Visibility {
         } else {
             Sight::Free
         }
+    }
+
+    /// The verdict of the contact rules on the edges in `touched` without recording their
+    /// contacts, when the passage memo decides it: `p q` is axis-parallel with coordinates in
+    /// the memo's range, both ends are bitangent node ends (`node_ends`; the departure rule
+    /// never blocks there, see [`Visibility::check_tangent`]), and the memo holds the verdict
+    /// at every contact point inside the segment (the edge vertices on it other than the
+    /// ends, found with [`record_contacts`]' tests). `Touched` as soon as one of them blocks,
+    /// `Free` when none does, `None` when the memo cannot tell.
+    fn remembered_verdict(&mut self, p: Point, q: Point, node_ends: bool) -> Option<Sight> {
+        if !(node_ends && self.memo_ok) {
+            return None;
+        }
+        let class = axis_class(p, q)?;
+        let edges = self.grid.edges();
+        for &id in &self.touched {
+            let e = &edges[id as usize];
+            for (end, v) in [e.a, e.b].into_iter().enumerate() {
+                let inside = orient(p, q, v) == 0.0 && within_box(v, p, q) && v != p && v != q;
+                if inside && self.passage.get_end(id, end, v, class)? {
+                    return Some(Sight::Touched);
+                }
+            }
+        }
+        Some(Sight::Free)
     }
 
     /// Appends to `out` the boundary rays of every edge (and border) through `x`, sorted by
