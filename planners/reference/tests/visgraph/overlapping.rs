@@ -26,7 +26,7 @@ fn lattice_queries(world: &World, step: f64) -> Vec<(Point, Point)> {
 
 /// Shelf blocks of `cols` x `rows`, each four 6 x 2 rectangles overlapping by 1, and one wall
 /// across the middle column overlapping its shelves.
-fn warehouse(cols: usize, rows: usize) -> World {
+pub fn warehouse(cols: usize, rows: usize) -> World {
     let mut obstacles = Vec::new();
     for row in 0..rows {
         for col in 0..cols {
