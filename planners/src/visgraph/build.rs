@@ -23,6 +23,8 @@
 //!   corners are tangent in few directions, so most blocks there cost no store.
 //! - Segments are always checked from the lower to the higher node index, as the plain build
 //!   does, so even near-degenerate `orient` signs are evaluated identically.
+//! - The segment predicate records its passage verdicts along axes during the build
+//!   ([`Visibility::record_passages`]), so rows of collinear edges are analysed once per point.
 
 use crate::cancel;
 use crate::visgraph::Node;
@@ -145,6 +147,7 @@ pub fn build_rows(nodes: &[Node], vis: &mut Visibility) -> (Vec<u32>, Vec<(u32, 
     let mut cands: Vec<(u8, u32)> = Vec::new();
     let mut order: Vec<u32> = Vec::new();
     let mut far = vec![FarBlocker::default(); n];
+    vis.record_passages(true);
     for i in 0..n {
         if cancel::requested() {
             break;
@@ -183,6 +186,7 @@ pub fn build_rows(nodes: &[Node], vis: &mut Visibility) -> (Vec<u32>, Vec<(u32, 
             }
         }
     }
+    vis.record_passages(false);
     compress(n, &pairs)
 }
 

@@ -85,6 +85,9 @@ impl Hasher for PointHasher {
 pub struct PassageMemo {
     pub(crate) verdicts: HashMap<(u64, u64), u8, BuildHasherDefault<PointHasher>>,
     ends: Vec<u8>,
+    /// Whether [`PassageMemo::set`] records (only while the graph is built, so a query
+    /// allocates nothing here and its measured heap stays what it was).
+    recording: bool,
 }
 
 /// The key of point `x`, with `-0.0` taken as `0.0` (they are the same point to every rule).
@@ -98,7 +101,13 @@ impl PassageMemo {
         PassageMemo {
             verdicts: HashMap::default(),
             ends: vec![0; 2 * edges],
+            recording: false,
         }
+    }
+
+    /// Starts (`true`) or stops recording new verdicts; lookups work either way.
+    pub fn record(&mut self, on: bool) {
+        self.recording = on;
     }
 
     /// [`PassageMemo::get`] at `x`, the start (`end == 0`) or end (`end == 1`) of edge `edge`.
@@ -122,8 +131,12 @@ impl PassageMemo {
         (bits & 1 == 1).then_some(bits & 2 == 2)
     }
 
-    /// Records that the passage rule at `x` blocks (or not) for direction class `class`.
+    /// Records that the passage rule at `x` blocks (or not) for direction class `class`, when
+    /// recording.
     pub fn set(&mut self, x: Point, class: u8, blocked: bool) {
+        if !self.recording {
+            return;
+        }
         let bits = (1 | (u8::from(blocked) << 1)) << (2 * class);
         *self.verdicts.entry(key(x)).or_insert(0) |= bits;
     }
@@ -151,7 +164,9 @@ mod tests {
     fn memo_keeps_each_class_apart_and_merges_signed_zeros() {
         let mut m = PassageMemo::new(0);
         let x = Point::new(0.0, 4.0);
-        assert_eq!(m.get(x, 0), None);
+        m.set(x, 0, true);
+        assert_eq!(m.get(x, 0), None, "not recording");
+        m.record(true);
         m.set(x, 0, true);
         m.set(Point::new(-0.0, 4.0), 3, false);
         assert_eq!(m.get(x, 0), Some(true));
@@ -163,6 +178,7 @@ mod tests {
     #[test]
     fn edge_ends_read_the_point_verdicts() {
         let mut m = PassageMemo::new(3);
+        m.record(true);
         let x = Point::new(2.0, 4.0);
         assert_eq!(m.get_end(1, 1, x, 2), None);
         m.set(x, 2, false);

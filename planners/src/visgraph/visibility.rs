@@ -99,6 +99,13 @@ impl Visibility {
         }
     }
 
+    /// Starts (`true`) or stops recording passage verdicts in the memo
+    /// ([`crate::visgraph::passage`]); remembered verdicts are used either way. The graph
+    /// builds record; queries only read, so they allocate nothing for it.
+    pub fn record_passages(&mut self, on: bool) {
+        self.passage.record(on);
+    }
+
     /// The edge index (obstacle edges then the four border edges).
     pub fn grid(&self) -> &EdgeGrid {
         &self.grid
@@ -503,6 +510,7 @@ mod tests {
         let world = shelf_world(3, 4);
         let mut v = Visibility::new(&world);
         assert!(v.memo_ok);
+        v.record_passages(true);
         let nodes = convex_nodes(&world, &mut v);
         let mut points: Vec<Point> = nodes.iter().map(|n| n.pos).collect();
         let (w, h) = (world.width() as i32, world.height() as i32);
@@ -548,6 +556,7 @@ mod tests {
         for seed in 0..150 {
             let world = overlapping_world(seed);
             let mut v = Visibility::new(&world);
+            v.record_passages(true);
             let nodes = convex_nodes(&world, &mut v);
             let mut points: Vec<Point> = nodes.iter().map(|n| n.pos).collect();
             points.extend((0..=24).map(|k| Point::new(k as f64 / 2.0, (k * 7 % 25) as f64 / 2.0)));
