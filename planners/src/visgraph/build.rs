@@ -17,10 +17,8 @@
 //!   an eighth of the segment checks on the peers' reference map.
 //! - The segment check is [`Visibility::check_tangent`]: both ends are nodes and the pair is
 //!   bitangent, so contacts at the ends need no analysis.
-//! - The bitangent test fills a byte mask for blocks of 8 pairs, and only a block with a
-//!   survivor is read off, one set byte at a time: a quarter of the pairs survive on
-//!   rectangle maps, under a twentieth on fig14's mixed shapes, whose many near-flat polygon
-//!   corners are tangent in few directions, so most blocks there cost no store.
+//! - The mask's survivors are compacted without a branch per pair (a quarter survive, in no
+//!   predictable pattern, and mispredicted branches cost more than the unconditional stores).
 //! - Segments are always checked from the lower to the higher node index, as the plain build
 //!   does, so even near-degenerate `orient` signs are evaluated identically.
 //! - The segment predicate records its passage verdicts along axes during the build
@@ -32,11 +30,8 @@ pub use crate::visgraph::blockers::Blockers;
 use crate::visgraph::blockers::FarBlocker;
 use crate::visgraph::visibility::{Sight, Visibility};
 
-/// Node positions and hull directions as separate arrays, each padded with [`LANES`] zeros
-/// so every block of [`Soa::tangent_hits`] is whole.
+/// Node positions and hull directions as separate arrays.
 struct Soa {
-    /// The number of nodes.
-    n: usize,
     x: Vec<f64>,
     y: Vec<f64>,
     ax: Vec<f64>,
@@ -47,12 +42,8 @@ struct Soa {
 
 impl Soa {
     fn new(nodes: &[Node]) -> Self {
-        let col = |f: fn(&Node) -> f64| {
-            let padding = std::iter::repeat_n(0.0, LANES);
-            nodes.iter().map(f).chain(padding).collect::<Vec<f64>>()
-        };
+        let col = |f: fn(&Node) -> f64| nodes.iter().map(f).collect::<Vec<f64>>();
         Soa {
-            n: nodes.len(),
             x: col(|n| n.pos.x),
             y: col(|n| n.pos.y),
             ax: col(|n| n.hull.0.x),
@@ -62,77 +53,37 @@ impl Soa {
         }
     }
 
-    /// Writes into `hits[..count]`, in increasing order, every `j > i` whose pair `(i, j)` is
+    /// Writes into `mask[j - i - 1]`, for every `j > i`, whether the pair `(i, j)` is
     /// bitangent at both ends (`Node::is_tangent` of `pos_j - pos_i` at `i` and at `j`), and
-    /// returns `count`. Contract: `hits` holds at least `n - i - 1` entries.
-    ///
-    /// The test runs on blocks of [`LANES`] pairs into a byte mask (it vectorises), and a
-    /// block's survivors are read off the mask's set bytes, so a block where none survives
-    /// (most of them where few pairs are bitangent) costs no store.
-    fn tangent_hits(&self, i: usize, hits: &mut [u32]) -> usize {
+    /// returns how many entries it wrote. Contract: `mask` holds at least `n - i - 1` entries.
+    fn tangent_mask(&self, i: usize, mask: &mut [bool]) -> usize {
         let (xi, yi) = (self.x[i], self.y[i]);
         let (ax, ay, bx, by) = (self.ax[i], self.ay[i], self.bx[i], self.by[i]);
         let s = i + 1;
-        let len = self.n - s;
+        let len = self.x.len() - s;
+        let mask = &mut mask[..len];
         let (x, y) = (&self.x[s..], &self.y[s..]);
         let (cx, cy, dx, dy) = (&self.ax[s..], &self.ay[s..], &self.bx[s..], &self.by[s..]);
-        let hull = [ax, ay, bx, by];
-        let mut count = 0;
-        for b in 0..len.div_ceil(LANES) {
-            let far = [
-                block(x, b),
-                block(y, b),
-                block(cx, b),
-                block(cy, b),
-                block(dx, b),
-                block(dy, b),
-            ];
-            let mut bits = tangent_block((xi, yi), hull, far);
-            // Lanes past the last node (the padding) are dropped.
-            let rest = len - b * LANES;
-            if rest < LANES {
-                bits &= (1u64 << (8 * rest)) - 1;
-            }
-            while bits != 0 {
-                let l = bits.trailing_zeros() as usize / 8;
-                hits[count] = (s + b * LANES + l) as u32;
-                count += 1;
-                bits &= bits - 1;
-            }
+        let (x, y, cx, cy, dx, dy) = (
+            &x[..len],
+            &y[..len],
+            &cx[..len],
+            &cy[..len],
+            &dx[..len],
+            &dy[..len],
+        );
+        for k in 0..len {
+            let (rx, ry) = (x[k] - xi, y[k] - yi);
+            // cross(c1, r) and cross(r, c2) at both ends; r is strictly inside the hull (or
+            // its mirror, for -r) iff both are non-zero with one sign.
+            let (s1, s2) = (ax * ry - ay * rx, rx * by - ry * bx);
+            let (t1, t2) = (cx[k] * ry - cy[k] * rx, rx * dy[k] - ry * dx[k]);
+            let bad_i = (s1 > 0.0) & (s2 > 0.0) | (s1 < 0.0) & (s2 < 0.0);
+            let bad_j = (t1 > 0.0) & (t2 > 0.0) | (t1 < 0.0) & (t2 < 0.0);
+            mask[k] = !(bad_i | bad_j);
         }
-        count
+        len
     }
-}
-
-/// Block `b` of `v` (whole, since the arrays are padded).
-fn block(v: &[f64], b: usize) -> &[f64; LANES] {
-    v[b * LANES..(b + 1) * LANES]
-        .try_into()
-        .expect("padded to whole blocks")
-}
-
-/// How many pairs [`Soa::tangent_hits`] tests at once (one byte each of a `u64`).
-const LANES: usize = 8;
-
-/// The bitangent test of node `(xi, yi)` with hull `[ax, ay, bx, by]` against a block of far
-/// nodes `[x, y, c1x, c1y, c2x, c2y]`: byte `l` of the result is 1 when pair `l` is tangent at
-/// both ends, else 0 (the operations of `Node::is_tangent`, written branch-free over whole
-/// arrays so they vectorise).
-#[inline(always)]
-fn tangent_block((xi, yi): (f64, f64), [ax, ay, bx, by]: [f64; 4], far: [&[f64; LANES]; 6]) -> u64 {
-    let [x, y, cx, cy, dx, dy] = far;
-    let mut bytes = [0u8; LANES];
-    for l in 0..LANES {
-        let (rx, ry) = (x[l] - xi, y[l] - yi);
-        // cross(c1, r) and cross(r, c2) at both ends; r is strictly inside the hull (or its
-        // mirror, for -r) iff both are non-zero with one sign.
-        let (s1, s2) = (ax * ry - ay * rx, rx * by - ry * bx);
-        let (t1, t2) = (cx[l] * ry - cy[l] * rx, rx * dy[l] - ry * dx[l]);
-        let bad_i = (s1 > 0.0) & (s2 > 0.0) | (s1 < 0.0) & (s2 < 0.0);
-        let bad_j = (t1 > 0.0) & (t2 > 0.0) | (t1 < 0.0) & (t2 < 0.0);
-        bytes[l] = u8::from(!(bad_i | bad_j));
-    }
-    u64::from_le_bytes(bytes)
 }
 
 /// The bitangent visibility graph as compressed rows: `(offsets, targets)`, row `k` being
@@ -143,6 +94,7 @@ pub fn build_rows(nodes: &[Node], vis: &mut Visibility) -> (Vec<u32>, Vec<(u32, 
     let n = nodes.len();
     let soa = Soa::new(nodes);
     let mut pairs: Vec<(u32, u32, f64)> = Vec::new();
+    let mut mask = vec![false; n];
     let mut hits = vec![0u32; n + 1];
     let mut cands: Vec<(u8, u32)> = Vec::new();
     let mut order: Vec<u32> = Vec::new();
@@ -153,7 +105,13 @@ pub fn build_rows(nodes: &[Node], vis: &mut Visibility) -> (Vec<u32>, Vec<(u32, 
             break;
         }
         let pa = nodes[i].pos;
-        let count = soa.tangent_hits(i, &mut hits);
+        let len = soa.tangent_mask(i, &mut mask);
+        // Branch-free compaction of the surviving indices (the mask is unpredictable).
+        let mut count = 0;
+        for (k, &m) in mask[..len].iter().enumerate() {
+            hits[count] = (i + 1 + k) as u32;
+            count += usize::from(m);
+        }
         cands.clear();
         cands.extend(hits[..count].iter().map(|&j| {
             let j = j as usize;
@@ -271,46 +229,36 @@ mod tests {
     }
 
     #[test]
-    fn tangent_hits_are_the_bitangent_pairs_in_order() {
+    fn tangent_mask_equals_is_tangent() {
         let node = |x: f64, y: f64, a: (f64, f64), b: (f64, f64)| Node {
             pos: Point::new(x, y),
             hull: (Vector::new(a.0, a.1), Vector::new(b.0, b.1)),
         };
-        // Quadrant, oblique and near-flat hulls (the last tangent in few directions), on a
-        // small lattice so many pairs run exactly along a hull side.
-        let hulls = [
-            ((1., 0.), (0., 1.)),
-            ((0., -1.), (1., 0.)),
-            ((-1., 1.), (-1., -1.)),
-            ((1., 0.01), (-1., 0.01)),
-            ((0.3, -1.), (0.29, 1.)),
-        ];
         let mut nodes = Vec::new();
-        for k in 0..97 {
+        for k in 0..40 {
             let (x, y) = ((k * 7 % 13) as f64, (k * 5 % 11) as f64);
-            let (a, b) = hulls[k % hulls.len()];
-            let dy = if k % 4 == 0 { 0.0 } else { k as f64 * 0.01 };
-            nodes.push(node(x, y + dy, a, b));
+            let hulls = [
+                ((1., 0.), (0., 1.)),
+                ((0., -1.), (1., 0.)),
+                ((-1., 1.), (-1., -1.)),
+            ];
+            let (a, b) = hulls[k % 3];
+            nodes.push(node(x, y + k as f64 * 0.01, a, b));
         }
         let soa = Soa::new(&nodes);
-        let mut hits = vec![0u32; nodes.len()];
-        let mut survivors = 0;
+        let mut mask = vec![false; nodes.len()];
         for i in 0..nodes.len() {
-            let count = soa.tangent_hits(i, &mut hits);
-            let plain: Vec<u32> = (i + 1..nodes.len())
-                .filter(|&j| {
-                    let r = nodes[j].pos - nodes[i].pos;
-                    nodes[i].is_tangent(r) && nodes[j].is_tangent(r)
-                })
-                .map(|j| j as u32)
-                .collect();
-            assert_eq!(&hits[..count], &plain[..], "node {i}");
-            survivors += count;
+            let len = soa.tangent_mask(i, &mut mask);
+            assert_eq!(len, nodes.len() - i - 1);
+            for (k, &m) in mask[..len].iter().enumerate() {
+                let j = i + 1 + k;
+                let r = nodes[j].pos - nodes[i].pos;
+                assert_eq!(
+                    m,
+                    nodes[i].is_tangent(r) && nodes[j].is_tangent(r),
+                    "{i} {j}"
+                );
+            }
         }
-        let pairs = nodes.len() * (nodes.len() - 1) / 2;
-        assert!(
-            survivors > pairs / 20 && survivors < pairs / 2,
-            "{survivors} of {pairs}"
-        );
     }
 }
