@@ -84,7 +84,10 @@ impl Hasher for PointHasher {
 #[derive(Debug, Clone, Default)]
 pub struct PassageMemo {
     pub(crate) verdicts: HashMap<(u64, u64), u8, BuildHasherDefault<PointHasher>>,
+    /// The per-end bits, allocated on first use.
     ends: Vec<u8>,
+    /// The number of edges.
+    edges: usize,
     /// Whether [`PassageMemo::set`] records (only while the graph is built, so a query
     /// allocates nothing here and its measured heap stays what it was).
     recording: bool,
@@ -100,7 +103,8 @@ impl PassageMemo {
     pub fn new(edges: usize) -> Self {
         PassageMemo {
             verdicts: HashMap::default(),
-            ends: vec![0; 2 * edges],
+            ends: Vec::new(),
+            edges,
             recording: false,
         }
     }
@@ -112,6 +116,9 @@ impl PassageMemo {
 
     /// [`PassageMemo::get`] at `x`, the start (`end == 0`) or end (`end == 1`) of edge `edge`.
     pub fn get_end(&mut self, edge: u32, end: usize, x: Point, class: u8) -> Option<bool> {
+        if self.ends.is_empty() {
+            self.ends = vec![0; 2 * self.edges];
+        }
         let slot = &mut self.ends[2 * edge as usize + end];
         let bits = *slot >> (2 * class);
         if bits & 1 == 1 {

@@ -48,9 +48,10 @@ pub struct Visibility {
     rays: Vec<Ray>,
     order: Vec<(u64, u64, u64)>,
     touched: Vec<u32>,
-    /// True when every edge coordinate is in the passage memo's range
-    /// ([`crate::visgraph::passage::in_range`]).
-    memo_ok: bool,
+    /// Whether every edge coordinate is in the passage memo's range
+    /// ([`crate::visgraph::passage::in_range`]), found on the first axis-parallel check that
+    /// needs it (most worlds without such checks never pay for the scan).
+    memo_ok: Option<bool>,
     passage: PassageMemo,
 }
 
@@ -82,11 +83,9 @@ impl Visibility {
                 obstacle: n + k as u32,
             });
         }
-        let memo_ok =
-            (edges.iter()).all(|e| [e.a.x, e.a.y, e.b.x, e.b.y].into_iter().all(in_range));
         let grid = EdgeGrid::new(edges, w, h);
         Visibility {
-            memo_ok,
+            memo_ok: None,
             passage: PassageMemo::new(grid.len()),
             marks: vec![0; grid.len()],
             grid,
@@ -97,6 +96,15 @@ impl Visibility {
             order: Vec::new(),
             touched: Vec::new(),
         }
+    }
+
+    /// True when the passage memo is exact for this world: every edge coordinate (the four
+    /// border edges included) is in its range.
+    fn memo_allowed(&mut self) -> bool {
+        let edges = self.grid.edges();
+        *self.memo_ok.get_or_insert_with(|| {
+            (edges.iter()).all(|e| [e.a.x, e.a.y, e.b.x, e.b.y].into_iter().all(in_range))
+        })
     }
 
     /// Starts (`true`) or stops recording passage verdicts in the memo
@@ -174,7 +182,7 @@ impl Visibility {
 
     /// The verdict of the contact rules on the contacts recorded for `p q`.
     fn contacts_verdict(&mut self, p: Point, q: Point) -> Sight {
-        let class = if self.memo_ok { axis_class(p, q) } else { None };
+        let class = axis_class(p, q).filter(|_| self.memo_allowed());
         let Visibility {
             contacts,
             collinear,
@@ -276,10 +284,10 @@ impl Visibility {
     /// ends, found with [`record_contacts`]' tests). `Touched` as soon as one of them blocks,
     /// `Free` when none does, `None` when the memo cannot tell.
     fn remembered_verdict(&mut self, p: Point, q: Point, node_ends: bool) -> Option<Sight> {
-        if !(node_ends && self.memo_ok) {
+        if !node_ends {
             return None;
         }
-        let class = axis_class(p, q)?;
+        let class = axis_class(p, q).filter(|_| self.memo_allowed())?;
         let edges = self.grid.edges();
         for &id in &self.touched {
             let e = &edges[id as usize];
@@ -509,7 +517,7 @@ mod tests {
         use crate::visgraph::node::convex_nodes;
         let world = shelf_world(3, 4);
         let mut v = Visibility::new(&world);
-        assert!(v.memo_ok);
+        assert!(v.memo_allowed());
         v.record_passages(true);
         let nodes = convex_nodes(&world, &mut v);
         let mut points: Vec<Point> = nodes.iter().map(|n| n.pos).collect();
