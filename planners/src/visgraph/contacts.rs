@@ -129,9 +129,17 @@ pub fn contacts_allow(
     order.sort_unstable();
     let d = q - p;
     let at = |o: &(u64, u64, u64)| contacts[(o.2 & 0xffff_ffff) as usize];
-    // The collinear edges' boxes, `[min x, max x, min y, max y]` as `within_box` takes them,
-    // filled when a point first needs them.
-    let mut boxes: Vec<[f64; 4]> = Vec::new();
+    // The collinear edges' boxes, `[min x, max x, min y, max y]` as `within_box` takes them.
+    let boxes: Vec<[f64; 4]> = (collinear.iter())
+        .map(|e| {
+            [
+                e.a.x.min(e.b.x),
+                e.a.x.max(e.b.x),
+                e.a.y.min(e.b.y),
+                e.a.y.max(e.b.y),
+            ]
+        })
+        .collect();
     for group in order.chunk_by(|a, b| at(a).0 == at(b).0) {
         let x = at(&group[0]).0;
         let interior = x != p && x != q;
@@ -141,16 +149,6 @@ pub fn contacts_allow(
                 Some(false) => continue,
                 None => {}
             }
-        }
-        if boxes.len() != collinear.len() {
-            boxes.extend(collinear.iter().map(|e| {
-                [
-                    e.a.x.min(e.b.x),
-                    e.a.x.max(e.b.x),
-                    e.a.y.min(e.b.y),
-                    e.a.y.max(e.b.y),
-                ]
-            }));
         }
         rays.clear();
         rays.extend(group.iter().map(|o| at(o).1));

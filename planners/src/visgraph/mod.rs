@@ -18,8 +18,9 @@
 //!   build of [`crate::visgraph::build`] runs: all pairs, culled by a vectorised bitangent test,
 //!   visited in angular order per node with caches of recent blocking edges tried before the
 //!   segment predicate of [`crate::visgraph::visibility`] (its fast path for bitangent node ends;
-//!   along an axis it remembers the passage rule's verdict at each contact point and direction,
-//!   [`crate::visgraph::passage`], which warehouse-like rows of collinear shelf edges repeat). Both
+//!   along an axis it remembers, during this build, the passage rule's verdict at each contact
+//!   point and direction, [`crate::visgraph::passage`], which warehouse-like rows of collinear
+//!   shelf edges repeat). Both
 //!   give the same rows, bit for bit (tested). A query links start and goal lazily: A*
 //!   (Euclidean heuristic, consistent) pushes the start edges of a cell of nodes
 //!   ([`crate::visgraph::cells`]) once the best `f` reaches the cell's lower bound and, when a

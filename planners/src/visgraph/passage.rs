@@ -84,12 +84,11 @@ impl Hasher for PointHasher {
 #[derive(Debug, Clone, Default)]
 pub struct PassageMemo {
     pub(crate) verdicts: HashMap<(u64, u64), u8, BuildHasherDefault<PointHasher>>,
-    /// The per-end bits, allocated on first use.
+    /// The per-end bits, allocated on first use while recording.
     ends: Vec<u8>,
     /// The number of edges.
     edges: usize,
-    /// Whether [`PassageMemo::set`] records (only while the graph is built, so a query
-    /// allocates nothing here and its measured heap stays what it was).
+    /// Whether [`PassageMemo::set`] records (only while the graph is built).
     recording: bool,
 }
 
@@ -114,9 +113,18 @@ impl PassageMemo {
         self.recording = on;
     }
 
+    /// Whether new verdicts are recorded.
+    pub fn recording(&self) -> bool {
+        self.recording
+    }
+
     /// [`PassageMemo::get`] at `x`, the start (`end == 0`) or end (`end == 1`) of edge `edge`.
     pub fn get_end(&mut self, edge: u32, end: usize, x: Point, class: u8) -> Option<bool> {
         if self.ends.is_empty() {
+            // Outside a build nothing is allocated: the point verdicts are read as they are.
+            if !self.recording {
+                return self.get(x, class);
+            }
             self.ends = vec![0; 2 * self.edges];
         }
         let slot = &mut self.ends[2 * edge as usize + end];
@@ -185,8 +193,10 @@ mod tests {
     #[test]
     fn edge_ends_read_the_point_verdicts() {
         let mut m = PassageMemo::new(3);
-        m.record(true);
         let x = Point::new(2.0, 4.0);
+        assert_eq!(m.get_end(1, 1, x, 2), None);
+        assert!(m.ends.is_empty(), "nothing allocated outside a build");
+        m.record(true);
         assert_eq!(m.get_end(1, 1, x, 2), None);
         m.set(x, 2, false);
         m.set(x, 1, true);

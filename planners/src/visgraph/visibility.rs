@@ -16,7 +16,8 @@
 //! ([`crate::visgraph::passage`]: they depend on the point and the direction only), so on rows
 //! of collinear edges, where node pairs pass the same vertices again and again, each point is
 //! analysed once per direction; a bitangent check whose inside contacts are all remembered
-//! needs no contact records at all.
+//! needs no contact records at all. The memo runs only while the pairwise graph is built
+//! ([`Visibility::record_passages`]); queries check segments as they would without it.
 
 use scenarios::math::{orient, segments_cross_properly};
 use scenarios::{Point, World};
@@ -98,18 +99,22 @@ impl Visibility {
         }
     }
 
-    /// True when the passage memo is exact for this world: every edge coordinate (the four
-    /// border edges included) is in its range.
+    /// True when the passage memo is in use (recording, see [`Visibility::record_passages`])
+    /// and exact for this world: every edge coordinate (the four border edges included) is in
+    /// its range.
     fn memo_allowed(&mut self) -> bool {
+        if !self.passage.recording() {
+            return false;
+        }
         let edges = self.grid.edges();
         *self.memo_ok.get_or_insert_with(|| {
             (edges.iter()).all(|e| [e.a.x, e.a.y, e.b.x, e.b.y].into_iter().all(in_range))
         })
     }
 
-    /// Starts (`true`) or stops recording passage verdicts in the memo
-    /// ([`crate::visgraph::passage`]); remembered verdicts are used either way. The graph
-    /// builds record; queries only read, so they allocate nothing for it.
+    /// Starts (`true`) or stops the passage memo ([`crate::visgraph::passage`]): while it
+    /// runs, verdicts are recorded and remembered ones used. The pairwise graph build runs it;
+    /// queries do not, so their work and heap are what they were without it.
     pub fn record_passages(&mut self, on: bool) {
         self.passage.record(on);
     }
@@ -517,8 +522,9 @@ mod tests {
         use crate::visgraph::node::convex_nodes;
         let world = shelf_world(3, 4);
         let mut v = Visibility::new(&world);
-        assert!(v.memo_allowed());
+        assert!(!v.memo_allowed(), "the memo runs only while recording");
         v.record_passages(true);
+        assert!(v.memo_allowed());
         let nodes = convex_nodes(&world, &mut v);
         let mut points: Vec<Point> = nodes.iter().map(|n| n.pos).collect();
         let (w, h) = (world.width() as i32, world.height() as i32);
