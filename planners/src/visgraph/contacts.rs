@@ -6,6 +6,7 @@
 use scenarios::{Point, Vector, math::orient};
 
 use crate::visgraph::edge_grid::Edge;
+use crate::visgraph::passage::PassageMemo;
 use crate::visgraph::sectors::{Ray, blocks_departure, blocks_passage};
 
 /// Rays of edge `e` at a point `x` on the closed edge (nothing when `x` is off it).
@@ -103,13 +104,16 @@ fn total_key(v: f64) -> u64 {
 /// the two ends. The contacts are visited in the order of a stable sort by point (`(x, y)`,
 /// `f64::total_cmp`) and obstacle; `order` is a reusable buffer for that sort (an unstable
 /// sort of integer keys that carry each contact's index, so it needs no scratch allocation).
+/// `memo`, given only for an axis-parallel segment whose coordinates are in the memo's range
+/// (with its direction class, see [`crate::visgraph::passage`]), holds the passage verdicts
+/// of earlier such segments at the same points and direction and receives the new ones.
 pub fn contacts_allow(
     contacts: &[(Point, Ray)],
     collinear: &[Edge],
     rays: &mut Vec<Ray>,
     order: &mut Vec<(u64, u64, u64)>,
-    p: Point,
-    q: Point,
+    (p, q): (Point, Point),
+    mut memo: Option<(&mut PassageMemo, u8)>,
 ) -> bool {
     if contacts.is_empty() {
         return true;
@@ -138,6 +142,14 @@ pub fn contacts_allow(
         .collect();
     for group in order.chunk_by(|a, b| at(a).0 == at(b).0) {
         let x = at(&group[0]).0;
+        let interior = x != p && x != q;
+        if let Some((m, class)) = memo.as_ref().filter(|_| interior) {
+            match m.get(x, *class) {
+                Some(true) => return false,
+                Some(false) => continue,
+                None => {}
+            }
+        }
         rays.clear();
         rays.extend(group.iter().map(|o| at(o).1));
         if !collinear.is_empty() {
@@ -159,6 +171,9 @@ pub fn contacts_allow(
         } else {
             blocks_passage(rays, d)
         };
+        if let Some((m, class)) = memo.as_mut().filter(|_| interior) {
+            m.set(x, *class, blocked);
+        }
         if blocked {
             return false;
         }

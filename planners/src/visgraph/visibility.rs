@@ -11,12 +11,20 @@
 //! or a segment end on an edge; the segment's open pieces between contacts then meet no
 //! boundary, so each is wholly free or wholly inside, and deciding the rules of
 //! [`crate::visgraph::sectors`] at every contact point decides the segment (`p` itself must be free).
+//!
+//! The passage rule's verdicts at contact points inside axis-parallel segments are remembered
+//! ([`crate::visgraph::passage`]: they depend on the point and the direction only), so on rows
+//! of collinear edges, where node pairs pass the same vertices again and again, each point is
+//! analysed once per direction; a bitangent check whose inside contacts are all remembered
+//! needs no contact records at all. The memo runs only while the pairwise graph is built
+//! ([`Visibility::record_passages`]); queries check segments as they would without it.
 
 use scenarios::math::{orient, segments_cross_properly};
 use scenarios::{Point, World};
 
 use crate::visgraph::contacts::{classify, contacts_allow, push_rays, record_contacts, within_box};
 use crate::visgraph::edge_grid::{Edge, EdgeGrid};
+use crate::visgraph::passage::{PassageMemo, axis_class, in_range};
 use crate::visgraph::sectors::Ray;
 
 /// The verdict on one segment.
@@ -41,6 +49,11 @@ pub struct Visibility {
     rays: Vec<Ray>,
     order: Vec<(u64, u64, u64)>,
     touched: Vec<u32>,
+    /// Whether every edge coordinate is in the passage memo's range
+    /// ([`crate::visgraph::passage::in_range`]), found on the first axis-parallel check that
+    /// needs it (most worlds without such checks never pay for the scan).
+    memo_ok: Option<bool>,
+    passage: PassageMemo,
 }
 
 impl Visibility {
@@ -73,6 +86,8 @@ impl Visibility {
         }
         let grid = EdgeGrid::new(edges, w, h);
         Visibility {
+            memo_ok: None,
+            passage: PassageMemo::new(grid.len()),
             marks: vec![0; grid.len()],
             grid,
             stamp: 0,
@@ -82,6 +97,26 @@ impl Visibility {
             order: Vec::new(),
             touched: Vec::new(),
         }
+    }
+
+    /// True when the passage memo is in use (recording, see [`Visibility::record_passages`])
+    /// and exact for this world: every edge coordinate (the four border edges included) is in
+    /// its range.
+    fn memo_allowed(&mut self) -> bool {
+        if !self.passage.recording() {
+            return false;
+        }
+        let edges = self.grid.edges();
+        *self.memo_ok.get_or_insert_with(|| {
+            (edges.iter()).all(|e| [e.a.x, e.a.y, e.b.x, e.b.y].into_iter().all(in_range))
+        })
+    }
+
+    /// Starts (`true`) or stops the passage memo ([`crate::visgraph::passage`]): while it
+    /// runs, verdicts are recorded and remembered ones used. The pairwise graph build runs it;
+    /// queries do not, so their work and heap are what they were without it.
+    pub fn record_passages(&mut self, on: bool) {
+        self.passage.record(on);
     }
 
     /// The edge index (obstacle edges then the four border edges).
@@ -152,14 +187,17 @@ impl Visibility {
 
     /// The verdict of the contact rules on the contacts recorded for `p q`.
     fn contacts_verdict(&mut self, p: Point, q: Point) -> Sight {
+        let class = axis_class(p, q).filter(|_| self.memo_allowed());
         let Visibility {
             contacts,
             collinear,
             rays,
             order,
+            passage,
             ..
         } = self;
-        if contacts_allow(contacts, collinear, rays, order, p, q) {
+        let memo = class.map(|c| (passage, c));
+        if contacts_allow(contacts, collinear, rays, order, (p, q), memo) {
             Sight::Free
         } else {
             Sight::Touched
@@ -215,6 +253,9 @@ impl Visibility {
         if !clear {
             Sight::Crossed(crossed)
         } else if unsure {
+            if let Some(sight) = self.remembered_verdict(p, q, p_node && q_node) {
+                return sight;
+            }
             let Visibility {
                 grid,
                 touched,
@@ -238,6 +279,31 @@ impl Visibility {
         } else {
             Sight::Free
         }
+    }
+
+    /// The verdict of the contact rules on the edges in `touched` without recording their
+    /// contacts, when the passage memo decides it: `p q` is axis-parallel with coordinates in
+    /// the memo's range, both ends are bitangent node ends (`node_ends`; the departure rule
+    /// never blocks there, see [`Visibility::check_tangent`]), and the memo holds the verdict
+    /// at every contact point inside the segment (the edge vertices on it other than the
+    /// ends, found with [`record_contacts`]' tests). `Touched` as soon as one of them blocks,
+    /// `Free` when none does, `None` when the memo cannot tell.
+    fn remembered_verdict(&mut self, p: Point, q: Point, node_ends: bool) -> Option<Sight> {
+        if !node_ends {
+            return None;
+        }
+        let class = axis_class(p, q).filter(|_| self.memo_allowed())?;
+        let edges = self.grid.edges();
+        for &id in &self.touched {
+            let e = &edges[id as usize];
+            for (end, v) in [e.a, e.b].into_iter().enumerate() {
+                let inside = orient(p, q, v) == 0.0 && within_box(v, p, q) && v != p && v != q;
+                if inside && self.passage.get_end(id, end, v, class)? {
+                    return Some(Sight::Touched);
+                }
+            }
+        }
+        Some(Sight::Free)
     }
 
     /// Appends to `out` the boundary rays of every edge (and border) through `x`, sorted by
@@ -430,6 +496,73 @@ mod tests {
         World::new(12.0, 12.0, 1.0, obstacles).unwrap()
     }
 
+    /// Shelf blocks of four 6 x 2 rectangles overlapping by 1, `cols` x `rows` of them, a wall
+    /// overlapping the middle column, and a block touching the border: rows of collinear
+    /// edges and T-junctions, where the passage memo is hit.
+    fn shelf_world(cols: usize, rows: usize) -> World {
+        let mut obstacles = Vec::new();
+        for row in 0..rows {
+            for col in 0..cols {
+                let (x0, y0) = (2.0 + 25.0 * col as f64, 1.0 + 5.0 * row as f64);
+                for k in 0..4 {
+                    let x = x0 + 5.0 * k as f64;
+                    obstacles.push(Obstacle::rectangle(x, y0, x + 6.0, y0 + 2.0).unwrap());
+                }
+            }
+        }
+        let (w, h) = (25.0 * cols as f64 + 4.0, 5.0 * rows as f64 + 2.0);
+        let mid = 2.0 + 25.0 * (cols / 2) as f64 + 7.0;
+        obstacles.push(Obstacle::rectangle(mid, 2.0, mid + 2.0, h - 3.0).unwrap());
+        obstacles.push(Obstacle::rectangle(w - 2.0, h - 2.0, w + 1.0, h).unwrap());
+        World::new(w, h, 1.0, obstacles).unwrap()
+    }
+
+    #[test]
+    fn checks_equal_the_plain_predicate_on_shelf_rows() {
+        use crate::visgraph::node::convex_nodes;
+        let world = shelf_world(3, 4);
+        let mut v = Visibility::new(&world);
+        assert!(!v.memo_allowed(), "the memo runs only while recording");
+        v.record_passages(true);
+        assert!(v.memo_allowed());
+        let nodes = convex_nodes(&world, &mut v);
+        let mut points: Vec<Point> = nodes.iter().map(|n| n.pos).collect();
+        let (w, h) = (world.width() as i32, world.height() as i32);
+        points.extend((0..=w).flat_map(|x| (0..=h).map(move |y| Point::new(x as f64, y as f64))));
+        points.retain(|&p| world.is_free(p) && (p.x as i32 + p.y as i32) % 3 == 0);
+        let (mut free, mut blocked) = (0, 0);
+        for &a in &points {
+            for &b in &points {
+                let axis = a.x == b.x || a.y == b.y;
+                if !axis && (a.x as i32 * 7 + b.y as i32) % 5 != 0 {
+                    continue;
+                }
+                let plain = plain_free(&v, a, b);
+                assert_eq!(v.segment_is_free(a, b), plain, "{a:?} {b:?}");
+                (free, blocked) = (free + plain as u32, blocked + !plain as u32);
+            }
+        }
+        for n in &nodes {
+            for m in &nodes {
+                let r = m.pos - n.pos;
+                if n.pos != m.pos && n.is_tangent(r) && m.is_tangent(r) {
+                    let full = plain_free(&v, n.pos, m.pos);
+                    let fast = v.check_tangent(n.pos, m.pos, true, true) == Sight::Free;
+                    assert_eq!(fast, full, "{:?} {:?}", n.pos, m.pos);
+                }
+            }
+        }
+        assert!(
+            v.passage.verdicts.len() > 50,
+            "{} memo points",
+            v.passage.verdicts.len()
+        );
+        assert!(
+            free > 1000 && blocked > 1000,
+            "{free} free, {blocked} blocked"
+        );
+    }
+
     #[test]
     fn checks_equal_the_plain_predicate_on_overlapping_worlds() {
         use crate::visgraph::node::convex_nodes;
@@ -437,6 +570,7 @@ mod tests {
         for seed in 0..150 {
             let world = overlapping_world(seed);
             let mut v = Visibility::new(&world);
+            v.record_passages(true);
             let nodes = convex_nodes(&world, &mut v);
             let mut points: Vec<Point> = nodes.iter().map(|n| n.pos).collect();
             points.extend((0..=24).map(|k| Point::new(k as f64 / 2.0, (k * 7 % 25) as f64 / 2.0)));
