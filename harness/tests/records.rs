@@ -10,7 +10,7 @@ use harness::output::{RecordSink, done_keys, path_line, read_path_lines};
 use reports::{COLUMNS, PathLine, RunRecord};
 use scenarios::Point;
 
-/// A run's `(scenario, query, planner)`.
+/// A run's `(scenario, query, planner, seed_run)`.
 type Key = reports::record::RunKey;
 
 /// A writer whose shared byte budget runs out: it writes what the budget allows, then fails,
