@@ -4,26 +4,15 @@
 use std::sync::Arc;
 use std::sync::atomic::{AtomicBool, Ordering};
 
+use planners::Outcome;
 use planners::cancel::{self, CANCELLED};
-use planners::{
-    AStar, HeightMapPlanner, HeightMapPlusPlanner, Outcome, Planner, PotentialField, VisGraph,
-};
 use scenarios::{Obstacle, Point, World};
 
-fn planners() -> Vec<Box<dyn Planner>> {
-    let mut all: Vec<Box<dyn Planner>> = vec![
-        Box::new(AStar),
-        Box::new(HeightMapPlanner),
-        Box::new(HeightMapPlusPlanner),
-        Box::new(PotentialField::default()),
-        Box::new(VisGraph),
-    ];
-    #[cfg(feature = "peers")]
-    {
-        all.push(Box::new(planners::PathfindingAStar));
-        all.push(Box::new(planners::Polyanya));
-    }
-    all
+/// Every built-in planner, from the catalogue.
+fn planners() -> Vec<Arc<dyn planners::Planner>> {
+    planners::catalogue::entries()
+        .map(|e| e.planner())
+        .collect()
 }
 
 #[test]
