@@ -36,6 +36,7 @@ fn main() {
     let (mut query_ns, mut check_ns, mut paths) = (0u128, 0u128, 0usize);
     let mut parts = [0u128; 4];
     let mut digest = Digest::default();
+    let mut free = Vec::new();
     for q in &item.scenario.queries {
         prepared.query(q.start, q.goal);
         let t = Instant::now();
@@ -45,13 +46,13 @@ fn main() {
             continue;
         };
         let t = Instant::now();
-        let verdict = validator.check_within_budget(&p, q.start, q.goal);
+        let verdict = validator.check_within_budget_keeping(&p, q.start, q.goal, &mut free);
         parts[0] += t.elapsed().as_nanos();
         let c = clearance(world, &validator, &p);
         parts[1] += t.elapsed().as_nanos();
         let m = mean_clearance(world, &validator, &p);
         parts[2] += t.elapsed().as_nanos();
-        let d = validator.penetration(&p);
+        let d = validator.penetration_given(&p, &free);
         parts[3] += t.elapsed().as_nanos();
         check_ns += t.elapsed().as_nanos();
         digest.add(&format!("{verdict:?}"), [c, m, Some(d)]);

@@ -592,11 +592,13 @@ impl Context<'_> {
     ) -> RunOutput {
         let query = self.item.scenario.queries[q];
         let unsolvable = self.references[q] == Reference::Unsolvable;
+        // The check's free-cell flags of the path's segments, which its penetration reuses.
+        let mut free = Vec::new();
         let (status, reason, path) = match r.outcome {
             Outcome::Path(p) => {
                 match self
                     .validator
-                    .check_within_budget(&p, query.start, query.goal)
+                    .check_within_budget_keeping(&p, query.start, query.goal, &mut free)
                     .and_then(|()| self.check_radius(&p))
                 {
                     Ok(()) => self.judge_valid(q, &p, unsolvable),
@@ -639,7 +641,7 @@ impl Context<'_> {
                     rec.clearance = clearance(world, self.validator, p);
                     rec.clearance_min = rec.clearance;
                     rec.clearance_mean = mean_clearance(world, self.validator, p);
-                    rec.max_penetration = Some(self.validator.penetration(p));
+                    rec.max_penetration = Some(self.validator.penetration_given(p, &free));
                 }
                 Err(_) => rec.clearance = None,
             }

@@ -30,9 +30,9 @@
 //! planner's path) meets no boundary and no obstacle: the check passes it and the penetration
 //! adds no depth without splitting it, and the gap test at its ends looks no edge up (away from
 //! the workspace's border, where nothing else is material, it is not run at all). A check
-//! that goes through a whole path keeps its segments' free-cell flags with the waypoints, and
-//! a penetration of the same waypoints (bit for bit) takes them instead of testing the cells
-//! again (the runner asks for both of every path).
+//! can hand its segments' free-cell flags to the caller ([`Validator::check_keeping`]), and a
+//! penetration of the same path takes them instead of testing the cells again
+//! ([`Validator::penetration_given`]; the runner asks for both of every path).
 //!
 //! The clearances ([`clearance`], [`mean_clearance`]) take their candidate obstacles from a
 //! grid of cells that lists, per cell, the obstacles and the outline segments that can be
@@ -52,7 +52,7 @@ mod edge_index;
 mod nearest_grid;
 
 use std::f64::consts::{PI, TAU};
-use std::sync::{Arc, Mutex, OnceLock};
+use std::sync::{Arc, OnceLock};
 
 use parry2d_f64::math::{Pose, Vector};
 use parry2d_f64::query::PointQuery;
@@ -91,25 +91,6 @@ pub struct Validator<'w> {
     /// The obstacle vertices, all rings.
     vertices: u64,
     precision: Precision,
-    /// The free-cell flags of the last path [`Validator::check`] went through in full, for a
-    /// [`Validator::penetration`] of the same path.
-    free_memo: Mutex<FreeMemo>,
-}
-
-/// A path (its waypoints) and, per segment, whether it lies in free cells
-/// ([`Validator::in_free_cells`]).
-#[derive(Default)]
-struct FreeMemo {
-    path: Vec<Point>,
-    free: Vec<bool>,
-}
-
-impl FreeMemo {
-    /// True when it holds the flags of `path`: the same waypoints, bit for bit.
-    fn holds(&self, path: &[Point]) -> bool {
-        let bits = |p: &Point| (p.x.to_bits(), p.y.to_bits());
-        self.path.len() == path.len() && self.path.iter().map(bits).eq(path.iter().map(bits))
-    }
 }
 
 /// How many `f32` epsilons of the world's coordinate scale an `f32` planner's path may stray
@@ -156,7 +137,6 @@ impl<'w> Validator<'w> {
             nearest: Arc::new(OnceLock::new()),
             tol: tolerance_for(world, precision),
             precision,
-            free_memo: Mutex::default(),
             vertices: world
                 .obstacles()
                 .iter()
@@ -177,7 +157,6 @@ impl<'w> Validator<'w> {
             tol: tolerance_for(self.world, precision),
             vertices: self.vertices,
             precision,
-            free_memo: Mutex::default(),
         }
     }
 
@@ -208,8 +187,22 @@ impl<'w> Validator<'w> {
         start: Point,
         goal: Point,
     ) -> Result<(), Checked> {
+        self.check_within_budget_keeping(path, start, goal, &mut Vec::new())
+    }
+
+    /// [`Validator::check_keeping`] when `path` is within the work budget (`free` is left
+    /// empty when it is not).
+    pub fn check_within_budget_keeping(
+        &self,
+        path: &[Point],
+        start: Point,
+        goal: Point,
+        free: &mut Vec<bool>,
+    ) -> Result<(), Checked> {
+        free.clear();
         self.within_budget(path).map_err(Checked::OverBudget)?;
-        self.check(path, start, goal).map_err(Checked::Invalid)
+        self.check_keeping(path, start, goal, free)
+            .map_err(Checked::Invalid)
     }
 
     /// The world it judges paths in.
@@ -224,6 +217,20 @@ impl<'w> Validator<'w> {
 
     /// Checks `path` for the query `start -> goal`; `Err` says what is wrong and where.
     pub fn check(&self, path: &[Point], start: Point, goal: Point) -> Result<(), String> {
+        self.check_keeping(path, start, goal, &mut Vec::new())
+    }
+
+    /// [`Validator::check`], leaving in `free` (cleared first), for each segment it reached in
+    /// order, whether the segment lies in free cells: every segment's flag when it returns
+    /// `Ok`, for [`Validator::penetration_given`].
+    pub fn check_keeping(
+        &self,
+        path: &[Point],
+        start: Point,
+        goal: Point,
+        free: &mut Vec<bool>,
+    ) -> Result<(), String> {
+        free.clear();
         let (Some(&first), Some(&last)) = (path.first(), path.last()) else {
             return Err("the path has no waypoints".into());
         };
@@ -241,7 +248,6 @@ impl<'w> Validator<'w> {
             self.check_waypoint(k, p)?;
         }
         let mut scratch = Scratch::default();
-        let mut free = Vec::with_capacity(path.len().saturating_sub(1));
         for pair in path.windows(2) {
             free.push(self.in_free_cells(pair[0], pair[1]));
             if !free[free.len() - 1] {
@@ -258,32 +264,7 @@ impl<'w> Validator<'w> {
             scratch.edges_near = !free_end;
             self.check_turn(path, k, &mut scratch)?;
         }
-        self.remember_free(path, free);
         Ok(())
-    }
-
-    /// Keeps `free`, the free-cell flags of `path`'s segments, for [`Validator::free_flags`];
-    /// skipped when another thread holds the memo.
-    fn remember_free(&self, path: &[Point], free: Vec<bool>) {
-        if let Ok(mut memo) = self.free_memo.try_lock() {
-            memo.path.clear();
-            memo.path.extend_from_slice(path);
-            memo.free = free;
-        }
-    }
-
-    /// The free-cell flags of `path`'s segments, in order: those [`Validator::check`] found
-    /// for the same waypoints when it holds them, else computed.
-    fn free_flags(&self, path: &[Point]) -> Vec<bool> {
-        if let Ok(mut memo) = self.free_memo.try_lock()
-            && memo.holds(path)
-        {
-            memo.path.clear();
-            return std::mem::take(&mut memo.free);
-        }
-        path.windows(2)
-            .map(|pair| self.in_free_cells(pair[0], pair[1]))
-            .collect()
     }
 
     /// Checks that `path` does not turn through a zero-width gap at interior waypoint `k`.
@@ -388,14 +369,24 @@ impl<'w> Validator<'w> {
     /// waypoints). Measured whatever the tolerance; the depth inside an obstacle is maximised
     /// along each piece between boundary contacts by sampling and a golden-section refinement.
     pub fn penetration(&self, path: &[Point]) -> f64 {
+        self.penetration_given(path, &[])
+    }
+
+    /// [`Validator::penetration`], taking the free-cell flags of `path`'s first `known.len()`
+    /// segments from `known` (as [`Validator::check_keeping`] leaves them for the same path)
+    /// and testing the cells of the others.
+    pub fn penetration_given(&self, path: &[Point], known: &[bool]) -> f64 {
         let mut depth = path
             .iter()
             .map(|&p| self.outside_depth(p))
             .fold(0.0, f64::max);
         let mut scratch = Scratch::default();
-        let free = self.free_flags(path);
-        for (pair, free) in path.windows(2).zip(free) {
+        for (k, pair) in path.windows(2).enumerate() {
             let (a, b) = (pair[0], pair[1]);
+            let free = known
+                .get(k)
+                .copied()
+                .unwrap_or_else(|| self.in_free_cells(a, b));
             if free || !self.split(a, b, &mut scratch.ids, &mut scratch.params) {
                 continue;
             }
@@ -1481,13 +1472,14 @@ mod tests {
                     let depth = v.penetration(&path);
                     let want = penetration_by_splits(&v, &path);
                     assert_eq!(depth.to_bits(), want.to_bits(), "case {case}: {path:?}");
-                    // With the free-cell memo of another path of the same length, and with none.
-                    let other: Vec<Point> = path.iter().rev().copied().collect();
-                    let _ = v.check(&other, b, a);
-                    let again = v.penetration(&path);
-                    assert_eq!(again.to_bits(), want.to_bits(), "case {case}: {path:?}");
-                    let fresh = v.at_precision(precision).penetration(&path);
-                    assert_eq!(fresh.to_bits(), want.to_bits(), "case {case}: {path:?}");
+                    // With the free-cell flags the check kept, all of them or a part.
+                    let mut free = Vec::new();
+                    let kept = v.check_keeping(&path, a, b, &mut free);
+                    assert_eq!(kept, got, "case {case}: {path:?}");
+                    for known in [&free[..], &free[..free.len() / 2]] {
+                        let again = v.penetration_given(&path, known);
+                        assert_eq!(again.to_bits(), want.to_bits(), "case {case}: {path:?}");
+                    }
                     deep += usize::from(depth > 0.0);
                 }
             }
