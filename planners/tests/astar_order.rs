@@ -157,14 +157,19 @@ fn large_maps_keep_the_order() {
         ((0, 384), (767, 380)),
     ];
     for grid in [random_grid(768, 768, 0.2, 5), rooms] {
-        let free = |&(s, t): &Pair| {
-            let blocked = |c: (usize, usize)| grid.is_blocked(c.0 as i64, c.1 as i64);
-            !blocked(s) && !blocked(t)
-        };
-        let open: Vec<Pair> = pairs.iter().copied().filter(free).collect();
-        assert!(!open.is_empty(), "some pair has free endpoints");
-        assert_same_order(&grid, &open);
+        assert_same_order(&grid, &open_pairs(&grid, &pairs));
     }
+}
+
+/// The pairs of `pairs` whose start and goal cells are both free on `grid`; at least one.
+fn open_pairs(grid: &Grid, pairs: &[Pair]) -> Vec<Pair> {
+    let free = |&(s, t): &Pair| {
+        let blocked = |c: (usize, usize)| grid.is_blocked(c.0 as i64, c.1 as i64);
+        !blocked(s) && !blocked(t)
+    };
+    let open: Vec<Pair> = pairs.iter().copied().filter(free).collect();
+    assert!(!open.is_empty(), "some pair has free endpoints");
+    open
 }
 
 /// An 8000 x 20 grid: its largest `h` and its cell indices need more than the 49 bits of the
@@ -177,12 +182,7 @@ fn wide_keys_keep_the_order() {
         ((40, 19), (7000, 0)),
         ((5000, 10), (10, 10)),
     ];
-    let free = |&(s, t): &Pair| {
-        let blocked = |c: (usize, usize)| grid.is_blocked(c.0 as i64, c.1 as i64);
-        !blocked(s) && !blocked(t)
-    };
-    let open: Vec<Pair> = pairs.iter().copied().filter(free).collect();
-    assert!(!open.is_empty(), "some pair has free endpoints");
+    let open = open_pairs(&grid, &pairs);
     assert_same_order(&grid, &open);
     let mut search = AStarGrid::new(&grid).expect("160000 cells");
     assert!(
