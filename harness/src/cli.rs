@@ -239,6 +239,11 @@ pub struct GenArgs {
     /// Grid cell size.
     #[arg(long, default_value_t = 1.0)]
     pub cell_size: f64,
+    /// Draw the queries for a disc robot of radius R: start and goal keep the clearance plus R
+    /// from the obstacles, in cells free in the world grown by R (run it with the same
+    /// `--robot-radius`) [default: 0, a point robot].
+    #[arg(long, value_name = "R")]
+    pub robot_radius: Option<f64>,
     /// Output file [default: standard output].
     #[arg(long)]
     pub out: Option<PathBuf>,

@@ -335,6 +335,8 @@ pub fn gen_scenario(args: &GenArgs) -> Result<(), Error> {
     params.width = args.width;
     params.height = args.height;
     params.cell_size = args.cell_size;
+    crate::config::check_robot_radius(args.robot_radius)?;
+    params.robot_radius = args.robot_radius.unwrap_or(0.0);
     params.validate().map_err(|e| Error::usage(e.to_string()))?;
     let empty = scenarios::World::new(args.width, args.height, args.cell_size, Vec::new())
         .map_err(|e| Error::usage(e.to_string()))?;

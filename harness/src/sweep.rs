@@ -252,6 +252,7 @@ pub fn build_items(cfg: &SweepConfig, base: &Path) -> Result<Vec<ItemSource>, Er
                 if let Some(s) = cfg.min_separation {
                     params.min_separation = s;
                 }
+                params.robot_radius = cfg.robot_radius();
                 generated.push((params, map));
             }
         }

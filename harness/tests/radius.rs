@@ -193,6 +193,55 @@ fn smoke_with_a_robot_radius_keeps_every_ok_path_clear() {
 }
 
 #[test]
+fn generated_queries_are_drawn_for_the_disc_robot() {
+    // At this radius the point robot's queries of `typical` put some endpoints inside the grown
+    // obstacles (`unsolvable`, `endpoint_blocked`) and others in cells the grown raster blocks
+    // (astar `failed`).
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("t");
+    run_ok(&[
+        "sweep",
+        "--preset",
+        "typical",
+        "--planners",
+        "visgraph,astar",
+        "--robot-radius",
+        "2",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let records = read_runs(&out.join("runs.csv")).unwrap();
+    assert_eq!(records.len(), 40);
+    for rec in &records {
+        assert!(
+            rec.status == Status::Ok || rec.status == Status::NoPath,
+            "{} {} {}: {:?} {}",
+            rec.scenario,
+            rec.query,
+            rec.planner,
+            rec.status,
+            rec.reason
+        );
+    }
+    for entry in std::fs::read_dir(out.join("scenarios")).unwrap() {
+        let sc = scenarios::json::read_scenario(&entry.unwrap().path()).unwrap();
+        assert_eq!(sc.metadata["query_robot_radius"], 2.0, "{}", sc.id);
+    }
+    let file = tmp.path().join("g.json");
+    run_ok(&[
+        "gen",
+        "--family",
+        "mixed",
+        "--robot-radius",
+        "2",
+        "--out",
+        file.to_str().unwrap(),
+    ]);
+    let sc = scenarios::json::read_scenario(&file).unwrap();
+    assert_eq!(sc.metadata["query_robot_radius"], 2.0);
+}
+
+#[test]
 fn run_with_a_radius_writes_the_original_obstacles() {
     let tmp = tempfile::tempdir().unwrap();
     let file = tmp.path().join("s.json");

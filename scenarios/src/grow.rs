@@ -68,10 +68,9 @@ impl World {
         if r == 0.0 {
             return Ok(self.clone());
         }
-        let scale = self.width().max(self.height());
         let (disc, reach) = match arcs {
             Arcs::Outside { segments } => {
-                let reach = r + MARGIN * scale;
+                let reach = outside_offset(r, self.width(), self.height());
                 (outside_polygon(reach, segments), reach)
             }
             Arcs::Inside { segments } => (inside_polygon(r, segments), r),
@@ -102,6 +101,24 @@ impl World {
             .map_err(|(index, source)| WorldError::Obstacle { index, source })?;
         World::new(self.width(), self.height(), self.cell_size(), obstacles)
     }
+}
+
+/// The distance [`World::grown`] moves the edges of a workspace `width x height` out by for a
+/// robot of radius `r`: `r` plus the rounding margin ([`MARGIN`]).
+fn outside_offset(r: f64, width: f64, height: f64) -> f64 {
+    r + MARGIN * width.max(height)
+}
+
+/// How far from the original obstacles and border the obstacles of [`World::grown`] (radius `r`,
+/// finite and at least 0, on a workspace `width x height`) reach at most: the corner radius of
+/// the circumscribing polygon, a hair above. 0 for `r = 0`. A closed box that keeps more than
+/// this from every obstacle and from the border meets no grown obstacle.
+pub fn grown_reach(r: f64, width: f64, height: f64) -> f64 {
+    if r == 0.0 {
+        return 0.0;
+    }
+    let half_step = std::f64::consts::PI / ARC_SEGMENTS as f64;
+    outside_offset(r, width, height) / half_step.cos() * (1.0 + 1e-12)
 }
 
 fn xy(p: &Point) -> [f64; 2] {

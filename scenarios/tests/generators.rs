@@ -16,14 +16,17 @@ use scenarios::generators::{Family, GenError, GenParams, generate, mazes};
 use scenarios::{Point, rasterise};
 
 /// False for the requests the family docs call impossible: fewer obstacles than queries for
-/// `one_on_the_way`, maze corridors narrower than `2 min_clearance + 2 c`.
+/// `one_on_the_way`, maze corridors narrower than `2 q + 2 (c + e)` (`q` the query clearance,
+/// `e` the cell reach of the robot).
 fn expected_ok(p: &GenParams) -> bool {
     let k = mazes::lattice_side(p.obstacles);
     let pitch = p.width.min(p.height) / k as f64;
     let corridor = pitch - p.cell_size.max(0.15 * pitch);
     match p.family {
         Family::OneOnTheWay => p.obstacles >= p.queries,
-        Family::Mazes => k == 1 || corridor >= 2.0 * p.min_clearance + 2.0 * p.cell_size,
+        Family::Mazes => {
+            k == 1 || corridor >= 2.0 * p.query_clearance() + 2.0 * (p.cell_size + p.cell_reach())
+        }
         _ => true,
     }
 }
@@ -40,10 +43,11 @@ proptest! {
         cell in prop::sample::select(vec![1.0, 0.5, 0.7, 2.0]),
         width in 60.0f64..140.0,
         height in 60.0f64..140.0,
+        robot in prop::sample::select(vec![0.0, 0.0, 0.6, 2.0]),
     ) {
         let mut p = GenParams::new(Family::ALL[fam], obstacles, seed);
         p.queries = queries;
-        (p.cell_size, p.width, p.height) = (cell, width, height);
+        (p.cell_size, p.width, p.height, p.robot_radius) = (cell, width, height, robot);
         match generate(&p) {
             Ok(sc) => {
                 prop_assert!(expected_ok(&p));
@@ -250,6 +254,10 @@ fn invalid_params_are_errors() {
         },
         GenParams {
             min_clearance: f64::NAN,
+            ..base.clone()
+        },
+        GenParams {
+            robot_radius: -0.5,
             ..base.clone()
         },
         GenParams {

@@ -8,8 +8,8 @@
 //! of the lattice pitch)` thick and `t / 2` longer at each end, so walls meeting at a lattice
 //! node overlap and seal it; a wall that ends on the workspace border goes one cell past it
 //! (docs/design.md). The workspace border is the maze's outer wall. Every lattice cell is reachable
-//! from every other (a spanning tree), and corridors must be at least `2 min_clearance + 2 c`
-//! wide (else the request is impossible), so every query is solvable, in the polygon world and
+//! from every other (a spanning tree), and corridors must be at least `2 q + 2 (c + e)` wide (`q`
+//! the query clearance, `e` the cell reach of [`GenParams::cell_reach`], 0 for a point robot) (else the request is impossible), so every query is solvable, in the polygon world and
 //! on the conservative grid alike. Queries are drawn as in every family, after the walls.
 
 use crate::obstacle::Obstacle;
@@ -32,10 +32,11 @@ pub(crate) fn build(ctx: &mut Ctx<'_>) -> Result<Built, GenError> {
     let (px, py) = (w / k as f64, h / k as f64);
     let t = c.max(0.15 * px.min(py));
     let corridor = px.min(py) - t;
-    let need = 2.0 * ctx.p.min_clearance + 2.0 * c;
+    let need = 2.0 * ctx.p.query_clearance() + 2.0 * (c + ctx.p.cell_reach());
     if k > 1 && corridor < need {
         return Err(ctx.impossible(format!(
-            "a {k} x {k} maze leaves corridors {corridor} wide, less than {need}"
+            "a {k} x {k} maze leaves corridors {corridor} wide, less than {need}{}",
+            super::queries::robot_note(ctx.p)
         )));
     }
     let open = carve(ctx, k);

@@ -19,8 +19,10 @@
 //!   reference map the peers are compared on).
 //!
 //! Decisions the paper leaves open: sizes scale with the workspace's shorter side `s`; queries
-//! keep `min_clearance` (world units) from every obstacle edge and the border, lie in a grid
-//! cell that conservative rasterisation leaves free (grid planners can start there), and are
+//! keep `min_clearance` (world units) plus the robot's radius (`robot_radius`, 0 for a point
+//! robot) from every obstacle edge and the border, lie in a grid cell that conservative
+//! rasterisation leaves free, in the world grown for the robot (grid planners can start there),
+//! and are
 //! `min_separation` times the workspace diagonal apart; each item (obstacle or query) gets at
 //! most [`MAX_ATTEMPTS`] draws; queries are not checked for reachability (a sealed start is a
 //! legitimate `unsolvable` benchmark case), except that mazes are solvable by construction.
@@ -63,7 +65,9 @@ pub const MAX_ATTEMPTS: usize = 10_000;
 /// The most obstacles one scenario may ask for (also the harness's limit of a sweep).
 pub const MAX_OBSTACLES: usize = 10_000;
 
-/// Generates the scenario `params` describe. The id is `{family}-n{obstacles}-s{seed}`.
+/// Generates the scenario `params` describe. The id is `{family}-n{obstacles}-s{seed}`; a
+/// scenario whose queries are drawn for a disc robot records its radius in its metadata
+/// (`query_robot_radius`), as imported maps do.
 pub fn generate(params: &GenParams) -> Result<Scenario, GenError> {
     params.validate()?;
     let mut ctx = Ctx {
@@ -75,8 +79,17 @@ pub fn generate(params: &GenParams) -> Result<Scenario, GenError> {
     let world = World::new(params.width, params.height, params.cell_size, obstacles)
         .map_err(|source| GenError::World { family, source })?;
     let id = format!("{}-n{}-s{}", family.name(), params.obstacles, params.seed);
-    Scenario::new(id, family.name(), params.seed, world, queries)
-        .map_err(|source| GenError::World { family, source })
+    let scenario = Scenario::new(id, family.name(), params.seed, world, queries)
+        .map_err(|source| GenError::World { family, source })?;
+    if params.robot_radius == 0.0 {
+        return Ok(scenario);
+    }
+    let mut metadata = crate::world::Metadata::new();
+    metadata.insert(
+        "query_robot_radius".into(),
+        serde_json::json!(params.robot_radius),
+    );
+    Ok(scenario.with_metadata(metadata))
 }
 
 /// What a family builds: the obstacles and the queries.

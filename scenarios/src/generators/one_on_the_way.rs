@@ -6,9 +6,9 @@
 //! 6%-15% of the shorter side `s`, its bounding box centred on the segment at 25%-75% of its
 //! length, kept only if it meets that segment and keeps clear of the earlier queries; when no
 //! blocker fits, the query is redrawn (up to 50 rounds of 200 blocker draws). The other `obstacles - queries` obstacles are fillers of extent 4%-12% of `s`
-//! anywhere in the workspace. Every obstacle lies inside the workspace, keeps `min_clearance`
-//! from every start and goal, and (blockers apart, each on its own segment) keeps
-//! `min_clearance` from every segment; the obstacle order is shuffled. Asking for fewer
+//! anywhere in the workspace. Every obstacle lies inside the workspace, keeps the query
+//! clearance (`min_clearance` plus the robot's radius) from every start and goal, and
+//! (blockers apart, each on its own segment) keeps it from every segment; the obstacle order is shuffled. Asking for fewer
 //! obstacles than queries is an impossible request.
 
 use crate::math::Point;
@@ -49,7 +49,7 @@ pub(crate) fn build(ctx: &mut Ctx<'_>) -> Result<Built, GenError> {
         queries.push(q);
         obstacles.push(ob);
     }
-    let keep = Keepout::of_queries(&queries, ctx.p.min_clearance, ctx.p.cell_size, true);
+    let keep = Keepout::of_queries(&queries, ctx.p, true);
     let (s, w, h) = (ctx.side(), ctx.p.width, ctx.p.height);
     let (lo, hi) = (FILLER.0 * s, FILLER.1 * s);
     for k in nq..n {
@@ -76,7 +76,7 @@ fn query_and_blocker(
     blockers: &[Obstacle],
     k: usize,
 ) -> Result<(Query, Obstacle), GenError> {
-    let cl = ctx.p.min_clearance;
+    let cl = ctx.p.query_clearance();
     let (s, w, h) = (ctx.side(), ctx.p.width, ctx.p.height);
     let clear = |d: f64| d > 0.0 && d >= cl;
     for _ in 0..ROUNDS {
@@ -85,7 +85,7 @@ fn query_and_blocker(
                 .iter()
                 .all(|b| clear(obstacle_segment_distance(b, q.start, q.goal)))
         })?;
-        let mut keep = Keepout::of_queries(queries, cl, ctx.p.cell_size, true);
+        let mut keep = Keepout::of_queries(queries, ctx.p, true);
         keep.add_point(q.start);
         keep.add_point(q.goal);
         let found = place_within(

@@ -86,6 +86,11 @@ pub struct GenParams {
     pub min_clearance: f64,
     /// Least start-goal distance as a fraction of the workspace diagonal (in `[0, 1]`).
     pub min_separation: f64,
+    /// The radius of the disc robot the queries are drawn for (finite, `>= 0`; 0 for a point
+    /// robot): every start and goal keeps `min_clearance` plus this from every obstacle edge
+    /// and the border, and its grid cell is free in the raster of the world grown by it
+    /// ([`crate::World::grown`]), so planners given the grown world can start there.
+    pub robot_radius: f64,
     /// The seed of the random stream.
     pub seed: u64,
 }
@@ -103,6 +108,7 @@ impl GenParams {
             queries: 1,
             min_clearance: 1.5,
             min_separation: 0.6,
+            robot_radius: 0.0,
             seed,
         }
     }
@@ -126,11 +132,28 @@ impl GenParams {
             let problem = format!("must be finite and >= 0, got {}", self.min_clearance);
             return Err(bad("min_clearance", problem));
         }
+        if !(self.robot_radius.is_finite() && self.robot_radius >= 0.0) {
+            let problem = format!("must be finite and >= 0, got {}", self.robot_radius);
+            return Err(bad("robot_radius", problem));
+        }
         if !(0.0..=1.0).contains(&self.min_separation) {
             let problem = format!("must lie in [0, 1], got {}", self.min_separation);
             return Err(bad("min_separation", problem));
         }
         Ok(())
+    }
+
+    /// The least distance of every start and goal from every obstacle edge and the border:
+    /// `min_clearance` plus the robot's radius.
+    pub fn query_clearance(&self) -> f64 {
+        self.min_clearance + self.robot_radius
+    }
+
+    /// How far round an endpoint's grid cell obstacles must keep away for the cell to be free
+    /// in the raster of the world grown for the robot ([`crate::grow::grown_reach`]; 0 for a
+    /// point robot).
+    pub fn cell_reach(&self) -> f64 {
+        crate::grow::grown_reach(self.robot_radius, self.width, self.height)
     }
 }
 

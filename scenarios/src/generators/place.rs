@@ -8,20 +8,20 @@ use crate::world::Query;
 use super::geom::{
     box_meets_obstacle, near_bbox, obstacle_point_distance, obstacle_segment_distance,
 };
-use super::queries::endpoint_cell;
+use super::queries::endpoint_box;
 use super::rng::GenRng;
-use super::{Ctx, GenError, MAX_ATTEMPTS};
+use super::{Ctx, GenError, GenParams, MAX_ATTEMPTS};
 
 /// Points and segments an obstacle must keep `clearance` from (and must not meet at all, even
-/// when `clearance` is 0), and the grid cells of the points, which it must not touch.
-#[derive(Debug, Clone, Default)]
+/// when `clearance` is 0), and the boxes round the points' grid cells, which it must not touch.
+#[derive(Debug, Clone)]
 pub(crate) struct Keepout {
     /// Points to stay clear of (query endpoints).
     points: Vec<Point>,
-    /// The grid cell of each point, as `(min, max)` corners.
+    /// The box round each point's grid cell ([`endpoint_box`]), as `(min, max)` corners.
     cells: Vec<(Point, Point)>,
-    /// The grid cell size.
-    cell_size: f64,
+    /// The generator's parameters (cell size and robot radius) the boxes follow.
+    params: GenParams,
     /// Segments to stay clear of (start-goal segments).
     pub(crate) segments: Vec<(Point, Point)>,
     /// The least distance to keep.
@@ -29,18 +29,16 @@ pub(crate) struct Keepout {
 }
 
 impl Keepout {
-    /// The endpoints of `queries` and their grid cells (size `cell_size`), and their segments
-    /// when `segments` is true.
-    pub(crate) fn of_queries(
-        queries: &[Query],
-        clearance: f64,
-        cell_size: f64,
-        segments: bool,
-    ) -> Self {
+    /// The endpoints of `queries`, placed under `params`, with the boxes round their grid
+    /// cells and, when `segments` is true, their segments; obstacles keep the query clearance
+    /// ([`GenParams::query_clearance`]).
+    pub(crate) fn of_queries(queries: &[Query], params: &GenParams, segments: bool) -> Self {
         let mut keep = Keepout {
-            clearance,
-            cell_size,
-            ..Keepout::default()
+            clearance: params.query_clearance(),
+            params: params.clone(),
+            points: Vec::new(),
+            cells: Vec::new(),
+            segments: Vec::new(),
         };
         for q in queries {
             keep.add_point(q.start);
@@ -52,10 +50,10 @@ impl Keepout {
         keep
     }
 
-    /// Adds a point (and its grid cell) to stay clear of.
+    /// Adds a point (and the box round its grid cell) to stay clear of.
     pub(crate) fn add_point(&mut self, p: Point) {
         self.points.push(p);
-        self.cells.push(endpoint_cell(p, self.cell_size));
+        self.cells.push(endpoint_box(p, &self.params));
     }
 
     /// True when `ob` keeps the clearance from every point and segment.
@@ -129,18 +127,38 @@ mod tests {
         }
     }
 
+    /// Default parameters with clearance `cl` (cell 1, point robot).
+    fn params(cl: f64) -> GenParams {
+        let mut p = GenParams::new(crate::generators::Family::Rectangles, 1, 0);
+        p.min_clearance = cl;
+        p
+    }
+
     #[test]
     fn keepout_rejects_near_points_and_crossed_segments() {
-        let k = Keepout::of_queries(&[q(0.5, 5.5, 20.5, 5.5)], 1.5, 1.0, true);
+        let k = Keepout::of_queries(&[q(0.5, 5.5, 20.5, 5.5)], &params(1.5), true);
         let far = Obstacle::rectangle(5., 8., 8., 10.).unwrap();
         let near = Obstacle::rectangle(5., 6., 8., 10.).unwrap();
         let across = Obstacle::rectangle(5., 0., 8., 10.).unwrap();
         assert!(k.allows(&far));
         assert!(!k.allows(&near));
         assert!(!k.allows(&across));
-        let points_only = Keepout::of_queries(&[q(0.5, 5.5, 20.5, 5.5)], 1.5, 1.0, false);
+        let points_only = Keepout::of_queries(&[q(0.5, 5.5, 20.5, 5.5)], &params(1.5), false);
         assert!(points_only.allows(&across));
-        let zero = Keepout::of_queries(&[q(5., 5., 20., 5.)], 0.0, 1.0, false);
+        let zero = Keepout::of_queries(&[q(5., 5., 20., 5.)], &params(0.0), false);
         assert!(!zero.allows(&Obstacle::rectangle(5., 0., 8., 10.).unwrap()));
+    }
+
+    #[test]
+    fn a_disc_robot_keeps_obstacles_farther_from_its_endpoints() {
+        let mut p = params(1.5);
+        let k = Keepout::of_queries(&[q(20.5, 20.5, 80.5, 80.5)], &p, false);
+        // 2.5 from the start: clear for a point robot, not for a robot of radius 2.
+        let ob = Obstacle::rectangle(23., 10., 30., 30.).unwrap();
+        assert!(k.allows(&ob));
+        p.robot_radius = 2.0;
+        let k = Keepout::of_queries(&[q(20.5, 20.5, 80.5, 80.5)], &p, false);
+        assert_eq!(k.clearance, 3.5);
+        assert!(!k.allows(&ob));
     }
 }

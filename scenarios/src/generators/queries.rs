@@ -1,8 +1,11 @@
-//! Query placement: start and goal drawn uniformly in the workspace shrunk by the clearance,
-//! kept only when clear of every obstacle by `min_clearance`, inside a grid cell that
-//! conservative rasterisation leaves free, and at least `min_separation` of the diagonal apart. A start that cannot have a far-enough goal is redrawn at once; a valid
-//! start gets up to [`GOAL_TRIES`] goals before it is redrawn; one query gets at most
-//! [`MAX_ATTEMPTS`] point draws in all.
+//! Query placement: start and goal drawn uniformly in the workspace shrunk by the query
+//! clearance ([`GenParams::query_clearance`]: `min_clearance` plus the robot's radius), kept only
+//! when clear of every obstacle by it, inside a grid cell that conservative rasterisation leaves
+//! free (for a disc robot, free in the raster of the grown world: the cell grown by
+//! [`GenParams::cell_reach`] meets no obstacle), and at least `min_separation` of the diagonal
+//! apart. A start that cannot have a far-enough goal is redrawn at once; a valid start gets up
+//! to [`GOAL_TRIES`] goals before it is redrawn; one query gets at most [`MAX_ATTEMPTS`] point
+//! draws in all.
 
 use crate::math::Point;
 use crate::obstacle::Obstacle;
@@ -14,19 +17,23 @@ use super::{Ctx, GenError, GenParams, MAX_ATTEMPTS};
 /// Goals tried for one valid start before a new start is drawn.
 pub(crate) const GOAL_TRIES: usize = 64;
 
-/// True when `p` keeps `min_clearance` from the border and from every obstacle's edges, is
-/// outside every obstacle, and lies in a grid cell whose closed square meets no obstacle and
-/// ends inside the workspace (so grid planners find a free cell there; implied when
-/// `min_clearance >= sqrt(2) c`).
+/// True when `p` keeps the query clearance ([`GenParams::query_clearance`]) from the border and
+/// from every obstacle's edges, is outside every obstacle, and lies in a grid cell that, grown by
+/// [`GenParams::cell_reach`] (its [`endpoint_box`]), meets no obstacle and ends inside the
+/// workspace (so grid planners find a free cell there, in the grown world for a disc robot;
+/// implied when `min_clearance >= sqrt(2) c`).
 pub(crate) fn endpoint_ok(p: Point, obstacles: &[Obstacle], params: &GenParams) -> bool {
-    let (cl, c) = (params.min_clearance, params.cell_size);
+    let (cl, c) = (params.query_clearance(), params.cell_size);
     let in_box = p.x >= cl && p.x <= params.width - cl && p.y >= cl && p.y <= params.height - cl;
-    let (lo, hi) = endpoint_cell(p, c);
+    let (lo, hi) = endpoint_box(p, params);
+    let near = cl.max(2.0 * c + params.cell_reach());
     in_box
+        && lo.x >= 0.0
+        && lo.y >= 0.0
         && hi.x <= params.width
         && hi.y <= params.height
         && obstacles.iter().all(|ob| {
-            if !near_bbox(ob, p, cl.max(2.0 * c)) {
+            if !near_bbox(ob, p, near) {
                 return true;
             }
             let d = obstacle_point_distance(ob, p);
@@ -41,18 +48,29 @@ pub(crate) fn endpoint_cell(p: Point, c: f64) -> (Point, Point) {
     (lo, Point::new(lo.x + c, lo.y + c))
 }
 
+/// The box obstacles must not meet round endpoint `p`: its grid cell grown on every side by
+/// [`GenParams::cell_reach`] (the cell itself for a point robot).
+pub(crate) fn endpoint_box(p: Point, params: &GenParams) -> (Point, Point) {
+    let (lo, hi) = endpoint_cell(p, params.cell_size);
+    let e = params.cell_reach();
+    (
+        Point::new(lo.x - e, lo.y - e),
+        Point::new(hi.x + e, hi.y + e),
+    )
+}
+
 /// Fails at once when no two points of the clearance-shrunk workspace are far enough apart.
 pub(crate) fn check_room(ctx: &Ctx<'_>) -> Result<(), GenError> {
     let p = ctx.p;
-    let (w, h) = (
-        p.width - 2.0 * p.min_clearance,
-        p.height - 2.0 * p.min_clearance,
-    );
+    let cl = p.query_clearance();
+    let (w, h) = (p.width - 2.0 * cl, p.height - 2.0 * cl);
     let need = p.min_separation * norm(p.width, p.height);
     if w < 0.0 || h < 0.0 || norm(w, h) < need {
         return Err(ctx.impossible(format!(
-            "queries {need} apart at clearance {} do not fit in a {} x {} workspace",
-            p.min_clearance, p.width, p.height
+            "queries {need} apart at clearance {cl}{} do not fit in a {} x {} workspace",
+            robot_note(p),
+            p.width,
+            p.height
         )));
     }
     Ok(())
@@ -77,7 +95,7 @@ pub(crate) fn sample_one(
     accept: impl Fn(&Query) -> bool,
 ) -> Result<Query, GenError> {
     let p = ctx.p;
-    let cl = p.min_clearance;
+    let cl = p.query_clearance();
     let need = p.min_separation * norm(p.width, p.height);
     let mut draws = 0;
     while draws < MAX_ATTEMPTS {
@@ -98,13 +116,23 @@ pub(crate) fn sample_one(
         }
     }
     Err(ctx.placement_error(format!(
-        "query {k} (start and goal {need} apart, clearance {cl})"
+        "query {k} (start and goal {need} apart, clearance {cl}{})",
+        robot_note(p)
     )))
+}
+
+/// `" for a robot of radius r"` for a disc robot, else nothing: the errors' hint that the
+/// robot's size is what does not fit.
+pub(crate) fn robot_note(p: &GenParams) -> String {
+    match p.robot_radius {
+        r if r > 0.0 => format!(" for a robot of radius {r}"),
+        _ => String::new(),
+    }
 }
 
 /// A uniform point of the workspace shrunk by the clearance.
 fn draw_point(ctx: &mut Ctx<'_>) -> Point {
-    let (p, cl) = (ctx.p, ctx.p.min_clearance);
+    let (p, cl) = (ctx.p, ctx.p.query_clearance());
     let x = ctx.rng.range(cl, p.width - cl);
     let y = ctx.rng.range(cl, p.height - cl);
     Point::new(x, y)

@@ -8,7 +8,7 @@
 //! opening faces the start: a robot heading straight for the goal walks into it. The remaining
 //! obstacles are fillers, each a rectangle, convex polygon or circle of extent 4%-12% of `s`
 //! anywhere in the workspace. Every obstacle lies inside the workspace and keeps
-//! `min_clearance` from every start and goal; the obstacle order is shuffled. Without queries
+//! the query clearance (`min_clearance` plus the robot's radius) from every start and goal; the obstacle order is shuffled. Without queries
 //! the traps get random positions and directions.
 
 use std::f64::consts::TAU;
@@ -30,7 +30,7 @@ const FILLER: (f64, f64) = (0.04, 0.12);
 /// Builds the queries, then the traps and fillers.
 pub(crate) fn build(ctx: &mut Ctx<'_>) -> Result<Built, GenError> {
     let queries = queries::sample(ctx, &[])?;
-    let keep = Keepout::of_queries(&queries, ctx.p.min_clearance, ctx.p.cell_size, false);
+    let keep = Keepout::of_queries(&queries, ctx.p, false);
     let n = ctx.p.obstacles;
     let traps = n.div_ceil(4);
     let (s, c, w, h) = (ctx.side(), ctx.p.cell_size, ctx.p.width, ctx.p.height);

@@ -5,7 +5,7 @@ use std::collections::VecDeque;
 
 use scenarios::generators::{Family, GenParams};
 use scenarios::math::{Location, orient, segments_cross_properly, segments_intersect};
-use scenarios::{Grid, Obstacle, Point, Scenario, World};
+use scenarios::{Grid, Obstacle, Point, Scenario, World, rasterise};
 
 pub fn point_segment_distance(p: Point, a: Point, b: Point) -> f64 {
     let ab = b - a;
@@ -43,16 +43,23 @@ pub fn meets_segment(ob: &Obstacle, a: Point, b: Point) -> bool {
     ob.locate(a) != Location::Outside || ob.edges().any(|(c, d)| segments_intersect(a, b, c, d))
 }
 
-/// Every start and goal keeps the promised clearance, lies in a free grid cell, and each pair is
-/// the promised fraction of the diagonal apart.
+/// Every start and goal keeps the promised clearance (plus the robot radius), lies in a free grid
+/// cell (of the grown world for a disc robot), and each pair is the promised fraction of the
+/// diagonal apart.
 pub fn check_queries(sc: &Scenario, p: &GenParams, grid: &Grid) {
     assert_eq!(sc.queries.len(), p.queries, "{}", sc.id);
+    // A disc robot's planners start in the raster of the grown world.
+    let grown = (p.robot_radius > 0.0).then(|| {
+        let world = sc.world.grown(p.robot_radius).expect("the world grows");
+        rasterise(&world)
+    });
+    let grid = grown.as_ref().unwrap_or(grid);
     let diag = p.width.hypot(p.height);
     for (k, q) in sc.queries.iter().enumerate() {
         for e in [q.start, q.goal] {
             let cl = clearance(&sc.world, e);
             assert!(
-                cl >= p.min_clearance,
+                cl >= p.query_clearance(),
                 "{} query {k}: {e} has clearance {cl}",
                 sc.id
             );
