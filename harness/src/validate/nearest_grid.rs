@@ -113,13 +113,14 @@ impl NearestGrid {
         };
         let mut near = Vec::new();
         let mut windows = Vec::with_capacity(cols * rows);
+        let mut bins = BoxBins::new(boxes, lo, BIN_CELLS * side, (w, h));
         for j in 0..rows {
             for i in 0..cols {
                 let q = Point::new(
                     lo.x + (i as f64 + 0.5) * side,
                     lo.y + (j as f64 + 0.5) * side,
                 );
-                let best = distances(outlines, boxes, q, 2.0 * r + slack, &mut near);
+                let best = bins.distances(outlines, boxes, q, 2.0 * r + slack, &mut near);
                 grid.floor.push(best - r);
                 windows.push(best + 2.0 * r + 2.0 * slack);
                 grid.items.extend(
@@ -291,28 +292,224 @@ pub fn point_segment_distance(seg: &Segment, q: Vector) -> f64 {
     (q - seg.project_local_point(q, false).point).length()
 }
 
-/// The least distance from `q` to an outline (infinite without obstacles), with the distances
-/// of every obstacle whose box lies within that least distance plus `reach` in `near`
-/// (`(index, distance)`, ascending index). An obstacle left out has a box, and so an outline,
-/// farther than the least distance plus `reach`.
-fn distances(
-    outlines: &[Polyline],
-    boxes: &[(Point, Point)],
-    q: Point,
-    reach: f64,
-    near: &mut Vec<(usize, f64)>,
-) -> f64 {
-    near.clear();
-    let mut best = f64::INFINITY;
-    for (k, (outline, (lo, hi))) in outlines.iter().zip(boxes).enumerate() {
-        let dx = (lo.x - q.x).max(q.x - hi.x).max(0.0);
-        let dy = (lo.y - q.y).max(q.y - hi.y).max(0.0);
-        if dx.hypot(dy) > best + reach {
-            continue;
+/// How many grid cells wide a bin of [`BoxBins`] is.
+const BIN_CELLS: f64 = 4.0;
+
+/// The obstacles' bounding boxes filed by the square bins (side `side`, from `lo`) they overlap,
+/// so that [`BoxBins::distances`] visits the bins round a point ring by ring and stops where no
+/// box can be near enough, instead of testing every obstacle.
+struct BoxBins {
+    lo: Point,
+    side: f64,
+    cols: usize,
+    rows: usize,
+    /// Bin `b`'s obstacles, ascending: `items[starts[b]..starts[b + 1]]`.
+    starts: Vec<usize>,
+    items: Vec<u32>,
+    /// Per obstacle: the visit it was last seen in (an obstacle may lie in several bins).
+    seen: Vec<u32>,
+    visit: u32,
+}
+
+impl BoxBins {
+    /// Files `boxes` in bins of side `side` (positive) over the `w x h` area from `lo`; a box
+    /// reaching beyond the area is filed in the bins at its edge.
+    fn new(boxes: &[(Point, Point)], lo: Point, side: f64, (w, h): (f64, f64)) -> BoxBins {
+        let count = |extent: f64| ((extent / side).ceil() as usize).max(1);
+        let (cols, rows) = (count(w), count(h));
+        let mut bins = BoxBins {
+            lo,
+            side,
+            cols,
+            rows,
+            starts: vec![0; cols * rows + 1],
+            items: Vec::new(),
+            seen: vec![0; boxes.len()],
+            visit: 0,
+        };
+        let ranges: Vec<_> = boxes.iter().map(|b| bins.range(b)).collect();
+        for &[i0, i1, j0, j1] in &ranges {
+            for j in j0..=j1 {
+                for i in i0..=i1 {
+                    bins.starts[j * cols + i + 1] += 1;
+                }
+            }
         }
-        let d = outline.distance_to_local_point(Vector::new(q.x, q.y), false);
-        best = best.min(d);
-        near.push((k, d));
+        for b in 0..cols * rows {
+            bins.starts[b + 1] += bins.starts[b];
+        }
+        let mut next = bins.starts.clone();
+        bins.items = vec![0; bins.starts[cols * rows]];
+        for (k, &[i0, i1, j0, j1]) in ranges.iter().enumerate() {
+            for j in j0..=j1 {
+                for i in i0..=i1 {
+                    let b = j * cols + i;
+                    bins.items[next[b]] = k as u32;
+                    next[b] += 1;
+                }
+            }
+        }
+        bins
     }
-    best
+
+    /// The bins `[i0, i1, j0, j1]` (inclusive) the box `(lo, hi)` overlaps, clamped to the grid.
+    fn range(&self, (lo, hi): &(Point, Point)) -> [usize; 4] {
+        let index = |v: f64, n: usize| (v.max(0.0).floor() as usize).min(n - 1);
+        [
+            index((lo.x - self.lo.x) / self.side, self.cols),
+            index((hi.x - self.lo.x) / self.side, self.cols),
+            index((lo.y - self.lo.y) / self.side, self.rows),
+            index((hi.y - self.lo.y) / self.side, self.rows),
+        ]
+    }
+
+    /// The least distance from `q` (a point of the area) to an outline (infinite without
+    /// obstacles), with the distances of every obstacle whose box lies within that least
+    /// distance plus `reach` in `near` (`(index, distance)`, ascending index), and maybe of
+    /// some farther ones. An obstacle left out has a box, and so an outline, farther than the
+    /// least distance plus `reach`.
+    ///
+    /// The bins at Chebyshev distance `k` from `q`'s bin hold no point nearer to `q` than
+    /// `(k - 1) side`; the rings stop when that is beyond the least distance so far plus
+    /// `reach`. Within a ring, a box farther than that is skipped; the comparison of squares
+    /// keeps a relative margin far above its rounding, so it skips no box `hypot` would keep.
+    /// The least distance is a minimum, so the order of the visits does not change it.
+    fn distances(
+        &mut self,
+        outlines: &[Polyline],
+        boxes: &[(Point, Point)],
+        q: Point,
+        reach: f64,
+        near: &mut Vec<(usize, f64)>,
+    ) -> f64 {
+        near.clear();
+        self.visit = self.visit.wrapping_add(1);
+        if self.visit == 0 {
+            self.seen.fill(0);
+            self.visit = 1;
+        }
+        let [ci, _, cj, _] = self.range(&(q, q));
+        let (ci, cj) = (ci as isize, cj as isize);
+        let mut best = f64::INFINITY;
+        for k in 0isize.. {
+            let lower = (k - 1).max(0) as f64 * self.side;
+            let beyond = ci - k < 0
+                && cj - k < 0
+                && ci + k >= self.cols as isize
+                && cj + k >= self.rows as isize;
+            if lower > best + reach || beyond {
+                break;
+            }
+            for (i, j) in ring(ci, cj, k) {
+                if i < 0 || j < 0 || i >= self.cols as isize || j >= self.rows as isize {
+                    continue;
+                }
+                let b = j as usize * self.cols + i as usize;
+                for &ob in &self.items[self.starts[b]..self.starts[b + 1]] {
+                    let ob = ob as usize;
+                    if self.seen[ob] == self.visit {
+                        continue;
+                    }
+                    self.seen[ob] = self.visit;
+                    let (lo, hi) = boxes[ob];
+                    let dx = (lo.x - q.x).max(q.x - hi.x).max(0.0);
+                    let dy = (lo.y - q.y).max(q.y - hi.y).max(0.0);
+                    let bound = best + reach;
+                    if dx * dx + dy * dy > bound * bound * (1.0 + 1e-9) {
+                        continue;
+                    }
+                    let d = outlines[ob].distance_to_local_point(Vector::new(q.x, q.y), false);
+                    best = best.min(d);
+                    near.push((ob, d));
+                }
+            }
+        }
+        near.sort_unstable_by_key(|&(k, _)| k);
+        best
+    }
+}
+
+/// The bins at Chebyshev distance `k` from bin `(i, j)`, some outside the grid.
+fn ring(i: isize, j: isize, k: isize) -> impl Iterator<Item = (isize, isize)> {
+    let side = (-k..=k).flat_map(move |d| [(i + d, j - k), (i + d, j + k)]);
+    let ends = (1 - k..k).flat_map(move |d| [(i - k, j + d), (i + k, j + d)]);
+    let centre = (k == 0).then_some((i, j));
+    centre
+        .into_iter()
+        .chain(side.filter(move |_| k > 0))
+        .chain(ends)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The plain visit of every obstacle that [`BoxBins::distances`] replaces.
+    fn every_distance(
+        outlines: &[Polyline],
+        boxes: &[(Point, Point)],
+        q: Point,
+        reach: f64,
+    ) -> (f64, Vec<(usize, f64)>) {
+        let mut near = Vec::new();
+        let mut best = f64::INFINITY;
+        for (k, (outline, (lo, hi))) in outlines.iter().zip(boxes).enumerate() {
+            let dx = (lo.x - q.x).max(q.x - hi.x).max(0.0);
+            let dy = (lo.y - q.y).max(q.y - hi.y).max(0.0);
+            if dx.hypot(dy) > best + reach {
+                continue;
+            }
+            let d = outline.distance_to_local_point(Vector::new(q.x, q.y), false);
+            best = best.min(d);
+            near.push((k, d));
+        }
+        (best, near)
+    }
+
+    fn square(x: f64, y: f64, s: f64) -> (Polyline, (Point, Point)) {
+        let v = [(x, y), (x + s, y), (x + s, y + s), (x, y + s), (x, y)];
+        let outline = Polyline::new(v.iter().map(|&(a, b)| Vector::new(a, b)).collect(), None);
+        (outline, (Point::new(x, y), Point::new(x + s, y + s)))
+    }
+
+    /// Seeded squares of every size, some reaching past the area and some wholly outside it,
+    /// and points all over it: the binned visit gives the least distance bit for bit and every
+    /// obstacle within it plus the reach, with the plain visit's distances, in ascending order.
+    #[test]
+    fn binned_distances_equal_a_visit_of_every_obstacle() {
+        let mut state = 0x2545_F491_4F6C_DD1Du64;
+        let mut rand = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for case in 0..60 {
+            let (w, h) = (20.0 + 80.0 * rand(), 20.0 + 80.0 * rand());
+            let (outlines, boxes): (Vec<_>, Vec<_>) = (0..case % 17 * 3)
+                .map(|_| {
+                    let s = [0.5, 3.0, 30.0][(rand() * 3.0) as usize];
+                    square(rand() * (w + 20.0) - 10.0, rand() * (h + 20.0) - 10.0, s)
+                })
+                .unzip();
+            let side = [1.0, 2.5, 8.0][case % 3];
+            let mut bins = BoxBins::new(&boxes, Point::origin(), side, (w, h));
+            let mut near = Vec::new();
+            for _ in 0..50 {
+                let q = Point::new(rand() * w, rand() * h);
+                let reach = [0.0, 1.5, 6.0][(rand() * 3.0) as usize];
+                let best = bins.distances(&outlines, &boxes, q, reach, &mut near);
+                let (want, all) = every_distance(&outlines, &boxes, q, reach);
+                assert_eq!(best.to_bits(), want.to_bits(), "case {case} at {q:?}");
+                let within = |v: &[(usize, f64)]| {
+                    v.iter()
+                        .filter(|&&(_, d)| d <= want + reach)
+                        .map(|&(k, d)| (k, d.to_bits()))
+                        .collect::<Vec<_>>()
+                };
+                assert_eq!(within(&near), within(&all), "case {case} at {q:?}");
+                assert!(near.windows(2).all(|p| p[0].0 < p[1].0));
+            }
+        }
+    }
 }
