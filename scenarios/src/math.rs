@@ -38,13 +38,14 @@ pub fn signed_area2(ring: &[Point]) -> f64 {
         .sum()
 }
 
-/// True when `p` lies on the closed segment `a b` (exact collinearity, then a box test).
+/// True when `p` lies on the closed segment `a b`: in its box and exactly collinear (the box
+/// test first, as it rejects most points for less).
 pub fn on_segment(p: Point, a: Point, b: Point) -> bool {
-    orient(a, b, p) == 0.0
+    p.y >= a.y.min(b.y)
+        && p.y <= a.y.max(b.y)
         && p.x >= a.x.min(b.x)
         && p.x <= a.x.max(b.x)
-        && p.y >= a.y.min(b.y)
-        && p.y <= a.y.max(b.y)
+        && orient(a, b, p) == 0.0
 }
 
 /// True when the closed segments `a b` and `c d` share at least one point.
@@ -100,9 +101,130 @@ pub fn locate_in_ring(p: Point, ring: &[Point]) -> Location {
     }
 }
 
+/// A ring's edges filed by horizontal bands, to locate many points against it: only the edges
+/// whose closed `y` span holds a point's `y` can have it on them or cross its ray, so
+/// [`RingLocator::locate`] tries those alone and gives [`locate_in_ring`]'s answer.
+pub struct RingLocator<'r> {
+    ring: &'r [Point],
+    y0: f64,
+    band: f64,
+    /// Band `b`'s edges (index of the edge's first vertex): `edges[starts[b]..starts[b + 1]]`.
+    starts: Vec<usize>,
+    edges: Vec<u32>,
+}
+
+impl<'r> RingLocator<'r> {
+    /// Files the edges of `ring` (at least one vertex, finite coordinates) in about one band
+    /// per four edges.
+    pub fn new(ring: &'r [Point]) -> Self {
+        let n = ring.len();
+        let (y0, y1) = ring
+            .iter()
+            .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), p| {
+                (lo.min(p.y), hi.max(p.y))
+            });
+        let bands = (n / 4).max(1);
+        let band = ((y1 - y0) / bands as f64).max(f64::MIN_POSITIVE);
+        let mut locator = RingLocator {
+            ring,
+            y0,
+            band,
+            starts: vec![0; bands + 1],
+            edges: Vec::new(),
+        };
+        let spans: Vec<_> = (0..n)
+            .map(|k| {
+                let (a, b) = (ring[k], ring[(k + 1) % n]);
+                (locator.band_of(a.y.min(b.y)), locator.band_of(a.y.max(b.y)))
+            })
+            .collect();
+        for &(lo, hi) in &spans {
+            for count in &mut locator.starts[lo + 1..=hi + 1] {
+                *count += 1;
+            }
+        }
+        for b in 0..bands {
+            locator.starts[b + 1] += locator.starts[b];
+        }
+        let mut next = locator.starts.clone();
+        locator.edges = vec![0; locator.starts[bands]];
+        for (k, &(lo, hi)) in spans.iter().enumerate() {
+            for slot in &mut next[lo..=hi] {
+                locator.edges[*slot] = k as u32;
+                *slot += 1;
+            }
+        }
+        locator
+    }
+
+    /// The band holding height `y`, clamped to the bands.
+    fn band_of(&self, y: f64) -> usize {
+        (((y - self.y0) / self.band).max(0.0) as usize).min(self.starts.len() - 2)
+    }
+
+    /// [`locate_in_ring`]`(p, ring)`.
+    pub fn locate(&self, p: Point) -> Location {
+        let n = self.ring.len();
+        let b = self.band_of(p.y);
+        let mut inside = false;
+        for &k in &self.edges[self.starts[b]..self.starts[b + 1]] {
+            let k = k as usize;
+            let (a, b) = (self.ring[k], self.ring[(k + 1) % n]);
+            if on_segment(p, a, b) {
+                return Location::Boundary;
+            }
+            if (a.y > p.y) != (b.y > p.y) {
+                let x = a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y);
+                if x > p.x {
+                    inside = !inside;
+                }
+            }
+        }
+        if inside {
+            Location::Inside
+        } else {
+            Location::Outside
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// Seeded star-shaped rings with axis-parallel and slanted edges, points on a lattice that
+    /// hits their vertices and edges, and random points: the banded location equals the plain.
+    #[test]
+    fn ring_locator_equals_locate_in_ring() {
+        let mut state = 0x9E37_79B9_7F4A_7C15u64;
+        let mut rand = move || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        for case in 0..40 {
+            let n = 3 + case * 5;
+            let ring: Vec<Point> = (0..n)
+                .map(|k| {
+                    let t = std::f64::consts::TAU * k as f64 / n as f64;
+                    let r = (2.0 + 8.0 * rand()).round();
+                    Point::new((10.0 + r * t.cos()).round(), (10.0 + r * t.sin()).round())
+                })
+                .collect();
+            let locator = RingLocator::new(&ring);
+            for i in -2..44 {
+                for j in -2..44 {
+                    let p = Point::new(i as f64 * 0.5, j as f64 * 0.5);
+                    assert_eq!(locator.locate(p), locate_in_ring(p, &ring), "{case} {p}");
+                }
+            }
+            for _ in 0..200 {
+                let p = Point::new(24.0 * rand() - 2.0, 24.0 * rand() - 2.0);
+                assert_eq!(locator.locate(p), locate_in_ring(p, &ring), "{case} {p}");
+            }
+        }
+    }
 
     #[test]
     fn orient_signs() {

@@ -4,7 +4,7 @@
 use std::fmt;
 
 use crate::math::{
-    Location, Point, locate_in_ring, on_segment, orient, segments_cross_properly,
+    Location, Point, RingLocator, locate_in_ring, on_segment, orient, segments_cross_properly,
     segments_intersect, signed_area2,
 };
 
@@ -98,12 +98,13 @@ impl Obstacle {
             outer.reverse();
         }
         let mut cleaned: Vec<Vec<Point>> = Vec::with_capacity(holes.len());
+        let locator = RingLocator::new(&outer);
         for (k, hole) in holes.into_iter().enumerate() {
             let mut hole = clean_ring(hole, RingId::Hole(k))?;
             if signed_area2(&hole) > 0.0 {
                 hole.reverse();
             }
-            check_hole(&outer, &hole, k)?;
+            check_hole(&locator, &outer, &hole, k)?;
             for (m, other) in cleaned.iter().enumerate() {
                 check_disjoint_holes(other, &hole, m, k)?;
             }
@@ -284,17 +285,21 @@ fn overlapping_neighbours(ring: &[Point], e: usize, f: usize) -> bool {
     orient(a, shared, c) == 0.0 && (c - shared).dot(&(a - shared)) > 0.0
 }
 
-fn check_hole(outer: &[Point], hole: &[Point], k: usize) -> Result<(), PolygonError> {
-    if hole
-        .iter()
-        .any(|&p| locate_in_ring(p, outer) == Location::Outside)
-    {
+/// `Err` unless `hole` lies inside `outer` (located through `locator`, built on `outer`),
+/// touching it at most at single vertices.
+fn check_hole(
+    locator: &RingLocator,
+    outer: &[Point],
+    hole: &[Point],
+    k: usize,
+) -> Result<(), PolygonError> {
+    if hole.iter().any(|&p| locator.locate(p) == Location::Outside) {
         return Err(PolygonError::BadHole {
             hole: k,
             problem: "has a vertex outside the outer boundary".into(),
         });
     }
-    if rings_cross(outer, hole) || locate_in_ring(centroid_probe(hole), outer) != Location::Inside {
+    if rings_cross(outer, hole) || locator.locate(centroid_probe(hole)) != Location::Inside {
         return Err(PolygonError::BadHole {
             hole: k,
             problem: "crosses the outer boundary".into(),
@@ -314,19 +319,39 @@ fn check_disjoint_holes(a: &[Point], b: &[Point], m: usize, k: usize) -> Result<
     Ok(())
 }
 
+/// True when an edge of ring `a` crosses an edge of ring `b` properly or overlaps it along a
+/// piece. Either needs the two edges to meet, so only the edges of each ring whose boxes meet
+/// the other ring's box are tried.
 fn rings_cross(a: &[Point], b: &[Point]) -> bool {
-    let edges = |r: &[Point]| {
+    let edges = |r: &[Point], (lo, hi): (Point, Point)| {
         (0..r.len())
             .map(|k| (r[k], r[(k + 1) % r.len()]))
+            .filter(|&(p, q)| {
+                p.x.max(q.x) >= lo.x
+                    && p.x.min(q.x) <= hi.x
+                    && p.y.max(q.y) >= lo.y
+                    && p.y.min(q.y) <= hi.y
+            })
             .collect::<Vec<_>>()
     };
-    let (ea, eb) = (edges(a), edges(b));
+    let (ea, eb) = (edges(a, ring_box(b)), edges(b, ring_box(a)));
     ea.iter().any(|&(p, q)| {
         eb.iter().any(|&(r, s)| {
             segments_cross_properly(p, q, r, s)
                 || (on_segment(r, p, q) && on_segment(s, p, q))
                 || (on_segment(p, r, s) && on_segment(q, r, s))
         })
+    })
+}
+
+/// The bounding box `(min, max)` of a ring.
+fn ring_box(r: &[Point]) -> (Point, Point) {
+    let first = (r[0], r[0]);
+    r.iter().fold(first, |(lo, hi), p| {
+        (
+            Point::new(lo.x.min(p.x), lo.y.min(p.y)),
+            Point::new(hi.x.max(p.x), hi.y.max(p.y)),
+        )
     })
 }
 
