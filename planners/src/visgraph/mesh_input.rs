@@ -51,7 +51,10 @@ fn any_crossing(
         active.retain(|&j| boxes[j].1.x >= lo.x);
         for &j in &active {
             let (lo2, hi2) = boxes[j];
-            if hi.y >= lo2.y && hi2.y >= lo.y && edges_cross(points, edges, ranges[i], ranges[j]) {
+            if hi.y >= lo2.y
+                && hi2.y >= lo.y
+                && edges_cross(points, edges, ranges[i], ranges[j], (boxes[i], boxes[j]))
+            {
                 return true;
             }
         }
@@ -60,18 +63,42 @@ fn any_crossing(
     false
 }
 
-/// True when an edge of `first` crosses an edge of `second` properly (ranges into `edges`).
+/// True when an edge of `first` crosses an edge of `second` properly (ranges into `edges`;
+/// `boxes` the two obstacles' boxes). An edge can meet the other obstacle only within its box,
+/// so each side's edges outside the other's box are left out first: a big obstacle holding
+/// many small ones in its holes is then not compared edge by edge with each of them.
 fn edges_cross(
     points: &[Point],
     edges: &[(u32, u32)],
     first: (usize, usize),
     second: (usize, usize),
+    (first_box, second_box): ((Point, Point), (Point, Point)),
 ) -> bool {
     let p = |v: u32| points[v as usize];
     let same =
         |u: Point, v: Point| u.x.to_bits() == v.x.to_bits() && u.y.to_bits() == v.y.to_bits();
-    edges[first.0..first.1].iter().any(|&(a, b)| {
-        edges[second.0..second.1].iter().any(|&(c, d)| {
+    let within = |(lo, hi): (Point, Point)| {
+        move |&&(a, b): &&(u32, u32)| {
+            let (pa, pb) = (p(a), p(b));
+            pa.x.max(pb.x) >= lo.x
+                && pa.x.min(pb.x) <= hi.x
+                && pa.y.max(pb.y) >= lo.y
+                && pa.y.min(pb.y) <= hi.y
+        }
+    };
+    let near_second: Vec<_> = edges[first.0..first.1]
+        .iter()
+        .filter(within(second_box))
+        .collect();
+    if near_second.is_empty() {
+        return false;
+    }
+    let near_first: Vec<_> = edges[second.0..second.1]
+        .iter()
+        .filter(within(first_box))
+        .collect();
+    near_second.iter().any(|&&(a, b)| {
+        near_first.iter().any(|&&(c, d)| {
             let (pa, pb, pc, pd) = (p(a), p(b), p(c), p(d));
             // Edges with disjoint boxes cannot meet.
             let apart = |u: f64, v: f64, w: f64, z: f64| u.max(v) < w.min(z) || w.max(z) < u.min(v);
@@ -244,5 +271,38 @@ mod tests {
         };
         assert!(input.is_obstacle_edge(at(2., 2.), at(5., 2.)));
         assert!(!input.is_obstacle_edge(at(5., 2.), at(2., 2.)));
+    }
+
+    /// A frame (a square with a square hole) holding small squares in its hole: those inside
+    /// it, touching the hole's side along an edge or at a corner, give a mesh; one crossing the
+    /// hole's side does not, whether the edges it crosses lie near the frame's box's border or
+    /// not.
+    #[test]
+    fn obstacles_in_a_hole_cross_only_where_they_cross_its_side() {
+        let frame = Obstacle::with_holes(
+            vec![
+                Point::new(1., 1.),
+                Point::new(19., 1.),
+                Point::new(19., 19.),
+                Point::new(1., 19.),
+            ],
+            vec![vec![
+                Point::new(4., 4.),
+                Point::new(16., 4.),
+                Point::new(16., 16.),
+                Point::new(4., 16.),
+            ]],
+        )
+        .unwrap();
+        let meshes = |inner: Vec<Obstacle>| {
+            let mut obstacles = vec![frame.clone()];
+            obstacles.extend(inner);
+            MeshInput::new(&World::new(20.0, 20.0, 1.0, obstacles).unwrap()).is_some()
+        };
+        let square = |x: f64, y: f64| Obstacle::rectangle(x, y, x + 2., y + 2.).unwrap();
+        assert!(meshes(vec![square(6., 6.), square(10., 10.)]));
+        assert!(meshes(vec![square(4., 6.), square(14., 14.)]));
+        assert!(!meshes(vec![square(6., 6.), square(15., 8.)]));
+        assert!(!meshes(vec![square(3., 8.)]));
     }
 }
