@@ -118,6 +118,8 @@ pub struct World {
     height: f64,
     cell_size: f64,
     obstacles: Vec<Obstacle>,
+    /// Each obstacle's bounding box, in the same order (derived from `obstacles`).
+    boxes: Vec<(Point, Point)>,
 }
 
 impl World {
@@ -151,11 +153,13 @@ impl World {
                 limit: MAX_GRID_CELLS,
             });
         }
+        let boxes = obstacles.iter().map(Obstacle::bbox).collect();
         Ok(World {
             width,
             height,
             cell_size,
             obstacles,
+            boxes,
         })
     }
 
@@ -226,11 +230,20 @@ impl World {
         p.x >= 0.0 && p.x <= self.width && p.y >= 0.0 && p.y <= self.height
     }
 
-    /// The index of the first obstacle whose interior strictly contains `p`, if any.
+    /// The index of the first obstacle whose interior strictly contains `p`, if any. An
+    /// interior point lies strictly inside the obstacle's bounding box, so only the obstacles
+    /// whose boxes hold `p` so are located.
     pub fn obstacle_containing(&self, p: Point) -> Option<usize> {
         self.obstacles
             .iter()
-            .position(|ob| ob.locate(p) == Location::Inside)
+            .zip(&self.boxes)
+            .position(|(ob, (lo, hi))| {
+                lo.x < p.x
+                    && p.x < hi.x
+                    && lo.y < p.y
+                    && p.y < hi.y
+                    && ob.locate(p) == Location::Inside
+            })
     }
 
     /// True when `p` is in the workspace and in no obstacle's interior (boundaries are free).
@@ -383,6 +396,44 @@ mod tests {
     fn square_world() -> World {
         let ob = Obstacle::rectangle(4., 4., 6., 6.).unwrap();
         World::new(10., 10., 1., vec![ob]).unwrap()
+    }
+
+    /// Overlapping squares, a frame with a hole and points on a lattice through their corners
+    /// and edges: the box filter finds the same first obstacle as locating every obstacle.
+    #[test]
+    fn obstacle_containing_equals_locating_every_obstacle() {
+        let frame = Obstacle::with_holes(
+            vec![
+                Point::new(1., 1.),
+                Point::new(9., 1.),
+                Point::new(9., 9.),
+                Point::new(1., 9.),
+            ],
+            vec![vec![
+                Point::new(3., 3.),
+                Point::new(7., 3.),
+                Point::new(7., 7.),
+                Point::new(3., 7.),
+            ]],
+        )
+        .unwrap();
+        let obstacles = vec![
+            Obstacle::rectangle(4., 4., 6., 6.).unwrap(),
+            frame,
+            Obstacle::rectangle(0., 5., 2., 10.).unwrap(),
+            Obstacle::rectangle(5., 5., 8., 8.).unwrap(),
+        ];
+        let world = World::new(10., 10., 1., obstacles.clone()).unwrap();
+        for i in -1..=42 {
+            for j in -1..=42 {
+                let p = Point::new(i as f64 * 0.25, j as f64 * 0.25);
+                let plain = obstacles
+                    .iter()
+                    .position(|ob| ob.locate(p) == Location::Inside);
+                assert_eq!(world.obstacle_containing(p), plain, "{p}");
+            }
+        }
+        assert_eq!(world.obstacle_containing(Point::new(f64::NAN, 5.0)), None);
     }
 
     #[test]
