@@ -81,9 +81,15 @@ pub enum Location {
 /// Locates `p` against the closed ring `ring` (either orientation) by ray crossing.
 pub fn locate_in_ring(p: Point, ring: &[Point]) -> Location {
     let n = ring.len();
+    ray_crossing(p, (0..n).map(|k| (ring[k], ring[(k + 1) % n])))
+}
+
+/// Locates `p` by the edges `edges` of a closed ring (any order; those that cannot hold `p`
+/// or cross its ray may be left out): on the boundary when it lies on one of them, else inside
+/// when the ray from `p` towards `+x` crosses an odd number of them.
+fn ray_crossing(p: Point, edges: impl Iterator<Item = (Point, Point)>) -> Location {
     let mut inside = false;
-    for k in 0..n {
-        let (a, b) = (ring[k], ring[(k + 1) % n]);
+    for (a, b) in edges {
         if on_segment(p, a, b) {
             return Location::Boundary;
         }
@@ -164,27 +170,13 @@ impl<'r> RingLocator<'r> {
 
     /// [`locate_in_ring`]`(p, ring)`.
     pub fn locate(&self, p: Point) -> Location {
-        let n = self.ring.len();
+        let (ring, n) = (self.ring, self.ring.len());
         let b = self.band_of(p.y);
-        let mut inside = false;
-        for &k in &self.edges[self.starts[b]..self.starts[b + 1]] {
-            let k = k as usize;
-            let (a, b) = (self.ring[k], self.ring[(k + 1) % n]);
-            if on_segment(p, a, b) {
-                return Location::Boundary;
-            }
-            if (a.y > p.y) != (b.y > p.y) {
-                let x = a.x + (p.y - a.y) * (b.x - a.x) / (b.y - a.y);
-                if x > p.x {
-                    inside = !inside;
-                }
-            }
-        }
-        if inside {
-            Location::Inside
-        } else {
-            Location::Outside
-        }
+        let edges = self.edges[self.starts[b]..self.starts[b + 1]].iter();
+        ray_crossing(
+            p,
+            edges.map(|&k| (ring[k as usize], ring[(k as usize + 1) % n])),
+        )
     }
 }
 
