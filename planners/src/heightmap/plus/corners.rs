@@ -7,7 +7,9 @@
 //!   cells whose closed square holds it at least one meets the obstacle's interior and is
 //!   blocked; the node is filed under the region of every such cell. A region's nodes are what
 //!   the search generates when a segment runs into one of the region's obstacles. Each
-//!   obstacle knows its region.
+//!   obstacle knows its region. Each region also keeps the bounding box of its nodes, which
+//!   bounds from below the distance from any point to any of them (the search skips a region
+//!   whose every corner is beyond its bound).
 //! - **by obstacle**: every vertex of every obstacle, with its own obstacle's material sector
 //!   at a convex vertex (a line through a reflex or straight vertex always enters its obstacle,
 //!   so such a vertex is never a tangent point) and the node at it, if any. These are what a
@@ -65,6 +67,9 @@ pub struct Corners {
     region_nodes: Vec<u32>,
     /// Each region's index range in `region_nodes`.
     region_ranges: Vec<(u32, u32)>,
+    /// Each region's nodes' bounding box, lowest corner first (empty, lowest above highest,
+    /// for a region without nodes).
+    region_boxes: Vec<(Point, Point)>,
     /// Each obstacle's region: that of a blocked cell at one of its vertices, or [`NONE`].
     pub region_of: Vec<u32>,
 }
@@ -75,6 +80,9 @@ impl Corners {
     pub fn new(world: &World, m: &Model, vis: &mut Visibility) -> Self {
         let nodes = convex_nodes(world, vis);
         let (region_nodes, region_ranges) = file_by_region(&nodes, m);
+        let region_boxes = (region_ranges.iter())
+            .map(|&(lo, hi)| bounding_box(&nodes, &region_nodes[lo as usize..hi as usize]))
+            .collect();
         let obstacles = world.obstacles();
         let mut vertices = Vec::new();
         let mut ranges = Vec::with_capacity(obstacles.len());
@@ -110,6 +118,7 @@ impl Corners {
             owners,
             region_nodes,
             region_ranges,
+            region_boxes,
             region_of,
         }
     }
@@ -127,6 +136,12 @@ impl Corners {
     pub fn of_region(&self, r: u32) -> &[u32] {
         let (lo, hi) = self.region_ranges[r as usize];
         &self.region_nodes[lo as usize..hi as usize]
+    }
+
+    /// The bounding box of the nodes filed under region `r`, lowest corner first; lowest above
+    /// highest when the region has none.
+    pub fn region_box(&self, r: u32) -> (Point, Point) {
+        self.region_boxes[r as usize]
     }
 
     /// The vertices of obstacle `k`.
@@ -164,6 +179,21 @@ fn file_by_region(nodes: &[Node], m: &Model) -> (Vec<u32>, Vec<(u32, u32)>) {
         e.1 = i as u32 + 1;
     }
     (pairs.into_iter().map(|p| p.1).collect(), ranges)
+}
+
+/// The bounding box of the nodes `of` (indices into `nodes`), lowest corner first; lowest at
+/// `+inf` and highest at `-inf` when `of` is empty.
+fn bounding_box(nodes: &[Node], of: &[u32]) -> (Point, Point) {
+    let inf = f64::INFINITY;
+    let mut b = (Point::new(inf, inf), Point::new(-inf, -inf));
+    for &n in of {
+        let p = nodes[n as usize].pos;
+        b = (
+            Point::new(b.0.x.min(p.x), b.0.y.min(p.y)),
+            Point::new(b.1.x.max(p.x), b.1.y.max(p.y)),
+        );
+    }
+    b
 }
 
 /// The regions of the blocked cells whose closed square holds the world point `(x, y)`.
@@ -230,6 +260,10 @@ mod tests {
             c.of_region(r).len(),
             6,
             "two squares' corners, less the two covered"
+        );
+        assert_eq!(
+            c.region_box(r),
+            (Point::new(2.0, 2.0), Point::new(9.0, 9.0))
         );
         let n = c.of(2)[0].node;
         assert_eq!(c.owners(n).collect::<Vec<_>>(), vec![2]);

@@ -47,6 +47,9 @@
 //! node taken from the queue, the fallback once per cell). It is not exact: the search may miss a
 //! region, the fallback's paths keep the grid's way round, and the budget ends a search early.
 //!
+//! The search's per-query memos (edge verdicts, `(node, region)` pairs) hash packed pairs
+//! with [`pairs`].
+//!
 //! `prepare` adds to the faithful model the exact predicate's edge index and the corner tables;
 //! both are linear in the number of obstacle vertices (plus the vertices' local ray scans).
 //!
@@ -58,6 +61,7 @@
 
 mod corners;
 mod grid_search;
+mod pairs;
 mod search;
 mod segments;
 mod tighten;

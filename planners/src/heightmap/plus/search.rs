@@ -1,9 +1,24 @@
 //! The corner search of `heightmap+`: best-first on `g + h` over the start, the goal and the
 //! exact free-space vertices of the obstacles met, generated lazily (see the module doc of
 //! [`crate::heightmap::plus`]).
+//!
+//! Decisions taken for speed, none of which changes what is queued or in which order:
+//!
+//! - A segment's verdict is memoised per query by its ordered pair of search nodes (its ends
+//!   and the tangency known there are functions of the pair), so the eager pass does not
+//!   re-test the edges the lazy pass tested. A verdict found in the memo counts as the test it
+//!   stands for (one segment check and the cells its walk read), so the counters describe the
+//!   search, not the memo, and the check budget counts the same.
+//! - Before the tangent tests, a corner offer is dropped when its entry could not be queued
+//!   anyway: its node is closed, or a lower bound of its `f` is at or above the bound on `f`.
+//!   The bound is `g` plus the corner's distance to the goal (cached per query) for one corner,
+//!   and `g` plus the distance to the region's box plus the least such distance for a whole
+//!   region. Floating-point addition, multiplication and square root are monotone, so each
+//!   bound is at most the `f` that [`Search::push`] would compute.
+//! - The `(node, region)` and edge memos hash a packed pair with [`super::pairs`].
 
 use std::cmp::Ordering;
-use std::collections::{BinaryHeap, HashSet};
+use std::collections::BinaryHeap;
 
 use crate::cancel;
 use crate::heightmap::model::{Marks, Model};
@@ -14,6 +29,7 @@ use scenarios::{Point, Vector};
 
 use super::CHECK_BUDGET;
 use super::corners::{self, Corners};
+use super::pairs::{PairMap, PairSet, key};
 use super::segments::{Ends, Segments, Verdict};
 
 /// Node index of the start; the goal is [`GOAL`]; corner `n` is two nodes, `2 n + 2` when the
@@ -97,7 +113,17 @@ pub struct Search {
     closed: Vec<bool>,
     now: u32,
     /// `(node, region)` pairs whose corners were generated from that node.
-    generated: HashSet<(u32, u32)>,
+    generated: PairSet,
+    /// The verdicts of the edges tested in this query, by `(parent, node)`, with the cells
+    /// their raster walks read.
+    verdicts: PairMap<(Verdict, u64)>,
+    /// Per corner (index into the corners' nodes): its distance to the goal, set when one of
+    /// its regions is first generated in this query.
+    to_goal: Vec<f64>,
+    /// Per region: the least distance to the goal of its corners, set with `to_goal`.
+    region_to_goal: Vec<f64>,
+    /// How many edges the last pass took (tested, or found in `verdicts`).
+    taken: u64,
     /// The regions generated in this query, in order.
     known: Vec<u32>,
     /// Entries of `f` at or above this are not queued.
@@ -127,13 +153,16 @@ impl Search {
         k: &mut Counters,
     ) -> Found {
         self.known.clear();
-        let before = k.segment_checks;
+        self.verdicts.clear();
+        self.to_goal.resize(ctx.corners.nodes.len(), 0.0);
+        self.region_to_goal
+            .resize(ctx.model.hm.regions().len(), f64::INFINITY);
         self.bound = f64::INFINITY;
         match self.pass(ctx, seg, handled, start, goal, false, k) {
             // The queue ran dry (the budget was not spent): some corner was never generated.
             // Then the eager pass searches all that is found; after a path, it looks only
             // for a shorter one.
-            Found::Nothing if k.segment_checks - before < CHECK_BUDGET => {
+            Found::Nothing if self.taken < CHECK_BUDGET => {
                 self.pass(ctx, seg, handled, start, goal, true, k)
             }
             Found::Path(path) => {
@@ -163,7 +192,7 @@ impl Search {
         k: &mut Counters,
     ) -> Found {
         self.reset(2 * ctx.corners.nodes.len() + 2, start, goal);
-        let budget = k.segment_checks + CHECK_BUDGET;
+        self.taken = 0;
         self.push(START, start, NONE, 0.0);
         while let Some(e) = self.heap.pop() {
             if cancel::requested() {
@@ -173,17 +202,12 @@ impl Search {
                 continue;
             }
             if e.parent != NONE {
-                if k.segment_checks >= budget {
+                if self.taken >= CHECK_BUDGET {
                     return Found::Nothing;
                 }
+                self.taken += 1;
                 let (a, b) = (self.point(ctx, e.parent), self.point(ctx, e.node));
-                // An edge to a corner is pushed only when tangent there, and at its first end
-                // too when that is a corner; the edges to the goal have no such test.
-                let ends = Ends {
-                    a_tangent: e.parent > GOAL && e.node > GOAL,
-                    b_tangent: e.node > GOAL,
-                };
-                match seg.test(ctx.model, a, b, ends, k) {
+                match self.verdict(ctx, seg, e.parent, e.node, k) {
                     Verdict::Clear => {}
                     Verdict::Crossing(ob) => {
                         self.generate(ctx, handled, e.parent, ob, k);
@@ -220,6 +244,35 @@ impl Search {
         Found::Nothing
     }
 
+    /// The segment test's verdict on the edge `parent -> node`, memoised for the query; counts
+    /// one segment check and its walk's cells either way.
+    fn verdict(
+        &mut self,
+        ctx: &Context,
+        seg: &mut Segments,
+        parent: u32,
+        node: u32,
+        k: &mut Counters,
+    ) -> Verdict {
+        let pair = key(parent, node);
+        if let Some(&(v, cells)) = self.verdicts.get(&pair) {
+            k.segment_checks += 1;
+            k.cells_walked += cells;
+            return v;
+        }
+        let (a, b) = (self.point(ctx, parent), self.point(ctx, node));
+        // An edge to a corner is pushed only when tangent there, and at its first end too when
+        // that is a corner; the edges to the goal have no such test.
+        let ends = Ends {
+            a_tangent: parent > GOAL && node > GOAL,
+            b_tangent: node > GOAL,
+        };
+        let walked = k.cells_walked;
+        let v = seg.test(ctx.model, a, b, ends, k);
+        self.verdicts.insert(pair, (v, k.cells_walked - walked));
+        v
+    }
+
     fn reset(&mut self, nodes: usize, start: Point, goal: Point) {
         if self.stamp.len() != nodes || self.now == u32::MAX {
             self.stamp = vec![0; nodes];
@@ -243,6 +296,11 @@ impl Search {
             self.parent[n] = NONE;
             self.closed[n] = false;
         }
+    }
+
+    /// True when node `n` is closed in this pass (without touching it).
+    fn closed_now(&self, n: u32) -> bool {
+        self.stamp[n as usize] == self.now && self.closed[n as usize]
     }
 
     fn is_closed(&mut self, n: u32) -> bool {
@@ -302,25 +360,70 @@ impl Search {
         r: u32,
         k: &mut Counters,
     ) {
-        if !self.generated.insert((u, r)) {
+        if !self.generated.insert(key(u, r)) {
             return;
         }
         if handled.mark(r as usize) {
             self.known.push(r);
+            self.learn(ctx, r);
         }
-        let here = self.origin(ctx, u);
+        let here = Some(self.origin(ctx, u)).filter(|o| self.may_reach(ctx, o, r));
         // The parent gets the region too, unless it has had it: that is all it could offer.
         let parent = (u > GOAL)
             .then(|| self.parent[u as usize])
-            .filter(|&p| self.generated.insert((p, r)))
-            .map(|p| self.origin(ctx, p));
-        for &n in ctx.corners.of_region(r) {
-            k.corner_points += 1;
-            self.offer(ctx, &here, n);
-            if let Some(p) = &parent {
-                self.offer(ctx, p, n);
+            .filter(|&p| self.generated.insert(key(p, r)))
+            .map(|p| self.origin(ctx, p))
+            .filter(|o| self.may_reach(ctx, o, r));
+        let corners = ctx.corners.of_region(r);
+        k.corner_points += corners.len() as u64;
+        for origin in [here, parent].iter().flatten() {
+            for &n in corners {
+                if self.may_queue(ctx, origin, n) {
+                    self.offer(ctx, origin, n);
+                }
             }
         }
+    }
+
+    /// Caches, for region `r` first generated in this query, its corners' distances to the
+    /// goal and their least.
+    fn learn(&mut self, ctx: &Context, r: u32) {
+        let mut least = f64::INFINITY;
+        for &n in ctx.corners.of_region(r) {
+            let h = (self.goal - ctx.corners.nodes[n as usize].pos).norm();
+            self.to_goal[n as usize] = h;
+            least = least.min(h);
+        }
+        self.region_to_goal[r as usize] = least;
+    }
+
+    /// False when no corner of region `r` (learnt) offered from `o` could be queued: `o`'s
+    /// cost plus the distance to the region's box plus the region's least distance to the goal
+    /// is at or above the bound. The box distance is shrunk by a relative `1e-9` so that it
+    /// stays below every corner's distance whatever the rounding.
+    fn may_reach(&self, ctx: &Context, o: &Origin, r: u32) -> bool {
+        let (lo, hi) = ctx.corners.region_box(r);
+        if lo.x > hi.x {
+            return false;
+        }
+        let p = o.pos;
+        let gap = Vector::new(
+            (lo.x - p.x).max(p.x - hi.x).max(0.0),
+            (lo.y - p.y).max(p.y - hi.y).max(0.0),
+        );
+        o.g + gap.norm() * (1.0 - 1e-9) + self.region_to_goal[r as usize] < self.bound
+    }
+
+    /// False when the offer of corner `n` (of a learnt region) from `o` could not be queued:
+    /// `o`'s cost plus `n`'s distance to the goal is at or above the bound, or the node the
+    /// offer would queue is closed.
+    fn may_queue(&self, ctx: &Context, o: &Origin, n: u32) -> bool {
+        if o.g + self.to_goal[n as usize] >= self.bound {
+            return false;
+        }
+        let c = &ctx.corners.nodes[n as usize];
+        let right = cross(c.pos - o.pos, c.hull.0 + c.hull.1) < 0.0;
+        !self.closed_now(2 * n + 2 + u32::from(right))
     }
 
     /// Queues, from the closed corner node `u`, the vertices of its own obstacles where a taut
