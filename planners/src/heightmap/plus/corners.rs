@@ -9,7 +9,8 @@
 //!   the search generates when a segment runs into one of the region's obstacles. Each
 //!   obstacle knows its region. Each region also keeps the bounding box of its nodes, which
 //!   bounds from below the distance from any point to any of them (the search skips a region
-//!   whose every corner is beyond its bound).
+//!   whose every corner is beyond its bound), and its nodes' positions and sectors as a
+//!   struct of arrays ([`super::tangents`]) for the search's tangent filter.
 //! - **by obstacle**: every vertex of every obstacle, with its own obstacle's material sector
 //!   at a convex vertex (a line through a reflex or straight vertex always enters its obstacle,
 //!   so such a vertex is never a tangent point) and the node at it, if any. These are what a
@@ -21,6 +22,8 @@ use crate::visgraph::node::{Node, convex_nodes};
 use crate::visgraph::sectors::cross;
 use crate::visgraph::visibility::Visibility;
 use scenarios::{Point, Vector, World};
+
+use super::tangents::{Tangents, Turn};
 
 /// No node, or no region.
 pub const NONE: u32 = u32::MAX;
@@ -70,6 +73,8 @@ pub struct Corners {
     /// Each region's nodes' bounding box, lowest corner first (empty, lowest above highest,
     /// for a region without nodes).
     region_boxes: Vec<(Point, Point)>,
+    /// The nodes of `region_nodes`, in its order, for the tangent filter.
+    region_tangents: Tangents,
     /// Each obstacle's region: that of a blocked cell at one of its vertices, or [`NONE`].
     pub region_of: Vec<u32>,
 }
@@ -83,6 +88,7 @@ impl Corners {
         let region_boxes = (region_ranges.iter())
             .map(|&(lo, hi)| bounding_box(&nodes, &region_nodes[lo as usize..hi as usize]))
             .collect();
+        let region_tangents = Tangents::new(&nodes, &region_nodes);
         let obstacles = world.obstacles();
         let mut vertices = Vec::new();
         let mut ranges = Vec::with_capacity(obstacles.len());
@@ -119,6 +125,7 @@ impl Corners {
             region_nodes,
             region_ranges,
             region_boxes,
+            region_tangents,
             region_of,
         }
     }
@@ -136,6 +143,16 @@ impl Corners {
     pub fn of_region(&self, r: u32) -> &[u32] {
         let (lo, hi) = self.region_ranges[r as usize];
         &self.region_nodes[lo as usize..hi as usize]
+    }
+
+    /// Appends to `out` the nodes filed under region `r` that an offer from `o` with the rule
+    /// `turn` (`None` at the start) could pass the tangent tests for
+    /// ([`Tangents::select`]), in filing order.
+    pub fn tangent_from(&self, r: u32, o: Point, turn: Option<Turn>, out: &mut Vec<u32>) {
+        let (lo, hi) = self.region_ranges[r as usize];
+        let range = (lo as usize, hi as usize);
+        let ids = &self.region_nodes[range.0..range.1];
+        self.region_tangents.select(range, ids, o, turn, out);
     }
 
     /// The bounding box of the nodes filed under region `r`, lowest corner first; lowest above

@@ -64,6 +64,7 @@ mod grid_search;
 mod pairs;
 mod search;
 mod segments;
+mod tangents;
 mod tighten;
 
 use crate::cancel;

@@ -15,6 +15,9 @@
 //!   and `g` plus the distance to the region's box plus the least such distance for a whole
 //!   region. Floating-point addition, multiplication and square root are monotone, so each
 //!   bound is at most the `f` that [`Search::push`] would compute.
+//! - A region's corners are first passed through the branch-free tangent filter of
+//!   [`super::tangents`] (the offer's own tangent tests over a struct of arrays); the offer
+//!   repeats the tests on the corners it keeps.
 //! - The `(node, region)` and edge memos hash a packed pair with [`super::pairs`].
 
 use std::cmp::Ordering;
@@ -31,6 +34,7 @@ use super::CHECK_BUDGET;
 use super::corners::{self, Corners};
 use super::pairs::{PairMap, PairSet, key};
 use super::segments::{Ends, Segments, Verdict};
+use super::tangents::Turn;
 
 /// Node index of the start; the goal is [`GOAL`]; corner `n` is two nodes, `2 n + 2` when the
 /// path wraps round it with its material on the left (a left turn) and `2 n + 3` on the right,
@@ -124,6 +128,8 @@ pub struct Search {
     region_to_goal: Vec<f64>,
     /// How many edges the last pass took (tested, or found in `verdicts`).
     taken: u64,
+    /// The corners the tangent filter kept for one offer origin.
+    picked: Vec<u32>,
     /// The regions generated in this query, in order.
     known: Vec<u32>,
     /// Entries of `f` at or above this are not queued.
@@ -374,15 +380,23 @@ impl Search {
             .filter(|&p| self.generated.insert(key(p, r)))
             .map(|p| self.origin(ctx, p))
             .filter(|o| self.may_reach(ctx, o, r));
-        let corners = ctx.corners.of_region(r);
-        k.corner_points += corners.len() as u64;
+        k.corner_points += ctx.corners.of_region(r).len() as u64;
+        let mut picked = std::mem::take(&mut self.picked);
         for origin in [here, parent].iter().flatten() {
-            for &n in corners {
+            let turn = origin.turn.map(|(at, dir, side)| Turn {
+                hull: at.hull,
+                dir,
+                side,
+            });
+            picked.clear();
+            ctx.corners.tangent_from(r, origin.pos, turn, &mut picked);
+            for &n in &picked {
                 if self.may_queue(ctx, origin, n) {
                     self.offer(ctx, origin, n);
                 }
             }
         }
+        self.picked = picked;
     }
 
     /// Caches, for region `r` first generated in this query, its corners' distances to the
