@@ -23,7 +23,7 @@ use crate::visgraph::sectors::cross;
 use crate::visgraph::visibility::Visibility;
 use scenarios::{Point, Vector, World};
 
-use super::tangents::{Tangents, Turn};
+use super::tangents::{Block, Tangents, Turn};
 
 /// No node, or no region.
 pub const NONE: u32 = u32::MAX;
@@ -88,7 +88,7 @@ impl Corners {
         let region_boxes = (region_ranges.iter())
             .map(|&(lo, hi)| bounding_box(&nodes, &region_nodes[lo as usize..hi as usize]))
             .collect();
-        let region_tangents = Tangents::new(&nodes, &region_nodes);
+        let region_tangents = Tangents::new(&nodes, &region_nodes, &region_ranges);
         let obstacles = world.obstacles();
         let mut vertices = Vec::new();
         let mut ranges = Vec::with_capacity(obstacles.len());
@@ -145,14 +145,27 @@ impl Corners {
         &self.region_nodes[lo as usize..hi as usize]
     }
 
-    /// Appends to `out` the nodes filed under region `r` that an offer from `o` with the rule
+    /// Appends to `out` the nodes of block `b` (one of [`Corners::blocks`]) that an offer from `o` with the rule
     /// `turn` (`None` at the start) could pass the tangent tests for
     /// ([`Tangents::select`]), in filing order.
-    pub fn tangent_from(&self, r: u32, o: Point, turn: Option<Turn>, out: &mut Vec<u32>) {
-        let (lo, hi) = self.region_ranges[r as usize];
-        let range = (lo as usize, hi as usize);
-        let ids = &self.region_nodes[range.0..range.1];
-        self.region_tangents.select(range, ids, o, turn, out);
+    pub fn tangent_from(&self, b: &Block, o: Point, turn: Option<Turn>, out: &mut Vec<u32>) {
+        let ids = &self.region_nodes[b.lo..b.hi];
+        self.region_tangents.select((b.lo, b.hi), ids, o, turn, out);
+    }
+
+    /// The blocks of region `r`'s nodes, and the index of the first among all blocks.
+    pub fn blocks(&self, r: u32) -> (usize, &[Block]) {
+        self.region_tangents.blocks(r as usize)
+    }
+
+    /// How many blocks all regions have together.
+    pub fn block_count(&self) -> usize {
+        self.region_tangents.block_count()
+    }
+
+    /// The nodes of block `b` (one of [`Corners::blocks`]).
+    pub fn of_block(&self, b: &Block) -> &[u32] {
+        &self.region_nodes[b.lo..b.hi]
     }
 
     /// The bounding box of the nodes filed under region `r`, lowest corner first; lowest above
@@ -169,10 +182,14 @@ impl Corners {
 }
 
 /// Files every node under the regions of the blocked cells whose closed square holds it:
-/// the node indices grouped by region, and each region's range.
+/// the node indices grouped by region, and each region's range. Within a region the nodes
+/// go in Morton (Z-curve) order of their cells, then by index, so that runs of consecutive
+/// ones are compact (the blocks of [`super::tangents`]).
 fn file_by_region(nodes: &[Node], m: &Model) -> (Vec<u32>, Vec<(u32, u32)>) {
-    let mut pairs: Vec<(u32, u32)> = Vec::with_capacity(nodes.len());
+    let mut pairs: Vec<(u32, u64, u32)> = Vec::with_capacity(nodes.len());
+    let c = m.hm.cell_size();
     for (n, node) in nodes.iter().enumerate() {
+        let z = morton(node.pos.x / c, node.pos.y / c);
         let mut found = [u32::MAX; 4];
         for (slot, r) in regions_at(m, node.pos.x, node.pos.y)
             .into_iter()
@@ -182,20 +199,34 @@ fn file_by_region(nodes: &[Node], m: &Model) -> (Vec<u32>, Vec<(u32, u32)>) {
                 && !found[..slot].contains(&(r as u32))
             {
                 found[slot] = r as u32;
-                pairs.push((r as u32, n as u32));
+                pairs.push((r as u32, z, n as u32));
             }
         }
     }
     pairs.sort_unstable();
     let mut ranges = vec![(0u32, 0u32); m.hm.regions().len()];
-    for (i, &(r, _)) in pairs.iter().enumerate() {
+    for (i, &(r, _, _)) in pairs.iter().enumerate() {
         let e = &mut ranges[r as usize];
         if e.1 == 0 {
             e.0 = i as u32;
         }
         e.1 = i as u32 + 1;
     }
-    (pairs.into_iter().map(|p| p.1).collect(), ranges)
+    (pairs.into_iter().map(|p| p.2).collect(), ranges)
+}
+
+/// The Morton code of the cell holding the point `(x, y)` (cell units; coordinates clamped to
+/// `0..2^32`): the bits of the column and row interleaved.
+fn morton(x: f64, y: f64) -> u64 {
+    let spread = |v: f64| {
+        let mut b = u64::from(v.clamp(0.0, f64::from(u32::MAX)) as u32);
+        b = (b | (b << 16)) & 0x0000_FFFF_0000_FFFF;
+        b = (b | (b << 8)) & 0x00FF_00FF_00FF_00FF;
+        b = (b | (b << 4)) & 0x0F0F_0F0F_0F0F_0F0F;
+        b = (b | (b << 2)) & 0x3333_3333_3333_3333;
+        (b | (b << 1)) & 0x5555_5555_5555_5555
+    };
+    spread(x) | (spread(y) << 1)
 }
 
 /// The bounding box of the nodes `of` (indices into `nodes`), lowest corner first; lowest at
@@ -282,6 +313,7 @@ mod tests {
             c.region_box(r),
             (Point::new(2.0, 2.0), Point::new(9.0, 9.0))
         );
+        assert_eq!(morton(3.0, 5.0), 0b100111);
         let n = c.of(2)[0].node;
         assert_eq!(c.owners(n).collect::<Vec<_>>(), vec![2]);
         let outer = vertex_at(2.0, 2.0);

@@ -15,9 +15,11 @@
 //!   and `g` plus the distance to the region's box plus the least such distance for a whole
 //!   region. Floating-point addition, multiplication and square root are monotone, so each
 //!   bound is at most the `f` that [`Search::push`] would compute.
-//! - A region's corners are first passed through the branch-free tangent filter of
-//!   [`super::tangents`] (the offer's own tangent tests over a struct of arrays); the offer
-//!   repeats the tests on the corners it keeps.
+//! - A region's corners come in compact blocks ([`super::tangents`]); a block is skipped whole
+//!   when the same lower bound of `f` (its box and least distance to the goal) is at or above
+//!   the bound, or when it lies wholly on the side the origin's turn rule refuses. The other
+//!   blocks pass through the branch-free tangent filter (the offer's own tangent tests over a
+//!   struct of arrays); the offer repeats the tests on the corners it keeps.
 //! - The `(node, region)` and edge memos hash a packed pair with [`super::pairs`].
 
 use std::cmp::Ordering;
@@ -126,6 +128,9 @@ pub struct Search {
     to_goal: Vec<f64>,
     /// Per region: the least distance to the goal of its corners, set with `to_goal`.
     region_to_goal: Vec<f64>,
+    /// Per block of corners ([`Corners::blocks`]): the same least distance, set with
+    /// `to_goal`.
+    block_to_goal: Vec<f64>,
     /// How many edges the last pass took (tested, or found in `verdicts`).
     taken: u64,
     /// The corners the tangent filter kept for one offer origin.
@@ -163,6 +168,8 @@ impl Search {
         self.to_goal.resize(ctx.corners.nodes.len(), 0.0);
         self.region_to_goal
             .resize(ctx.model.hm.regions().len(), f64::INFINITY);
+        self.block_to_goal
+            .resize(ctx.corners.block_count(), f64::INFINITY);
         self.bound = f64::INFINITY;
         match self.pass(ctx, seg, handled, start, goal, false, k) {
             // The queue ran dry (the budget was not spent): some corner was never generated.
@@ -389,7 +396,13 @@ impl Search {
                 side,
             });
             picked.clear();
-            ctx.corners.tangent_from(r, origin.pos, turn, &mut picked);
+            let (first, blocks) = ctx.corners.blocks(r);
+            for (i, b) in blocks.iter().enumerate() {
+                let below = origin.g + b.distance_below(origin.pos) + self.block_to_goal[first + i];
+                if below < self.bound && !turn.is_some_and(|t| b.refused_by(origin.pos, &t)) {
+                    ctx.corners.tangent_from(b, origin.pos, turn, &mut picked);
+                }
+            }
             for &n in &picked {
                 if self.may_queue(ctx, origin, n) {
                     self.offer(ctx, origin, n);
@@ -400,13 +413,19 @@ impl Search {
     }
 
     /// Caches, for region `r` first generated in this query, its corners' distances to the
-    /// goal and their least.
+    /// goal and their least, over the region and over each of its blocks.
     fn learn(&mut self, ctx: &Context, r: u32) {
         let mut least = f64::INFINITY;
-        for &n in ctx.corners.of_region(r) {
-            let h = (self.goal - ctx.corners.nodes[n as usize].pos).norm();
-            self.to_goal[n as usize] = h;
-            least = least.min(h);
+        let (first, blocks) = ctx.corners.blocks(r);
+        for (i, b) in blocks.iter().enumerate() {
+            let mut in_block = f64::INFINITY;
+            for &n in ctx.corners.of_block(b) {
+                let h = (self.goal - ctx.corners.nodes[n as usize].pos).norm();
+                self.to_goal[n as usize] = h;
+                in_block = in_block.min(h);
+            }
+            self.block_to_goal[first + i] = in_block;
+            least = least.min(in_block);
         }
         self.region_to_goal[r as usize] = least;
     }

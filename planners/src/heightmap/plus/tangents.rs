@@ -11,11 +11,88 @@
 //! in floating point), so one pair of products serves both. The filter keeps exactly the
 //! corners those tests accept; the offer repeats them, so the filter only spares it the
 //! corners it would refuse.
+//!
+//! The corners of a region come in [`Block`]s of at most [`BLOCK`] consecutive ones, each with
+//! its bounding box (the caller files a region's corners in a space-filling-curve order, so a
+//! block is compact). Two box tests let the search skip a block whole: the distance from the
+//! origin to the box bounds every corner's distance from below
+//! ([`Block::distance_below`]), and a box that lies wholly on the side a taut path cannot turn
+//! to, or wholly inside the origin's material sector or its opposite, holds no corner the
+//! origin's rule accepts ([`Block::refused_by`]). Both leave a relative
+//! margin of `1e-9`, far above the rounding of the per-corner arithmetic, so a corner they
+//! skip is one its own tests would refuse.
 
 use crate::visgraph::node::Node;
 use scenarios::{Point, Vector};
 
-/// Corners' positions and material sectors, one array per coordinate.
+/// How many corners a block holds at most.
+pub const BLOCK: usize = 16;
+
+/// A run of consecutive corners (positions `lo..hi` in the filing order) and their bounding
+/// box, lowest corner first.
+#[derive(Debug, Clone, Copy)]
+pub struct Block {
+    /// The first corner's position.
+    pub lo: usize,
+    /// One past the last corner's position.
+    pub hi: usize,
+    /// The corners' bounding box, lowest corner first.
+    pub bbox: (Point, Point),
+}
+
+/// Relative margin of the box tests (see the module doc).
+const MARGIN: f64 = 1e-9;
+
+impl Block {
+    /// A lower bound of the distance from `o` to every corner of the block, as computed by
+    /// `(c - o).norm()`: the distance to the box, shrunk by the relative margin.
+    pub fn distance_below(&self, o: Point) -> f64 {
+        let (lo, hi) = self.bbox;
+        let gap = Vector::new(
+            (lo.x - o.x).max(o.x - hi.x).max(0.0),
+            (lo.y - o.y).max(o.y - hi.y).max(0.0),
+        );
+        gap.norm() * (1.0 - MARGIN)
+    }
+
+    /// True when the origin's rule `turn` refuses every corner `c` of the block, `d = c - o`:
+    /// `cross(dir, d) * side < 0` for all of them (the path would turn the wrong way), or `d`
+    /// strictly inside the origin's material sector for all of them, or strictly inside the
+    /// opposite sector for all of them (the line is not tangent at the origin). Each is decided
+    /// on the box with the margin.
+    pub fn refused_by(&self, o: Point, turn: &Turn) -> bool {
+        let (c1, c2) = turn.hull;
+        let (_, turn_hi, turn_m) = self.cross_range(turn.dir * turn.side, o);
+        let (a_lo, a_hi, a_m) = self.cross_range(c1, o);
+        // `cross(d, c2) = -cross(c2, d)`.
+        let (b_lo, b_hi, b_m) = self.cross_range(c2, o);
+        turn_hi < -turn_m || (a_lo > a_m && b_hi < -b_m) || (a_hi < -a_m && b_lo > b_m)
+    }
+
+    /// The least and largest values over the box of `cross(u, c - o) = u.x (c.y - o.y) -
+    /// u.y (c.x - o.x)` (linear in `c`, so taken at the box corners the coefficients' signs
+    /// pick), and the margin: `MARGIN` times the largest magnitude of the terms.
+    fn cross_range(&self, u: Vector, o: Point) -> (f64, f64, f64) {
+        let (lo, hi) = self.bbox;
+        let at = |cx: f64, cy: f64| u.x * (cy - o.y) - u.y * (cx - o.x);
+        let (y_hi, y_lo) = if u.x > 0.0 {
+            (hi.y, lo.y)
+        } else {
+            (lo.y, hi.y)
+        };
+        let (x_hi, x_lo) = if u.y > 0.0 {
+            (lo.x, hi.x)
+        } else {
+            (hi.x, lo.x)
+        };
+        let reach_x = (lo.x - o.x).abs().max((hi.x - o.x).abs());
+        let reach_y = (lo.y - o.y).abs().max((hi.y - o.y).abs());
+        let margin = MARGIN * (u.x.abs() + u.y.abs()) * (reach_x + reach_y);
+        (at(x_lo, y_lo), at(x_hi, y_hi), margin)
+    }
+}
+
+/// Corners' positions and material sectors, one array per coordinate, and their blocks.
 #[derive(Debug, Clone, Default)]
 pub struct Tangents {
     x: Vec<f64>,
@@ -24,6 +101,9 @@ pub struct Tangents {
     c1y: Vec<f64>,
     c2x: Vec<f64>,
     c2y: Vec<f64>,
+    blocks: Vec<Block>,
+    /// Per group of [`Tangents::new`]: its index range in `blocks`.
+    group_blocks: Vec<(u32, u32)>,
 }
 
 /// The rule at an origin that is a corner: its material sector `(c1, c2)`, the direction `dir`
@@ -40,9 +120,29 @@ pub struct Turn {
 }
 
 impl Tangents {
-    /// The arrays of `nodes[i]` for every `i` in `order`, in that order.
-    pub fn new(nodes: &[Node], order: &[u32]) -> Self {
+    /// The arrays of `nodes[i]` for every `i` in `order`, in that order, cut into blocks of at
+    /// most [`BLOCK`] within each group of `groups` (index ranges into `order`, disjoint).
+    pub fn new(nodes: &[Node], order: &[u32], groups: &[(u32, u32)]) -> Self {
         let mut t = Tangents::default();
+        for &(lo, hi) in groups {
+            let first = t.blocks.len() as u32;
+            for start in (lo as usize..hi as usize).step_by(BLOCK) {
+                let end = (start + BLOCK).min(hi as usize);
+                let inf = f64::INFINITY;
+                let mut bbox = (Point::new(inf, inf), Point::new(-inf, -inf));
+                for &i in &order[start..end] {
+                    let p = nodes[i as usize].pos;
+                    bbox.0 = Point::new(bbox.0.x.min(p.x), bbox.0.y.min(p.y));
+                    bbox.1 = Point::new(bbox.1.x.max(p.x), bbox.1.y.max(p.y));
+                }
+                t.blocks.push(Block {
+                    lo: start,
+                    hi: end,
+                    bbox,
+                });
+            }
+            t.group_blocks.push((first, t.blocks.len() as u32));
+        }
         for &i in order {
             let n = &nodes[i as usize];
             t.x.push(n.pos.x);
@@ -53,6 +153,18 @@ impl Tangents {
             t.c2y.push(n.hull.1.y);
         }
         t
+    }
+
+    /// The blocks of group `g` (in [`Tangents::new`]'s order) and the index of the first of
+    /// them among all blocks.
+    pub fn blocks(&self, g: usize) -> (usize, &[Block]) {
+        let (lo, hi) = self.group_blocks[g];
+        (lo as usize, &self.blocks[lo as usize..hi as usize])
+    }
+
+    /// How many blocks there are in all.
+    pub fn block_count(&self) -> usize {
+        self.blocks.len()
     }
 
     /// Appends to `out` the entries `ids[i - lo]` of the corners `i` in `lo..hi` (positions in
@@ -143,7 +255,7 @@ mod tests {
             }
         }
         let order: Vec<u32> = (0..nodes.len() as u32).rev().collect();
-        let t = Tangents::new(&nodes, &order);
+        let t = Tangents::new(&nodes, &order, &[(0, order.len() as u32)]);
         let ids: Vec<u32> = order.iter().map(|&i| i + 100).collect();
         let origins = [(-1.0, -1.0), (2.0, 2.0), (2.5, 0.5), (0.0, 3.0), (7.0, 1.0)];
         let turns = [
@@ -183,11 +295,59 @@ mod tests {
             node(5.0, 0.0, (0.0, 1.0), (-1.0, 0.0)),
             node(5.0, 5.0, (-1.0, 0.0), (0.0, -1.0)),
         ];
-        let t = Tangents::new(&nodes, &[0, 1, 2]);
+        let t = Tangents::new(&nodes, &[0, 1, 2], &[(0, 1), (1, 3)]);
+        let (first, blocks) = t.blocks(1);
+        assert_eq!(
+            (first, blocks.len(), blocks[0].lo, blocks[0].hi),
+            (1, 1, 1, 3)
+        );
+        assert_eq!(t.block_count(), 2);
         let mut out = Vec::new();
         // From beyond the square's top-right corner, (5, 0) is tangent and (5, 5), seen along
         // the diagonal into the square, is not.
         t.select((1, 3), &[41, 42], Point::new(9.0, 9.0), None, &mut out);
         assert_eq!(out, vec![41]);
+    }
+
+    #[test]
+    fn the_box_tests_never_skip_a_corner_its_own_tests_accept() {
+        let mut nodes = Vec::new();
+        for i in 0..40 {
+            let (x, y) = (f64::from(i % 7) * 1.3 + 10.0, f64::from(i / 7) * 0.9 - 3.0);
+            nodes.push(node(x, y, (1.0, 0.0), (0.0, 1.0)));
+        }
+        let order: Vec<u32> = (0..40).collect();
+        let t = Tangents::new(&nodes, &order, &[(0, 40)]);
+        let (_, blocks) = t.blocks(0);
+        assert_eq!(blocks.len(), 3);
+        let mut skipped = 0;
+        for (ox, oy) in [(0.0, 0.0), (12.0, -1.0), (30.0, 5.0), (13.9, 1.5)] {
+            let o = Point::new(ox, oy);
+            let rules = [
+                ((1.0, 0.0, 1.0), ((0.0, 0.0), (0.0, 0.0))),
+                ((0.3, -1.0, -1.0), ((1.0, 0.0), (0.0, 1.0))),
+                ((-1.0, 0.2, 1.0), ((0.0, -1.0), (1.0, 0.1))),
+                ((0.0, 1.0, 1.0), ((-1.0, -1.0), (1.0, -1.0))),
+            ];
+            for ((dx, dy, side), (c1, c2)) in rules {
+                let dir = Vector::new(dx, dy);
+                let hull = (Vector::new(c1.0, c1.1), Vector::new(c2.0, c2.1));
+                let turn = Turn { hull, dir, side };
+                let at = Node { pos: o, hull };
+                for b in blocks {
+                    let refused = |i: usize| {
+                        let d = nodes[i].pos - o;
+                        cross(dir, d) * side < 0.0 || !at.is_tangent(d)
+                    };
+                    if b.refused_by(o, &turn) {
+                        skipped += 1;
+                        assert!((b.lo..b.hi).all(refused));
+                    }
+                    let near = (b.lo..b.hi).map(|i| (nodes[i].pos - o).norm());
+                    assert!(near.fold(f64::INFINITY, f64::min) >= b.distance_below(o));
+                }
+            }
+        }
+        assert!(skipped > 0);
     }
 }
