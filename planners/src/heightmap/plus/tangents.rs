@@ -123,7 +123,17 @@ impl Tangents {
     /// The arrays of `nodes[i]` for every `i` in `order`, in that order, cut into blocks of at
     /// most [`BLOCK`] within each group of `groups` (index ranges into `order`, disjoint).
     pub fn new(nodes: &[Node], order: &[u32], groups: &[(u32, u32)]) -> Self {
-        let mut t = Tangents::default();
+        let with = || Vec::with_capacity(order.len());
+        let mut t = Tangents {
+            x: with(),
+            y: with(),
+            c1x: with(),
+            c1y: with(),
+            c2x: with(),
+            c2y: with(),
+            blocks: Vec::with_capacity(order.len() / BLOCK + groups.len()),
+            group_blocks: Vec::with_capacity(groups.len()),
+        };
         for &(lo, hi) in groups {
             let first = t.blocks.len() as u32;
             for start in (lo as usize..hi as usize).step_by(BLOCK) {
