@@ -23,7 +23,10 @@ use crate::visgraph::sectors::cross;
 use crate::visgraph::visibility::Visibility;
 use scenarios::{Point, Vector, World};
 
+use super::pairs::PairHasher;
 use super::tangents::{Block, Tangents, Turn};
+use std::collections::HashMap;
+use std::hash::BuildHasherDefault;
 
 /// No node, or no region.
 pub const NONE: u32 = u32::MAX;
@@ -89,6 +92,11 @@ impl Corners {
             .map(|&(lo, hi)| bounding_box(&nodes, &region_nodes[lo as usize..hi as usize]))
             .collect();
         let region_tangents = Tangents::new(&nodes, &region_nodes, &region_ranges);
+        // Nodes by their coordinates' bits: equal under the nodes' `total_cmp` order exactly
+        // when bitwise equal.
+        let at_point: PointMap = (nodes.iter().enumerate())
+            .map(|(i, n)| (bits(n.pos), i as u32))
+            .collect();
         let obstacles = world.obstacles();
         let mut vertices = Vec::new();
         let mut ranges = Vec::with_capacity(obstacles.len());
@@ -102,7 +110,7 @@ impl Corners {
                     let next = ring[(i + 1) % ring.len()];
                     let (to_next, to_prev) = (next - pos, prev - pos);
                     let own = (cross(to_next, to_prev) > 0.0).then_some((to_next, to_prev));
-                    let node = find_node(&nodes, pos);
+                    let node = at_point.get(&bits(pos)).copied().unwrap_or(NONE);
                     if node != NONE {
                         owners.push((node, k as u32));
                     }
@@ -264,11 +272,12 @@ fn regions_at(m: &Model, x: f64, y: f64) -> [Option<usize>; 4] {
     out
 }
 
-/// The index of the node at `p` in `nodes` (sorted by `x` then `y`), or [`NONE`].
-fn find_node(nodes: &[Node], p: Point) -> u32 {
-    nodes
-        .binary_search_by(|n| n.pos.x.total_cmp(&p.x).then(n.pos.y.total_cmp(&p.y)))
-        .map_or(NONE, |i| i as u32)
+/// A map from a point's coordinate bits ([`bits`]) to a node index.
+type PointMap = HashMap<(u64, u64), u32, BuildHasherDefault<PairHasher>>;
+
+/// The bits of `p`'s coordinates, the key of [`PointMap`].
+fn bits(p: Point) -> (u64, u64) {
+    (p.x.to_bits(), p.y.to_bits())
 }
 
 #[cfg(test)]

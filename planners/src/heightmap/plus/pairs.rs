@@ -4,7 +4,9 @@
 //! The key is packed into one `u64` and hashed by one wide multiplication folded to 64 bits,
 //! which spreads both halves over the low bits the table indexes by. The keys are node and
 //! region indices of one prepared world, not adversarial input, so `std`'s DoS-resistant
-//! SipHash buys nothing here and costs several times more per lookup.
+//! SipHash buys nothing here and costs several times more per lookup. The hasher folds any
+//! sequence of `u64` words the same way, so it also serves `prepare`'s map from a vertex's
+//! coordinate bits to its node ([`super::corners`]).
 
 use std::collections::{HashMap, HashSet};
 use std::hash::{BuildHasherDefault, Hasher};
