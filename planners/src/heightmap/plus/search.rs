@@ -2,7 +2,8 @@
 //! exact free-space vertices of the obstacles met, generated lazily (see the module doc of
 //! [`crate::heightmap::plus`]).
 //!
-//! Decisions taken for speed, none of which changes what is queued or in which order:
+//! Decisions taken for speed, none of which changes what is queued or the order entries leave
+//! the queue (the queue's order is total, so the order they are pushed in does not matter):
 //!
 //! - A segment's verdict is memoised per query by its ordered pair of search nodes (its ends
 //!   and the tangency known there are functions of the pair), so the eager pass does not
@@ -17,9 +18,11 @@
 //!   bound is at most the `f` that [`Search::push`] would compute.
 //! - A region's corners come in compact blocks ([`super::tangents`]); a block is skipped whole
 //!   when the same lower bound of `f` (its box and least distance to the goal) is at or above
-//!   the bound, or when it lies wholly on the side the origin's turn rule refuses. The other
-//!   blocks pass through the branch-free tangent filter (the offer's own tangent tests over a
-//!   struct of arrays); the offer repeats the tests on the corners it keeps.
+//!   the bound, or when it lies wholly where the origin's turn rule refuses a corner (on the
+//!   side a taut path cannot turn to, or inside the origin's material sector or its
+//!   opposite). The other blocks pass through the branch-free tangent filter (the offer's
+//!   own tangent tests over a struct of arrays); the offer repeats the tests on the corners
+//!   it keeps.
 //! - The `(node, region)` and edge memos hash a packed pair with [`super::pairs`].
 
 use std::cmp::Ordering;
