@@ -1,7 +1,8 @@
 //! A plain driver for profiling `visgraph` under callgrind (criterion's loop hides the call
 //! counts): `visgraph_profile build|query fast|reference N REPS` builds the bench fixture of
 //! N rectangles and runs `prepare` REPS times, or prepares once and runs REPS queries cycling
-//! through the fixture's 32 pairs.
+//! through the fixture's 32 pairs. `visgraph_profile peers fast|reference|polyanya SEED REPS`
+//! prepares the peers' reference map of that seed REPS times instead.
 
 use std::hint::black_box;
 
@@ -19,6 +20,19 @@ fn main() {
     };
     let n: usize = arg(3, "200").parse().unwrap_or(200);
     let reps: usize = arg(4, "20").parse().unwrap_or(20);
+    if arg(1, "build") == "peers" {
+        let world = benches::reference_map(n as u64, 32).world;
+        #[cfg(feature = "peers")]
+        let planner: &dyn Planner = if arg(2, "fast") == "polyanya" {
+            &planners::Polyanya
+        } else {
+            planner
+        };
+        for _ in 0..reps {
+            black_box(planner.prepare(black_box(&world)));
+        }
+        return;
+    }
     let (world, queries) = fixture(n, 7 + n as u64);
     if arg(1, "build") == "stats" {
         let p = planners::visgraph::VisGraphPrepared::new(&world);

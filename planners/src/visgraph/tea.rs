@@ -113,12 +113,8 @@ impl<'m> Expansion<'m> {
     /// Records what was found about vertex `v` (a visible verdict overrides the others).
     /// Branch-free: `how` may be [`HIDDEN`] (nothing found).
     fn mark(&mut self, v: u32, how: u8) {
-        let how = how * (self.rank[v as usize] > self.current) as u8;
-        let slot = &mut self.seen[v as usize];
-        let old = *slot;
-        *slot = old.max(how);
-        self.reached[self.count] = v;
-        self.count += (old == HIDDEN && how != HIDDEN) as usize;
+        let (rank, seen, reached) = (&self.rank, &mut self.seen, &mut self.reached);
+        self.count = mark(rank, self.current, seen, reached, self.count, v, how);
     }
 
     /// Sweeps, from vertex `from`, the part of its visibility region within the cones
@@ -197,27 +193,55 @@ impl<'m> Expansion<'m> {
     /// of a boundary still becomes one, so that nothing visible is missed, but the cones it
     /// bounds are no longer clean, and nothing found in them counts as visible: a chain of
     /// such boundaries could drift outwards by up to the margin each.
+    ///
+    /// Not inlined, and the state it reads in locals: inlined into [`tea_pairs`], the loop
+    /// kept its cone and the node in memory for want of registers.
+    #[inline(never)]
     fn cross(&mut self, link: u32, r: Dir, l: Dir) {
         if r.side(l.v, l.n2) < 0 {
             return;
         }
-        let m = self.mesh;
+        let Expansion {
+            mesh: m,
+            p,
+            rank,
+            current,
+            seen,
+            reached,
+            count,
+            stack,
+            visits,
+            limit,
+            ..
+        } = self;
+        let (p, current, limit) = (*p, *current, *limit);
+        let (rank, seen, reached) = (&rank[..], &mut seen[..], &mut reached[..]);
+        let (cells, tris) = (&m.cells[..], &m.tris[..]);
+        let (mut n, mut found) = (*visits, *count);
         let (mut link, mut r, mut l, mut clean) = (link, r, l, true);
         loop {
-            self.visits += 1;
-            if self.visits > self.limit {
-                self.stack.clear();
-                return;
+            n += 1;
+            if n > limit {
+                stack.clear();
+                break;
             }
             let (t, e) = ((link >> 2) as usize, (link & 3) as usize);
-            let (ka, kc) = (NEXT[e], PREV[e]);
-            let cell = &m.cells[t];
-            let dc = Dir::new(cell.corners[kc] - self.p);
+            let (ka, kc) = (NEXT4[e], PREV4[e]);
+            let cell = &cells[t];
+            let dc = Dir::new(cell.corners[kc] - p);
             let (sr, sl) = (r.side(dc.v, dc.n2), l.side(dc.v, dc.n2));
             let (in_r, in_l) = (sr >= 0, sl <= 0);
             if in_r && in_l {
                 let clearly = (clean & (sr > 0) & (sl < 0)) as u8;
-                self.mark(m.tris[t][kc], UNSURE + clearly);
+                found = mark(
+                    rank,
+                    current,
+                    seen,
+                    reached,
+                    found,
+                    tris[t][kc],
+                    UNSURE + clearly,
+                );
             }
             let links = cell.links;
             // Through edge a -> c (the cone ends at c unless c lies clearly beyond l), and
@@ -232,23 +256,46 @@ impl<'m> Expansion<'m> {
             let go_b = in_l && links[kc] != NONE;
             match (go_a, go_b) {
                 (true, true) => {
-                    self.stack.push((links[kc], right_b, l, clean_b));
+                    stack.push((links[kc], right_b, l, clean_b));
                     (link, l, clean) = (links[ka], left_a, clean_a);
                 }
                 (true, false) => (link, l, clean) = (links[ka], left_a, clean_a),
                 (false, true) => (link, r, clean) = (links[kc], right_b, clean_b),
-                (false, false) => match self.stack.pop() {
+                (false, false) => match stack.pop() {
                     Some(next) => (link, r, l, clean) = next,
-                    None => return,
+                    None => break,
                 },
             }
         }
+        (*visits, *count) = (n, found);
     }
 }
 
+/// [`Expansion::mark`] on the expansion's parts: records `how` for vertex `v` and returns
+/// the new count of `reached` vertices (`count` before).
+#[inline(always)]
+fn mark(
+    rank: &[u32],
+    current: u32,
+    seen: &mut [u8],
+    reached: &mut [u32],
+    count: usize,
+    v: u32,
+    how: u8,
+) -> usize {
+    let how = how * (rank[v as usize] > current) as u8;
+    let slot = &mut seen[v as usize];
+    let old = *slot;
+    *slot = old.max(how);
+    reached[count] = v;
+    count + (old == HIDDEN && how != HIDDEN) as usize
+}
+
 /// The next and previous corner of a triangle.
-const NEXT: [usize; 3] = [1, 2, 0];
 const PREV: [usize; 3] = [2, 0, 1];
+/// [`NEXT`] and [`PREV`] indexed by a link's two low bits (never `3`), without a bounds check.
+const NEXT4: [usize; 4] = [1, 2, 0, 0];
+const PREV4: [usize; 4] = [2, 0, 1, 0];
 
 /// `u x v`.
 fn cross(u: Vector, v: Vector) -> f64 {
@@ -337,6 +384,17 @@ pub fn corner_hull(p: Point, prev: Point, next: Point) -> Option<(Vector, Vector
     (cross(out, back) > 0.0).then_some((out, back))
 }
 
+/// `a.is_tangent(r) && b.is_tangent(r)` ([`Node::is_tangent`]) with the same products but
+/// without a branch per test: the verdicts are unpredictable.
+fn bitangent(a: &Node, b: &Node, r: Vector) -> bool {
+    let inside = |(c1, c2): (Vector, Vector)| {
+        let (s1, s2) = (cross(c1, r), cross(r, c2));
+        // `r` strictly inside the sector, or `-r` (the products of `-r` are `-s1`, `-s2`).
+        ((s1 > 0.0) & (s2 > 0.0)) | ((s1 < 0.0) & (s2 < 0.0))
+    };
+    !(inside(a.hull) | inside(b.hull))
+}
+
 /// The graph's undirected edges `(i, j, length)` with `i < j`, in the order of the pairwise
 /// build, or `None` when a node is no mesh vertex or an expansion ran away. When the thread's
 /// cancellation flag is set ([`crate::cancel`], polled once per node) the edges are incomplete.
@@ -362,7 +420,8 @@ pub fn tea_pairs(
     let limit = VISIT_LIMIT * mesh.tris.len() + 64;
     let mut x = Expansion::new(mesh, rank);
     let mut pairs = Vec::new();
-    let mut row: Vec<(u8, u32)> = Vec::new();
+    // Sort keys: the sector of the direction, then the node index.
+    let mut row: Vec<u64> = Vec::new();
     let mut sectors = Vec::new();
     for (i, node) in nodes.iter().enumerate() {
         if cancel::requested() {
@@ -378,7 +437,7 @@ pub fn tea_pairs(
             let j = x.rank[v as usize] - 1;
             let pb = nodes[j as usize].pos;
             let r = pb - pa;
-            if !(node.is_tangent(r) && nodes[j as usize].is_tangent(r)) {
+            if !bitangent(node, &nodes[j as usize], r) {
                 continue;
             }
             let mut how = x.seen[v as usize];
@@ -386,14 +445,14 @@ pub fn tea_pairs(
                 how = x.along_edge(v);
             }
             if how == VISIBLE || vis.check_tangent(pa, pb, true, true) == Sight::Free {
-                row.push((sector_of(pseudo_angle(r.x, r.y)), j));
+                row.push(u64::from(sector_of(pseudo_angle(r.x, r.y))) << 32 | u64::from(j));
             }
         }
         row.sort_unstable();
-        pairs.extend(
-            row.iter()
-                .map(|&(_, j)| (i as u32, j, (nodes[j as usize].pos - pa).norm())),
-        );
+        pairs.extend(row.iter().map(|&key| {
+            let j = key as u32;
+            (i as u32, j, (nodes[j as usize].pos - pa).norm())
+        }));
     }
     Some(pairs)
 }
@@ -431,6 +490,28 @@ mod tests {
             for rays in [[out, back], [back, out]] {
                 assert_eq!(corner_hull(p, prev, next), convex_hull_sector(&rays));
             }
+        }
+    }
+
+    #[test]
+    fn bitangent_is_is_tangent_at_both_ends() {
+        let mut st = 11u64;
+        let mut r = || {
+            st = st
+                .wrapping_mul(6364136223846793005)
+                .wrapping_add(1442695040888963407);
+            // Small integers too, so that zero products (boundary directions) occur.
+            let v = ((st >> 11) as f64 / (1u64 << 53) as f64) * 8.0 - 4.0;
+            if st >> 63 == 1 { v.round() } else { v }
+        };
+        for _ in 0..50000 {
+            let mut node = || Node {
+                pos: Point::origin(),
+                hull: (Vector::new(r(), r()), Vector::new(r(), r())),
+            };
+            let (a, b) = (node(), node());
+            let d = Vector::new(r(), r());
+            assert_eq!(bitangent(&a, &b, d), a.is_tangent(d) && b.is_tangent(d));
         }
     }
 
