@@ -213,8 +213,16 @@ impl Cdt {
         let (nbd, ndc) = (self.nbr[u][N1[m]], self.nbr[u][N2[m]]);
         let (ft, fu) = (self.fixed[t], self.fixed[u]);
         let (fab, fca, fbd, fdc) = (ft[N2[k]], ft[N1[k]], fu[N1[m]], fu[N2[m]]);
-        self.set_fixed(t, [a, b, d], [nab, nbd, u as u32], [fab, fbd, false]);
-        self.set_fixed(u, [a, d, c], [t as u32, ndc, nca], [false, fdc, fca]);
+        // `set_fixed` of both triangles, written out: neither is new, and of the vertex
+        // records only these four change (`b` is in `t` alone, the others last in `u`).
+        (self.tris[t], self.nbr[t]) = ([a, b, d], [nab, nbd, u as u32]);
+        self.fixed[t] = [fab, fbd, false];
+        (self.tris[u], self.nbr[u]) = ([a, d, c], [t as u32, ndc, nca]);
+        self.fixed[u] = [false, fdc, fca];
+        self.vtri[b as usize] = t as u32;
+        for v in [a, d, c] {
+            self.vtri[v as usize] = u as u32;
+        }
         self.relink(nbd, u as u32, t as u32);
         self.relink(nca, t as u32, u as u32);
         u
@@ -287,29 +295,30 @@ impl Cdt {
     fn recover(&mut self, pts: &[Point], a: u32, b: u32) -> Option<()> {
         let mut a = a;
         while a != b {
-            let next = if self.has_edge(a, b) {
-                b
-            } else {
-                match self.leave(pts, a, b) {
-                    Leave::Edge => b,
-                    Leave::Through(v) => {
-                        self.split = true;
-                        v
-                    }
-                    Leave::Cross(t, k) => match self.crossings(pts, a, b, t, k) {
-                        Err(Stop::Vertex(v)) => {
-                            self.split = true;
-                            self.recover(pts, a, v)?;
-                            a = v;
-                            continue;
-                        }
-                        Err(Stop::Constraint) => return None,
-                        Ok(crossed) => {
-                            self.flip_out(pts, a, b, crossed);
-                            b
-                        }
-                    },
+            if let Some((t, k)) = self.edge_between(a, b) {
+                self.fix_edge(t, k);
+                a = b;
+                continue;
+            }
+            let next = match self.leave(pts, a, b) {
+                Leave::Edge => b,
+                Leave::Through(v) => {
+                    self.split = true;
+                    v
                 }
+                Leave::Cross(t, k) => match self.crossings(pts, a, b, t, k) {
+                    Err(Stop::Vertex(v)) => {
+                        self.split = true;
+                        self.recover(pts, a, v)?;
+                        a = v;
+                        continue;
+                    }
+                    Err(Stop::Constraint) => return None,
+                    Ok(crossed) => {
+                        self.flip_out(pts, a, b, crossed);
+                        b
+                    }
+                },
             };
             self.fix(a, next);
             a = next;
@@ -419,13 +428,27 @@ impl Cdt {
         }
     }
 
-    /// True when `a` and `b` are joined by an edge (a walk round `a` comparing vertex ids).
-    fn has_edge(&self, a: u32, b: u32) -> bool {
-        self.round(a, |t, i| {
+    /// An edge `k` of a triangle `t` that joins `a` and `b`, in either direction, if there is
+    /// one (a walk round `a` comparing vertex ids).
+    fn edge_between(&self, a: u32, b: u32) -> Option<(usize, usize)> {
+        let (t, i) = self.round(a, |t, i| {
             let tri = self.tris[t];
             tri[N1[i]] == b || tri[N2[i]] == b
-        })
-        .is_some()
+        })?;
+        Some((t, if self.tris[t][N1[i]] == b { i } else { N2[i] }))
+    }
+
+    /// Records edge `k` of triangle `t` as a constraint, on both its sides: what
+    /// [`Cdt::fix`] does for its two vertices, without searching for the edge.
+    fn fix_edge(&mut self, t: usize, k: usize) {
+        self.fixed[t][k] = true;
+        let u = self.nbr[t][k];
+        if u != OUT {
+            let (r, l) = (self.tris[t][k], self.tris[t][N1[k]]);
+            let n = self.tris[u as usize];
+            let m = (0..3).find(|&m| n[m] == l && n[N1[m]] == r);
+            self.fixed[u as usize][m.expect("neighbours share the edge")] = true;
+        }
     }
 
     /// The triangle and local index of the directed edge `r -> l`, if there is one.
