@@ -10,10 +10,10 @@ use scenarios::Point;
 use crate::cancel::{self, Poll};
 use crate::planner::{Counters, Outcome};
 use crate::visgraph::Node;
-use crate::visgraph::build::{Blockers, build_rows, compress};
+use crate::visgraph::build::{Blockers, build_rows};
 use crate::visgraph::cells::{NodeCells, Pending};
 use crate::visgraph::mesh::Mesh;
-use crate::visgraph::tea::tea_pairs;
+use crate::visgraph::tea::tea_rows;
 use crate::visgraph::visibility::{Sight, Visibility};
 
 /// The visibility graph between vertex nodes (compressed adjacency rows, Euclidean costs).
@@ -30,11 +30,8 @@ impl Graph {
     /// triangular expansion over the world's free-space `mesh` when there is one
     /// ([`crate::visgraph::tea`]), else pairwise ([`crate::visgraph::build`]).
     pub fn build(mesh: Option<&Mesh>, nodes: Vec<Node>, vis: &mut Visibility) -> Self {
-        let pairs = mesh.and_then(|mesh| tea_pairs(&nodes, mesh, vis));
-        let (offsets, targets) = match pairs {
-            Some(pairs) => compress(nodes.len(), &pairs),
-            None => build_rows(&nodes, vis),
-        };
+        let rows = mesh.and_then(|mesh| tea_rows(&nodes, mesh, vis));
+        let (offsets, targets) = rows.unwrap_or_else(|| build_rows(&nodes, vis));
         Graph {
             cells: NodeCells::new(&nodes.iter().map(|n| n.pos).collect::<Vec<_>>()),
             nodes,

@@ -398,11 +398,74 @@ fn bitangent(a: &Node, b: &Node, r: Vector) -> bool {
 /// The graph's undirected edges `(i, j, length)` with `i < j`, in the order of the pairwise
 /// build, or `None` when a node is no mesh vertex or an expansion ran away. When the thread's
 /// cancellation flag is set ([`crate::cancel`], polled once per node) the edges are incomplete.
+/// [`tea_rows`] gives the same graph as compressed rows.
 pub fn tea_pairs(
     nodes: &[Node],
     mesh: &Mesh,
     vis: &mut Visibility,
 ) -> Option<Vec<(u32, u32, f64)>> {
+    let found = expand_all(nodes, mesh, vis)?;
+    let mut pairs = Vec::with_capacity(found.higher.len());
+    for (i, node) in nodes.iter().enumerate() {
+        let pa = node.pos;
+        pairs.extend(
+            (found.row(i).iter()).map(|&j| (i as u32, j, (nodes[j as usize].pos - pa).norm())),
+        );
+    }
+    Some(pairs)
+}
+
+/// [`crate::visgraph::build::compress`] of [`tea_pairs`], without the list of pairs: row `k`
+/// holds the lower neighbours `i` in increasing order, then `k`'s own higher neighbours in the
+/// pairwise build's order (the order in which the pairs list puts them), each with its
+/// length. `None` as for [`tea_pairs`].
+pub fn tea_rows(nodes: &[Node], mesh: &Mesh, vis: &mut Visibility) -> Option<Rows> {
+    let found = expand_all(nodes, mesh, vis)?;
+    let n = nodes.len();
+    let mut offsets = vec![0u32; n + 1];
+    for &j in &found.higher {
+        offsets[j as usize + 1] += 1;
+    }
+    for k in 0..n {
+        offsets[k + 1] += offsets[k] + (found.starts[k + 1] - found.starts[k]);
+    }
+    // `next[k]`: the next free slot of row `k`. Row `i`'s lower neighbours all come from
+    // rows before it, so when row `i` is reached its own part starts at `next[i]`.
+    let mut next = offsets[..n].to_vec();
+    let mut targets = vec![(0u32, 0.0); offsets[n] as usize];
+    for (i, node) in nodes.iter().enumerate() {
+        let pa = node.pos;
+        for (slot, &j) in (next[i] as usize..).zip(found.row(i)) {
+            let c = (nodes[j as usize].pos - pa).norm();
+            targets[slot] = (j, c);
+            let back = &mut next[j as usize];
+            targets[*back as usize] = (i as u32, c);
+            *back += 1;
+        }
+    }
+    Some((offsets, targets))
+}
+
+/// Compressed rows `(offsets, targets)`: row `k` is `targets[offsets[k]..offsets[k + 1]]` of
+/// (neighbour, length).
+pub type Rows = (Vec<u32>, Vec<(u32, f64)>);
+
+/// The higher neighbours of every node, `higher[starts[i]..starts[i + 1]]` for node `i`, in
+/// the pairwise build's order.
+struct Found {
+    starts: Vec<u32>,
+    higher: Vec<u32>,
+}
+
+impl Found {
+    fn row(&self, i: usize) -> &[u32] {
+        &self.higher[self.starts[i] as usize..self.starts[i + 1] as usize]
+    }
+}
+
+/// Expands from every node in turn; `None` when a node is no mesh vertex or an expansion ran
+/// away. A cancelled build leaves the remaining rows empty.
+fn expand_all(nodes: &[Node], mesh: &Mesh, vis: &mut Visibility) -> Option<Found> {
     // Nodes and mesh vertices are both sorted by (x, y): match them in one pass.
     let mut rank = vec![0u32; mesh.points.len()];
     let mut vertex_of = Vec::with_capacity(nodes.len());
@@ -419,7 +482,9 @@ pub fn tea_pairs(
     }
     let limit = VISIT_LIMIT * mesh.tris.len() + 64;
     let mut x = Expansion::new(mesh, rank);
-    let mut pairs = Vec::new();
+    let mut starts = Vec::with_capacity(nodes.len() + 1);
+    starts.push(0u32);
+    let mut higher: Vec<u32> = Vec::with_capacity(16 * nodes.len());
     // Sort keys: the sector of the direction, then the node index.
     let mut row: Vec<u64> = Vec::new();
     let mut sectors = Vec::new();
@@ -449,12 +514,11 @@ pub fn tea_pairs(
             }
         }
         row.sort_unstable();
-        pairs.extend(row.iter().map(|&key| {
-            let j = key as u32;
-            (i as u32, j, (nodes[j as usize].pos - pa).norm())
-        }));
+        higher.extend(row.iter().map(|&key| key as u32));
+        starts.push(higher.len() as u32);
     }
-    Some(pairs)
+    starts.resize(nodes.len() + 1, higher.len() as u32);
+    Some(Found { starts, higher })
 }
 
 #[cfg(test)]
@@ -491,6 +555,35 @@ mod tests {
                 assert_eq!(corner_hull(p, prev, next), convex_hull_sector(&rays));
             }
         }
+    }
+
+    #[test]
+    fn tea_rows_are_the_compressed_pairs() {
+        use crate::visgraph::build::compress;
+        use crate::visgraph::node::convex_nodes;
+        use scenarios::generators::{Family, GenParams, generate};
+        let mut compared = 0;
+        // Every family, and more of the separated rectangles (the peers' reference map's
+        // family, which the mesh always describes).
+        let worlds = (Family::ALL.into_iter().flat_map(|f| [(f, 0), (f, 1)]))
+            .chain((2..8).map(|seed| (Family::SeparatedRectangles, seed)));
+        for (fam, seed) in worlds {
+            let mut p = GenParams::new(fam, 40, seed);
+            p.queries = 0;
+            let Ok(sc) = generate(&p) else { continue };
+            let Some(mesh) = Mesh::new(&sc.world) else {
+                continue;
+            };
+            let mut vis = Visibility::new(&sc.world);
+            let nodes = convex_nodes(&sc.world, &mut vis);
+            let Some(pairs) = tea_pairs(&nodes, &mesh, &mut vis) else {
+                continue;
+            };
+            let rows = tea_rows(&nodes, &mesh, &mut vis).expect("as tea_pairs");
+            assert!(rows == compress(nodes.len(), &pairs), "{}", sc.id);
+            compared += !pairs.is_empty() as usize;
+        }
+        assert!(compared >= 8, "only {compared} worlds compared");
     }
 
     #[test]

@@ -146,3 +146,32 @@ fn a_square_whose_sides_are_all_split_stays_material() {
     }
     assert_eq!(same_rows(&world), Ok(true));
 }
+
+/// The prepared graph (the expansion's compressed rows, as `prepare` builds them) on the
+/// peers' reference maps (200 separated rectangles on 1000 x 1000, `benches::reference_map`)
+/// and on more separated-rectangle worlds: row for row the pairwise build's.
+#[test]
+fn prepared_rows_on_the_peers_maps_are_the_pairwise_rows() {
+    let worlds = (1..=3)
+        .map(|seed| (200, 1000.0, seed))
+        .chain((0..6).map(|seed| (80, 300.0, seed)));
+    for (count, side, seed) in worlds {
+        let mut p = GenParams::new(Family::SeparatedRectangles, count, seed);
+        (p.width, p.height, p.queries, p.min_separation) = (side, side, 0, 0.0);
+        let world = generate(&p).expect("separated rectangles fit").world;
+        assert!(
+            same_rows(&world).expect("the expansion's rows"),
+            "seed {seed}: no mesh"
+        );
+        let prepared = planners::visgraph::VisGraphPrepared::new(&world);
+        let mut vis = Visibility::new(&world);
+        let nodes = convex_nodes(&world, &mut vis);
+        let rows = build_rows(&nodes, &mut vis);
+        assert_eq!(prepared.nodes(), &nodes[..], "seed {seed}");
+        assert_eq!(prepared.edge_count(), rows.1.len() / 2, "seed {seed}");
+        for k in 0..nodes.len() {
+            let want = &rows.1[rows.0[k] as usize..rows.0[k + 1] as usize];
+            assert_eq!(prepared.neighbours(k), want, "seed {seed}: row {k}");
+        }
+    }
+}
