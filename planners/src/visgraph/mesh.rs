@@ -116,10 +116,12 @@ impl Mesh {
                 let u = nbr[t][k];
                 if u != 0 {
                     let (a, b) = (tris[t][k], tris[t][(k + 1) % 3]);
+                    // The edge runs `b -> a` in `u`, from `b`'s place there (`b` is in `u`
+                    // once); found without a branch per place.
                     let n = tris[u as usize];
-                    back[t][k] = (0..3)
-                        .find(|&m| n[m] == b && n[(m + 1) % 3] == a)
-                        .expect("neighbours share the edge") as u8;
+                    let m = u8::from(n[1] == b) + 2 * u8::from(n[2] == b);
+                    debug_assert!(n[m as usize] == b && n[(m as usize + 1) % 3] == a);
+                    back[t][k] = m;
                 }
             }
         }
