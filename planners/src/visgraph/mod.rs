@@ -96,7 +96,7 @@ impl VisGraphPrepared {
             Some(mesh) if !mesh.split => mesh_nodes(world, mesh, &mut vis),
             _ => convex_nodes(world, &mut vis),
         };
-        let graph = Graph::build(mesh.as_ref(), nodes, &mut vis);
+        let graph = Graph::build(mesh, nodes, &mut vis);
         let search = Search::new(graph.nodes().len());
         VisGraphPrepared {
             world: world.clone(),

@@ -29,7 +29,7 @@ impl Graph {
     /// Links every pair of `nodes` that is bitangent at both ends and mutually visible: by
     /// triangular expansion over the world's free-space `mesh` when there is one
     /// ([`crate::visgraph::tea`]), else pairwise ([`crate::visgraph::build`]).
-    pub fn build(mesh: Option<&Mesh>, nodes: Vec<Node>, vis: &mut Visibility) -> Self {
+    pub fn build(mesh: Option<Mesh>, nodes: Vec<Node>, vis: &mut Visibility) -> Self {
         let rows = mesh.and_then(|mesh| tea_rows(&nodes, mesh, vis));
         let (offsets, targets) = rows.unwrap_or_else(|| build_rows(&nodes, vis));
         Graph {

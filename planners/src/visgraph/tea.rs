@@ -419,8 +419,11 @@ pub fn tea_pairs(
 /// holds the lower neighbours `i` in increasing order, then `k`'s own higher neighbours in the
 /// pairwise build's order (the order in which the pairs list puts them), each with its
 /// length. `None` as for [`tea_pairs`].
-pub fn tea_rows(nodes: &[Node], mesh: &Mesh, vis: &mut Visibility) -> Option<Rows> {
-    let found = expand_all(nodes, mesh, vis)?;
+///
+/// The mesh is dropped before the rows are allocated, so that they can take its memory.
+pub fn tea_rows(nodes: &[Node], mesh: Mesh, vis: &mut Visibility) -> Option<Rows> {
+    let found = expand_all(nodes, &mesh, vis)?;
+    drop(mesh);
     let n = nodes.len();
     let mut offsets = vec![0u32; n + 1];
     for &j in &found.higher {
@@ -579,7 +582,7 @@ mod tests {
             let Some(pairs) = tea_pairs(&nodes, &mesh, &mut vis) else {
                 continue;
             };
-            let rows = tea_rows(&nodes, &mesh, &mut vis).expect("as tea_pairs");
+            let rows = tea_rows(&nodes, mesh, &mut vis).expect("as tea_pairs");
             assert!(rows == compress(nodes.len(), &pairs), "{}", sc.id);
             compared += !pairs.is_empty() as usize;
         }
