@@ -82,7 +82,6 @@ impl Mesh {
         let (mut mesh, evidence) = Self::copy(&cdt, input);
         mesh.classify(world, &evidence);
         mesh.index_stars();
-        mesh.flatten();
         Some(mesh)
     }
 
@@ -184,28 +183,27 @@ impl Mesh {
                 self.free[t] = !inside;
             }
         }
-        for t in 0..faces {
-            for k in 0..3 {
+        self.cut_and_flatten();
+    }
+
+    /// Cuts the edges out of material triangles (see [`Mesh::classify`]) and fills
+    /// [`Mesh::cells`], in one pass.
+    fn cut_and_flatten(&mut self) {
+        let mut cells = Vec::with_capacity(self.tris.len());
+        for t in 0..self.tris.len() {
+            let mut links = [NONE; 3];
+            for (k, link) in links.iter_mut().enumerate() {
                 let u = self.across[t][k];
                 if !self.free[t] || (u != NONE && !self.free[u as usize]) {
                     self.across[t][k] = NONE;
+                } else if u != NONE {
+                    *link = 4 * u + self.back[t][k] as u32;
                 }
             }
+            let corners = self.tris[t].map(|v| self.points[v as usize]);
+            cells.push(Cell { corners, links });
         }
-    }
-
-    /// Fills [`Mesh::cells`].
-    fn flatten(&mut self) {
-        let pt = |v: u32| self.points[v as usize];
-        self.cells = (0..self.tris.len())
-            .map(|t| Cell {
-                corners: self.tris[t].map(pt),
-                links: [0, 1, 2].map(|k| match self.across[t][k] {
-                    NONE => NONE,
-                    u => 4 * u + self.back[t][k] as u32,
-                }),
-            })
-            .collect();
+        self.cells = cells;
     }
 
     /// Lists the free triangles around every vertex.

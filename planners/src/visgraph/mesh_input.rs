@@ -24,7 +24,8 @@ pub struct MeshInput {
     pub points: Vec<Point>,
     /// Undirected constraint edges `[i, j]`, `i < j`, distinct.
     pub constraints: Vec<[usize; 2]>,
-    /// Directed obstacle edges `(a, b)`, the obstacle's interior on their left, sorted.
+    /// Directed obstacle edges `(a, b)`, the obstacle's interior on their left, grouped by `a`
+    /// (in ring order within a group).
     pub directed: Vec<(u32, u32)>,
     /// Where each vertex's edges start in `directed`.
     starts: Vec<u32>,
@@ -91,6 +92,29 @@ fn edges_cross(
 fn exact_orient(a: Point, b: Point, c: Point) -> f64 {
     let q = |p: Point| robust::Coord { x: p.x, y: p.y };
     robust::orient2d(q(a), q(b), q(c))
+}
+
+/// `pairs` grouped by their first element (a counting sort, stable): the group of `a` is
+/// `grouped[starts[a]..starts[a + 1]]`. Contract: every first element is below `n`.
+fn group_by_first(
+    n: usize,
+    pairs: impl Iterator<Item = (u32, u32)> + Clone,
+) -> (Vec<u32>, Vec<(u32, u32)>) {
+    let mut starts = vec![0u32; n + 1];
+    for (a, _) in pairs.clone() {
+        starts[a as usize + 1] += 1;
+    }
+    for k in 0..n {
+        starts[k + 1] += starts[k];
+    }
+    let mut next = starts[..n].to_vec();
+    let mut grouped = vec![(0, 0); starts[n] as usize];
+    for (a, b) in pairs {
+        let slot = &mut next[a as usize];
+        grouped[*slot as usize] = (a, b);
+        *slot += 1;
+    }
+    (starts, grouped)
 }
 
 /// The index of `p` in `points`, which are sorted by `(x, y)` (`f64::total_cmp`), if it is
@@ -166,21 +190,17 @@ impl MeshInput {
                 edges.push((id[start + k], id[start + (k + 1) % len]));
             }
         }
-        let mut constraints: Vec<[usize; 2]> = edges
-            .iter()
-            .map(|&(a, b)| [a.min(b) as usize, a.max(b) as usize])
-            .collect();
-        let mut directed = edges;
-        constraints.sort_unstable();
+        let (starts, directed) = group_by_first(points.len(), edges.iter().copied());
+        // Sorted by `(i, j)`: grouped by `i`, each (short) group sorted by `j`.
+        let undirected = edges.iter().map(|&(a, b)| (a.min(b), a.max(b)));
+        let (firsts, mut lower) = group_by_first(points.len(), undirected);
+        let mut constraints: Vec<[usize; 2]> = Vec::with_capacity(lower.len());
+        for w in firsts.windows(2) {
+            let group = &mut lower[w[0] as usize..w[1] as usize];
+            group.sort_unstable();
+            constraints.extend(group.iter().map(|&(i, j)| [i as usize, j as usize]));
+        }
         constraints.dedup();
-        directed.sort_unstable();
-        let mut starts = vec![0u32; points.len() + 1];
-        for &(a, _) in &directed {
-            starts[a as usize + 1] += 1;
-        }
-        for k in 0..points.len() {
-            starts[k + 1] += starts[k];
-        }
         Some(MeshInput {
             points,
             constraints,
@@ -211,6 +231,35 @@ mod tests {
             for b in vals {
                 assert_eq!(key(a).cmp(&key(b)), a.total_cmp(&b), "{a} {b}");
             }
+        }
+    }
+
+    #[test]
+    fn constraints_are_the_sorted_distinct_edges_and_directed_edges_grouped() {
+        use scenarios::generators::{Family, GenParams, generate};
+        for fam in Family::ALL {
+            let mut p = GenParams::new(fam, 30, 3);
+            p.queries = 0;
+            let Ok(sc) = generate(&p) else { continue };
+            let Some(input) = MeshInput::new(&sc.world) else {
+                continue;
+            };
+            let mut want: Vec<[usize; 2]> = input
+                .directed
+                .iter()
+                .map(|&(a, b)| [a.min(b) as usize, a.max(b) as usize])
+                .collect();
+            want.sort_unstable();
+            want.dedup();
+            assert_eq!(input.constraints, want, "{}", sc.id);
+            for (k, w) in input.starts.windows(2).enumerate() {
+                let group = &input.directed[w[0] as usize..w[1] as usize];
+                assert!(group.iter().all(|&(a, _)| a as usize == k), "{}", sc.id);
+            }
+            assert_eq!(
+                input.starts.last().map(|&s| s as usize),
+                Some(input.directed.len())
+            );
         }
     }
 
