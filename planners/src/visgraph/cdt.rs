@@ -135,13 +135,13 @@ impl Cdt {
     }
 
     /// Writes triangle `t` and records it at its vertices.
-    #[inline]
+    #[inline(always)]
     fn set(&mut self, t: usize, tri: [u32; 3], nbr: [u32; 3]) {
         self.set_fixed(t, tri, nbr, [false; 3]);
     }
 
     /// [`Cdt::set`] with the constraint flags of the three edges.
-    #[inline]
+    #[inline(always)]
     fn set_fixed(&mut self, t: usize, tri: [u32; 3], nbr: [u32; 3], fixed: [bool; 3]) {
         if t == self.tris.len() {
             self.tris.push(tri);
