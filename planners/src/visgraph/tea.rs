@@ -194,7 +194,7 @@ impl<'m> Expansion<'m> {
     /// bounds are no longer clean, and nothing found in them counts as visible: a chain of
     /// such boundaries could drift outwards by up to the margin each.
     ///
-    /// Not inlined, and the state it reads in locals: inlined into [`tea_pairs`], the loop
+    /// Not inlined, and the state it reads in locals: inlined into the per-node loop, it
     /// kept its cone and the node in memory for want of registers.
     #[inline(never)]
     fn cross(&mut self, link: u32, r: Dir, l: Dir) {
