@@ -98,13 +98,15 @@ impl Obstacle {
             outer.reverse();
         }
         let mut cleaned: Vec<Vec<Point>> = Vec::with_capacity(holes.len());
-        let locator = RingLocator::new(&outer);
+        // Built on the first hole: most obstacles have none.
+        let mut locator = None;
         for (k, hole) in holes.into_iter().enumerate() {
             let mut hole = clean_ring(hole, RingId::Hole(k))?;
             if signed_area2(&hole) > 0.0 {
                 hole.reverse();
             }
-            check_hole(&locator, &outer, &hole, k)?;
+            let locator = locator.get_or_insert_with(|| RingLocator::new(&outer));
+            check_hole(locator, &outer, &hole, k)?;
             for (m, other) in cleaned.iter().enumerate() {
                 check_disjoint_holes(other, &hole, m, k)?;
             }

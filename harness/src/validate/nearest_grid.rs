@@ -113,7 +113,9 @@ impl NearestGrid {
         };
         let mut near = Vec::new();
         let mut windows = Vec::with_capacity(cols * rows);
-        let mut bins = BoxBins::new(boxes, lo, BIN_CELLS * side, (w, h));
+        // About one obstacle a bin, and bins no narrower than a few cells.
+        let bin_side = (BIN_CELLS * side).max((w * h / boxes.len().max(1) as f64).sqrt());
+        let mut bins = BoxBins::new(boxes, lo, bin_side, (w, h));
         for j in 0..rows {
             for i in 0..cols {
                 let q = Point::new(
@@ -292,7 +294,7 @@ pub fn point_segment_distance(seg: &Segment, q: Vector) -> f64 {
     (q - seg.project_local_point(q, false).point).length()
 }
 
-/// How many grid cells wide a bin of [`BoxBins`] is.
+/// How many grid cells wide a bin of [`BoxBins`] is at least.
 const BIN_CELLS: f64 = 4.0;
 
 /// The obstacles' bounding boxes filed by the square bins (side `side`, from `lo`) they overlap,
