@@ -151,8 +151,9 @@ pub struct SweepArgs {
     /// The largest estimated memory one world may need, MiB [default: 2048].
     #[arg(long, value_name = "MB")]
     pub max_memory: Option<u64>,
-    /// Plan for a disc robot of radius R: planners get the obstacles grown by R, and every `ok`
-    /// path keeps a clearance of at least R [default: 0, a point robot].
+    /// Plan for a disc robot of radius R: planners get the obstacles grown by R, every `ok`
+    /// path keeps a clearance of at least R, and generated maps draw their queries for the
+    /// robot [default: 0, a point robot].
     #[arg(long, value_name = "R")]
     pub robot_radius: Option<f64>,
     /// Output folder [default: results/<preset>-<UTC time>].
