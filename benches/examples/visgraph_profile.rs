@@ -3,10 +3,12 @@
 //! N rectangles and runs `prepare` REPS times, or prepares once and runs REPS queries cycling
 //! through the fixture's 32 pairs. `visgraph_profile peers fast|reference|polyanya SEED REPS`
 //! prepares the peers' reference map of that seed REPS times instead.
+//! `visgraph_profile fig14 fast|reference SEED REPS` prepares fig14's densest map (100 `mixed`
+//! obstacles on 100 x 100) of that seed REPS times.
 
 use std::hint::black_box;
 
-use benches::visgraph_fixture::fixture;
+use benches::visgraph_fixture::{fig14, fixture};
 use planners::{Planner, VisGraph};
 use visgraph_reference::ReferenceVisGraph;
 
@@ -28,6 +30,13 @@ fn main() {
         } else {
             planner
         };
+        for _ in 0..reps {
+            black_box(planner.prepare(black_box(&world)));
+        }
+        return;
+    }
+    if arg(1, "build") == "fig14" {
+        let (world, _) = fig14(n as u64);
         for _ in 0..reps {
             black_box(planner.prepare(black_box(&world)));
         }

@@ -25,18 +25,14 @@ impl Node {
     }
 }
 
-/// The convex free-space vertices of `world`, deduplicated, in a stable order.
+/// The convex free-space vertices of `world`, deduplicated, in a stable order (increasing `x`,
+/// then `y`, under `f64::total_cmp`).
+///
+/// A vertex of an obstacle lies on that obstacle's boundary, so the interior test skips the
+/// obstacles that own it ([`scenarios::Obstacle::locate`] is then `Boundary`, never `Inside`) and only
+/// locates it against the other obstacles whose box holds it strictly.
 pub fn convex_nodes(world: &World, vis: &mut Visibility) -> Vec<Node> {
-    let mut points: Vec<Point> = world
-        .obstacles()
-        .iter()
-        .flat_map(|ob| ob.rings().flat_map(|r| r.iter().copied()))
-        .filter(|&p| world.in_workspace(p))
-        .collect();
-    // Points equal under `total_cmp` are bitwise identical, so an unstable sort gives the
-    // stable one's sequence.
-    points.sort_unstable_by(|a, b| a.x.total_cmp(&b.x).then(a.y.total_cmp(&b.y)));
-    points.dedup();
+    let vertices = sorted_vertices(world);
     let boxes: Vec<(Point, Point)> = world.obstacles().iter().map(|o| o.bbox()).collect();
     // A sweep in x instead of testing every box per point: `active` holds exactly the boxes
     // with `lo.x < p.x < hi.x` (the points come in increasing x), the ones `inside_any` keeps.
@@ -46,7 +42,13 @@ pub fn convex_nodes(world: &World, vis: &mut Visibility) -> Vec<Node> {
     let mut rays: Vec<Ray> = Vec::new();
     let mut nodes = Vec::new();
     let mut poll = Poll::new();
-    for p in points {
+    let mut start = 0;
+    while start < vertices.len() {
+        let p = vertices[start].0;
+        // The run of entries equal to `p` (`==`, as a dedup would merge them), one per owner.
+        let end = start + vertices[start..].iter().take_while(|v| v.0 == p).count();
+        let owners = &vertices[start..end];
+        start = end;
         if poll.stop() {
             break;
         }
@@ -57,7 +59,10 @@ pub fn convex_nodes(world: &World, vis: &mut Visibility) -> Vec<Node> {
         active.retain(|&k| boxes[k].1.x > p.x);
         let inside = active.iter().any(|&k| {
             let (lo, hi) = boxes[k];
-            p.y > lo.y && p.y < hi.y && world.obstacles()[k].locate(p) == Location::Inside
+            p.y > lo.y
+                && p.y < hi.y
+                && !owners.iter().any(|v| v.1 == k as u32)
+                && world.obstacles()[k].locate(p) == Location::Inside
         });
         if inside {
             continue;
@@ -68,4 +73,64 @@ pub fn convex_nodes(world: &World, vis: &mut Visibility) -> Vec<Node> {
         }
     }
     nodes
+}
+
+/// Every vertex of `world`'s obstacles in the closed workspace with the index of its obstacle,
+/// sorted by `f64::total_cmp` of `x`, then of `y`, then by obstacle. The sort runs on integer
+/// keys that order like `total_cmp` (its own bit transform), much cheaper than comparing floats.
+fn sorted_vertices(world: &World) -> Vec<(Point, u32)> {
+    let mut keys: Vec<(i64, i64, u32)> = world
+        .obstacles()
+        .iter()
+        .enumerate()
+        .flat_map(|(k, ob)| ob.rings().flat_map(move |r| r.iter().map(move |&p| (p, k))))
+        .filter(|&(p, _)| world.in_workspace(p))
+        .map(|(p, k)| (total_key(p.x), total_key(p.y), k as u32))
+        .collect();
+    keys.sort_unstable();
+    keys.dedup();
+    keys.into_iter()
+        .map(|(x, y, k)| (Point::new(from_total_key(x), from_total_key(y)), k))
+        .collect()
+}
+
+/// An integer that orders like `f64::total_cmp` (the transform `total_cmp` itself applies:
+/// negative values get their magnitude bits flipped).
+fn total_key(v: f64) -> i64 {
+    let bits = v.to_bits() as i64;
+    bits ^ (((bits >> 63) as u64) >> 1) as i64
+}
+
+/// The value whose [`total_key`] is `key` (the transform is its own inverse).
+fn from_total_key(key: i64) -> f64 {
+    f64::from_bits((key ^ (((key >> 63) as u64) >> 1) as i64) as u64)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn total_key_orders_like_total_cmp_and_inverts() {
+        let vals = [
+            f64::NEG_INFINITY,
+            -1e300,
+            -2.5,
+            -f64::MIN_POSITIVE,
+            -1e-320,
+            -0.0,
+            0.0,
+            1e-320,
+            1.0,
+            1.0 + f64::EPSILON,
+            7e200,
+            f64::INFINITY,
+        ];
+        for &a in &vals {
+            assert_eq!(from_total_key(total_key(a)).to_bits(), a.to_bits());
+            for &b in &vals {
+                assert_eq!(total_key(a).cmp(&total_key(b)), a.total_cmp(&b), "{a} {b}");
+            }
+        }
+    }
 }
