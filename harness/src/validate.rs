@@ -81,7 +81,8 @@ pub enum Checked {
 pub struct Validator<'w> {
     world: &'w World,
     outlines: Arc<Vec<Polyline>>,
-    boxes: Arc<Vec<(Point, Point)>>,
+    /// The world's obstacle boxes ([`World::boxes`]).
+    boxes: &'w [(Point, Point)],
     /// The obstacle edges by place, shared by the validators of one world.
     index: Arc<EdgeIndex>,
     /// The candidates for the nearest obstacle by place, built on the first clearance asked
@@ -121,7 +122,6 @@ impl<'w> Validator<'w> {
     /// at [`tolerance_for`] that precision.
     pub fn with_precision(world: &'w World, precision: Precision) -> Self {
         let outlines = world.obstacles().iter().map(outline).collect();
-        let boxes = world.obstacles().iter().map(Obstacle::bbox).collect();
         let corner = Point::new(world.width(), world.height());
         let index = EdgeIndex::new(
             world.obstacles(),
@@ -132,7 +132,7 @@ impl<'w> Validator<'w> {
         Validator {
             world,
             outlines: Arc::new(outlines),
-            boxes: Arc::new(boxes),
+            boxes: world.boxes(),
             index: Arc::new(index),
             nearest: Arc::new(OnceLock::new()),
             tol: tolerance_for(world, precision),
@@ -151,7 +151,7 @@ impl<'w> Validator<'w> {
         Validator {
             world: self.world,
             outlines: self.outlines.clone(),
-            boxes: self.boxes.clone(),
+            boxes: self.boxes,
             index: self.index.clone(),
             nearest: self.nearest.clone(),
             tol: tolerance_for(self.world, precision),
@@ -441,7 +441,7 @@ impl<'w> Validator<'w> {
             let slack = 2.0 * tolerance_for(self.world, Precision::F64);
             NearestGrid::new(
                 &self.outlines,
-                &self.boxes,
+                self.boxes,
                 (Point::origin(), corner),
                 NEAREST_CELLS_PER_SIDE * self.world.cell_size(),
                 slack,

@@ -336,24 +336,13 @@ fn rings_cross(a: &[Point], b: &[Point]) -> bool {
             })
             .collect::<Vec<_>>()
     };
-    let (ea, eb) = (edges(a, ring_box(b)), edges(b, ring_box(a)));
+    let (ea, eb) = (edges(a, bbox_of(b)), edges(b, bbox_of(a)));
     ea.iter().any(|&(p, q)| {
         eb.iter().any(|&(r, s)| {
             segments_cross_properly(p, q, r, s)
                 || (on_segment(r, p, q) && on_segment(s, p, q))
                 || (on_segment(p, r, s) && on_segment(q, r, s))
         })
-    })
-}
-
-/// The bounding box `(min, max)` of a ring.
-fn ring_box(r: &[Point]) -> (Point, Point) {
-    let first = (r[0], r[0]);
-    r.iter().fold(first, |(lo, hi), p| {
-        (
-            Point::new(lo.x.min(p.x), lo.y.min(p.y)),
-            Point::new(hi.x.max(p.x), hi.y.max(p.y)),
-        )
     })
 }
 

@@ -230,18 +230,21 @@ impl World {
         p.x >= 0.0 && p.x <= self.width && p.y >= 0.0 && p.y <= self.height
     }
 
+    /// Each obstacle's bounding box `(min, max)`, in the order of [`World::obstacles`].
+    pub fn boxes(&self) -> &[(Point, Point)] {
+        &self.boxes
+    }
+
     /// The index of the first obstacle whose interior strictly contains `p`, if any. An
     /// interior point lies strictly inside the obstacle's bounding box, so only the obstacles
-    /// whose boxes hold `p` so are located.
+    /// whose boxes hold `p` so are located; the box test has no short-circuit branches, as it
+    /// is rarely true and unpredictable.
     pub fn obstacle_containing(&self, p: Point) -> Option<usize> {
         self.obstacles
             .iter()
             .zip(&self.boxes)
             .position(|(ob, (lo, hi))| {
-                lo.x < p.x
-                    && p.x < hi.x
-                    && lo.y < p.y
-                    && p.y < hi.y
+                ((lo.x < p.x) & (p.x < hi.x) & (lo.y < p.y) & (p.y < hi.y))
                     && ob.locate(p) == Location::Inside
             })
     }

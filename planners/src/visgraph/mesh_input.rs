@@ -187,8 +187,7 @@ impl MeshInput {
                 (0..len).map(move |k| ((start + k) as u32, (start + (k + 1) % len) as u32))
             })
             .collect();
-        let boxes: Vec<(Point, Point)> = world.obstacles().iter().map(|o| o.bbox()).collect();
-        if any_crossing(&occ, &occ_edges, &ranges, &boxes) {
+        if any_crossing(&occ, &occ_edges, &ranges, world.boxes()) {
             return None;
         }
         occ.extend([(0.0, 0.0), (w, 0.0), (w, h), (0.0, h)].map(|(x, y)| Point::new(x, y)));

@@ -51,7 +51,7 @@ pub(crate) mod sectors;
 pub(crate) mod tea;
 pub(crate) mod visibility;
 
-use scenarios::{Point, World, math::Location};
+use scenarios::{Point, World};
 
 use crate::cancel;
 use crate::planner::{Counters, Outcome, Planner, Prepared, QueryResult};
@@ -81,7 +81,6 @@ impl Planner for VisGraph {
 #[derive(Debug, Clone)]
 pub struct VisGraphPrepared {
     world: World,
-    boxes: Vec<(Point, Point)>,
     vis: Visibility,
     graph: Graph,
     search: Search,
@@ -100,7 +99,6 @@ impl VisGraphPrepared {
         let search = Search::new(graph.nodes().len());
         VisGraphPrepared {
             world: world.clone(),
-            boxes: world.obstacles().iter().map(|o| o.bbox()).collect(),
             vis,
             graph,
             search,
@@ -134,7 +132,7 @@ impl Prepared for VisGraphPrepared {
             p.x.is_finite()
                 && p.y.is_finite()
                 && self.world.in_workspace(p)
-                && !inside_any(&self.world, &self.boxes, p)
+                && self.world.obstacle_containing(p).is_none()
         };
         if !free(start) || !free(goal) {
             return QueryResult {
@@ -153,15 +151,6 @@ impl Prepared for VisGraphPrepared {
             .run(&self.graph, &mut self.vis, start, goal, &mut counters);
         cancel::checked(QueryResult { outcome, counters })
     }
-}
-
-/// True when `p` lies in the open interior of an obstacle (`boxes` are their bounding boxes).
-fn inside_any(world: &World, boxes: &[(Point, Point)], p: Point) -> bool {
-    // The box test without short-circuit branches: it is rarely true and unpredictable.
-    boxes.iter().enumerate().any(|(k, (lo, hi))| {
-        ((p.x > lo.x) & (p.x < hi.x) & (p.y > lo.y) & (p.y < hi.y))
-            && world.obstacles()[k].locate(p) == Location::Inside
-    })
 }
 
 #[cfg(test)]

@@ -33,7 +33,7 @@ impl Node {
 /// locates it against the other obstacles whose box holds it strictly.
 pub fn convex_nodes(world: &World, vis: &mut Visibility) -> Vec<Node> {
     let vertices = sorted_vertices(world);
-    let boxes: Vec<(Point, Point)> = world.obstacles().iter().map(|o| o.bbox()).collect();
+    let boxes = world.boxes();
     // A sweep in x instead of testing every box per point: `active` holds exactly the boxes
     // with `lo.x < p.x < hi.x` (the points come in increasing x), the ones `inside_any` keeps.
     let mut by_left: Vec<usize> = (0..boxes.len()).collect();
