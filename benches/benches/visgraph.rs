@@ -4,7 +4,9 @@
 //! the frozen plain implementation (`visgraph-reference/...`), so one run gives the speed-up.
 //! `visgraph/overlapping` times `visgraph`'s prepare and one query on two worlds of overlapping
 //! obstacles: a warehouse-like map of 801 rectangles on 321 x 123 and fig14's densest map (100
-//! `mixed` obstacles on 100 x 100).
+//! `mixed` obstacles on 100 x 100); `prepare-expansion/...` and `prepare-pairwise/...` time each
+//! graph build on them (the warehouse's crossings are exact, so the mesh can describe it;
+//! fig14's are not, and its expansion build is the pairwise one).
 
 use std::hint::black_box;
 
@@ -12,6 +14,7 @@ use criterion::{BenchmarkId, Criterion, criterion_group, criterion_main};
 use std::time::Duration;
 
 use benches::visgraph_fixture::{fig14, fixture, warehouse};
+use planners::visgraph::{Build, VisGraphPrepared};
 use planners::{Planner, VisGraph};
 use visgraph_reference::ReferenceVisGraph;
 
@@ -52,6 +55,14 @@ fn overlapping(c: &mut Criterion) {
         g.bench_function(format!("prepare/{name}"), |b| {
             b.iter(|| black_box(VisGraph.prepare(black_box(&world))))
         });
+        for (label, build) in [
+            ("expansion", Build::Expansion),
+            ("pairwise", Build::Pairwise),
+        ] {
+            g.bench_function(format!("prepare-{label}/{name}"), |b| {
+                b.iter(|| black_box(VisGraphPrepared::with_build(black_box(&world), build)))
+            });
+        }
         let mut prepared = VisGraph.prepare(&world);
         let mut k = 0;
         g.bench_function(format!("query/{name}"), |b| {

@@ -11,11 +11,16 @@
 //! is decided by one point-in-obstacle test.
 //!
 //! The mesh is only built when it describes the world exactly: every obstacle vertex lies in
-//! the closed workspace (so the triangulation's hull is the workspace rectangle) and no two
-//! obstacle edges cross properly (decided exactly, before triangulating). Edges that touch, run
-//! along each other or pass through another vertex are split at the shared points (the mesh
-//! then says [`Mesh::split`]); nested obstacles are fine. Otherwise [`Mesh::new`] returns `None`
-//! and `visgraph` builds its graph pairwise.
+//! the closed workspace (so the triangulation's hull is the workspace rectangle), and no two
+//! obstacle edges cross properly ([`Mesh::new`], decided exactly before triangulating) or
+//! every proper crossing has a point with exact `f64` coordinates, where both edges are cut
+//! ([`Mesh::cutting_crossings`]: the crossings of axis-parallel edges, as on warehouse-like
+//! maps, always have one; a crossing point is a new vertex, a reflex corner of the material,
+//! and the parts of edges inside other obstacles are constraints between material triangles).
+//! Edges that touch, run along each other or pass through another vertex are split at the
+//! shared points; the mesh then says [`Mesh::split`], as it does when crossings were cut.
+//! Nested obstacles are fine. Otherwise both return `None` and `visgraph` builds its graph
+//! pairwise.
 
 use scenarios::{Point, World};
 
@@ -42,8 +47,8 @@ pub struct Mesh {
     pub points: Vec<Point>,
     /// The obstacle rings through each vertex.
     pub corners_of: Vec<RingCorner>,
-    /// True when some obstacle edge passes through another vertex (the triangulation split
-    /// it there).
+    /// True when some obstacle edge passes through another vertex or crosses another edge (the
+    /// triangulation split it there).
     pub split: bool,
     /// Triangle `t`'s vertices, counter-clockwise.
     pub tris: Vec<[u32; 3]>,
@@ -69,7 +74,17 @@ impl Mesh {
     /// it exactly (an obstacle vertex outside the workspace, crossing or overlapping obstacle
     /// edges, coordinates the triangulation rejects).
     pub fn new(world: &World) -> Option<Mesh> {
-        let input = MeshInput::new(world)?;
+        Self::build(world, false)
+    }
+
+    /// [`Mesh::new`], but edges that cross properly are cut at their crossing point when it
+    /// has exact `f64` coordinates (`None` when one has not).
+    pub fn cutting_crossings(world: &World) -> Option<Mesh> {
+        Self::build(world, true)
+    }
+
+    fn build(world: &World, cut: bool) -> Option<Mesh> {
+        let input = MeshInput::new(world, cut)?;
         let (w, h) = (world.width(), world.height());
         let corner = |x: f64, y: f64| index_of(&input.points, Point::new(x, y));
         let corners = [
@@ -127,7 +142,7 @@ impl Mesh {
         let mesh = Mesh {
             points: input.points,
             corners_of: input.corners,
-            split: cdt.split,
+            split: cdt.split || input.split,
             tris,
             across,
             nbr,
@@ -299,5 +314,37 @@ mod tests {
             Obstacle::rectangle(5., 5., 8., 8.).unwrap(),
         ]);
         assert!(Mesh::new(&touching).is_some());
+    }
+
+    /// Two overlapping squares: their edges cross at (6, 4) and (4, 6), where both are cut;
+    /// the material is the union (28 square units), the two crossing points are vertices, and
+    /// a diagonal crossing with no exact point is refused.
+    #[test]
+    fn crossings_with_exact_points_are_cut_and_the_union_is_material() {
+        let overlap = world(vec![
+            Obstacle::rectangle(2., 2., 6., 6.).unwrap(),
+            Obstacle::rectangle(4., 4., 8., 8.).unwrap(),
+        ]);
+        let m = Mesh::cutting_crossings(&overlap).expect("axis-parallel crossings are exact");
+        assert!(m.split);
+        assert!(m.vertex_at(Point::new(6., 4.)).is_some());
+        assert!(m.vertex_at(Point::new(4., 6.)).is_some());
+        let material: f64 = (1..m.tris.len())
+            .filter(|&t| !m.free[t])
+            .map(|t| {
+                let [a, b, c] = m.tris[t].map(|v| m.points[v as usize]);
+                (b - a).perp(&(c - a)) / 2.0
+            })
+            .sum();
+        assert_eq!(material, 28.0);
+        let p = Point::new;
+        let skew = world(vec![
+            Obstacle::rectangle(2., 2., 6., 6.).unwrap(),
+            Obstacle::new(vec![p(5., 1.), p(9., 2.), p(8., 5.)]).unwrap(),
+        ]);
+        assert!(
+            Mesh::cutting_crossings(&skew).is_none(),
+            "(6, 7/3) has no f64 pair"
+        );
     }
 }

@@ -29,90 +29,138 @@ pub struct MeshInput {
     pub directed: Vec<(u32, u32)>,
     /// Where each vertex's edges start in `directed`.
     starts: Vec<u32>,
-    /// The ring positions at each vertex.
+    /// The ring positions at each vertex (none at a crossing point).
     pub corners: Vec<RingCorner>,
+    /// True when two obstacle edges cross: each is then cut at the crossing point, a vertex of
+    /// its own.
+    pub split: bool,
 }
 
-/// True when two of the `edges` (vertex pairs into `points`) cross properly, by exact
-/// orientation signs. `ranges[k]` are obstacle `k`'s edges and `boxes[k]` its bounding box:
-/// the edges of one obstacle cannot cross (its rings are simple and nested), so only pairs of
-/// obstacles whose boxes overlap are compared (a sweep in x over the boxes), and edges sharing
-/// a vertex (the same coordinate bits, the vertices the input merges) are skipped.
-fn any_crossing(
+/// The proper crossings of the `edges` (vertex pairs into `points`), decided by exact
+/// orientation signs, as pairs of edge indices; only the first one found when `first_only`. `ranges[k]` are obstacle `k`'s edges and
+/// `boxes[k]` its bounding box: the edges of one obstacle cannot cross (its rings are simple
+/// and nested), so only pairs of obstacles whose boxes overlap are compared (a sweep in x over
+/// the boxes), and edges sharing a vertex (the same coordinate bits, the vertices the input
+/// merges) are skipped.
+fn crossings(
     points: &[Point],
     edges: &[(u32, u32)],
     ranges: &[(usize, usize)],
     boxes: &[(Point, Point)],
-) -> bool {
+    first_only: bool,
+) -> Vec<(usize, usize)> {
     let mut by_x: Vec<usize> = (0..boxes.len()).collect();
     by_x.sort_unstable_by(|&i, &j| boxes[i].0.x.total_cmp(&boxes[j].0.x));
     let mut active: Vec<usize> = Vec::new();
+    let mut found = Vec::new();
     for &i in &by_x {
         let (lo, hi) = boxes[i];
         active.retain(|&j| boxes[j].1.x >= lo.x);
         for &j in &active {
             let (lo2, hi2) = boxes[j];
-            if hi.y >= lo2.y
-                && hi2.y >= lo.y
-                && edges_cross(points, edges, ranges[i], ranges[j], (boxes[i], boxes[j]))
-            {
-                return true;
+            if hi.y >= lo2.y && hi2.y >= lo.y {
+                let pair = (ranges[i], ranges[j]);
+                edges_cross(points, edges, pair, (boxes[i], boxes[j]), &mut found);
+                if first_only && !found.is_empty() {
+                    return found;
+                }
             }
         }
         active.push(i);
     }
-    false
+    found
 }
 
-/// True when an edge of `first` crosses an edge of `second` properly (ranges into `edges`;
-/// `boxes` the two obstacles' boxes). An edge can meet the other obstacle only within its box,
-/// so each side's edges outside the other's box are left out first: a big obstacle holding
-/// many small ones in its holes is then not compared edge by edge with each of them.
+/// Appends to `found` the pairs `(e, f)` of an edge of `first` and an edge of `second` that
+/// cross properly (ranges into `edges`; `boxes` the two obstacles' boxes). An edge can meet
+/// the other obstacle only within its box, so each side's edges outside the other's box are
+/// left out first: a big obstacle holding many small ones in its holes is then not compared
+/// edge by edge with each of them.
 fn edges_cross(
     points: &[Point],
     edges: &[(u32, u32)],
-    first: (usize, usize),
-    second: (usize, usize),
+    (first, second): ((usize, usize), (usize, usize)),
     (first_box, second_box): ((Point, Point), (Point, Point)),
-) -> bool {
+    found: &mut Vec<(usize, usize)>,
+) {
     let p = |v: u32| points[v as usize];
     let same =
         |u: Point, v: Point| u.x.to_bits() == v.x.to_bits() && u.y.to_bits() == v.y.to_bits();
     let within = |(lo, hi): (Point, Point)| {
-        move |&&(a, b): &&(u32, u32)| {
-            let (pa, pb) = (p(a), p(b));
+        move |&e: &usize| {
+            let (pa, pb) = (p(edges[e].0), p(edges[e].1));
             pa.x.max(pb.x) >= lo.x
                 && pa.x.min(pb.x) <= hi.x
                 && pa.y.max(pb.y) >= lo.y
                 && pa.y.min(pb.y) <= hi.y
         }
     };
-    let near_second: Vec<_> = edges[first.0..first.1]
-        .iter()
-        .filter(within(second_box))
-        .collect();
+    let near_second: Vec<usize> = (first.0..first.1).filter(within(second_box)).collect();
     if near_second.is_empty() {
-        return false;
+        return;
     }
-    let near_first: Vec<_> = edges[second.0..second.1]
-        .iter()
-        .filter(within(first_box))
-        .collect();
-    near_second.iter().any(|&&(a, b)| {
-        near_first.iter().any(|&&(c, d)| {
-            let (pa, pb, pc, pd) = (p(a), p(b), p(c), p(d));
+    let near_first: Vec<usize> = (second.0..second.1).filter(within(first_box)).collect();
+    for &e in &near_second {
+        for &f in &near_first {
+            let (pa, pb) = (p(edges[e].0), p(edges[e].1));
+            let (pc, pd) = (p(edges[f].0), p(edges[f].1));
             // Edges with disjoint boxes cannot meet.
             let apart = |u: f64, v: f64, w: f64, z: f64| u.max(v) < w.min(z) || w.max(z) < u.min(v);
             if apart(pa.x, pb.x, pc.x, pd.x) || apart(pa.y, pb.y, pc.y, pd.y) {
-                return false;
+                continue;
             }
             if same(pa, pc) || same(pa, pd) || same(pb, pc) || same(pb, pd) {
-                return false;
+                continue;
             }
-            exact_orient(pa, pb, pc) * exact_orient(pa, pb, pd) < 0.0
+            if exact_orient(pa, pb, pc) * exact_orient(pa, pb, pd) < 0.0
                 && exact_orient(pc, pd, pa) * exact_orient(pc, pd, pb) < 0.0
-        })
-    })
+            {
+                found.push((e, f));
+            }
+        }
+    }
+}
+
+/// The point where the segments `a b` and `c d` (crossing properly) meet, when a pair of
+/// `f64` coordinates lies exactly on both lines (exact orientation signs); `None` otherwise.
+/// An axis-parallel segment gives its constant coordinate exactly, which is what makes the
+/// crossings of axis-parallel edges (warehouse shelves, grid maps) exact.
+fn crossing_point(a: Point, b: Point, c: Point, d: Point) -> Option<Point> {
+    let along = |p: Point, q: Point, x: Option<f64>, y: Option<f64>| {
+        // The point of line `p q` at the given `x` (or `y`).
+        match (x, y) {
+            (Some(x), _) => Point::new(x, p.y + (x - p.x) * (q.y - p.y) / (q.x - p.x)),
+            (_, Some(y)) => Point::new(p.x + (y - p.y) * (q.x - p.x) / (q.y - p.y), y),
+            _ => p,
+        }
+    };
+    let fixed = |p: Point, q: Point| ((p.x == q.x).then_some(p.x), (p.y == q.y).then_some(p.y));
+    let ((ex, ey), (fx, fy)) = (fixed(a, b), fixed(c, d));
+    let x = match (ex.or(fx), ey.or(fy)) {
+        (Some(x), Some(y)) => Point::new(x, y),
+        (Some(x), None) => along(
+            if ex.is_some() { c } else { a },
+            if ex.is_some() { d } else { b },
+            Some(x),
+            None,
+        ),
+        (None, Some(y)) => along(
+            if ey.is_some() { c } else { a },
+            if ey.is_some() { d } else { b },
+            None,
+            Some(y),
+        ),
+        (None, None) => {
+            let (r, s) = (b - a, d - c);
+            let t = (c - a).perp(&s) / r.perp(&s);
+            a + r * t
+        }
+    };
+    (x.x.is_finite()
+        && x.y.is_finite()
+        && exact_orient(a, b, x) == 0.0
+        && exact_orient(c, d, x) == 0.0)
+        .then_some(x)
 }
 
 /// The exact sign of `orient(a, b, c)` (adaptive arithmetic).
@@ -161,8 +209,10 @@ fn key(v: f64) -> u64 {
 
 impl MeshInput {
     /// The input of `world`, or `None` when an obstacle vertex lies outside the workspace or
-    /// two obstacle edges cross (decided exactly).
-    pub fn new(world: &World) -> Option<MeshInput> {
+    /// two obstacle edges cross (decided exactly) and either `cut` is false or their crossing
+    /// point has no exact `f64` coordinates ([`crossing_point`]). With `cut`, each crossing
+    /// edge is cut at its exact crossing points.
+    pub fn new(world: &World, cut: bool) -> Option<MeshInput> {
         let (w, h) = (world.width(), world.height());
         let mut occ: Vec<Point> = Vec::new();
         let mut rings: Vec<(usize, usize)> = Vec::new();
@@ -180,16 +230,27 @@ impl MeshInput {
         if !occ.iter().all(|&p| world.in_workspace(p)) {
             return None;
         }
-        // Crossing edges are found on the vertex occurrences, before merging them, so a world
-        // the mesh cannot describe costs no sort.
+        // Crossings are found on the vertex occurrences, before merging them, so a world the
+        // mesh cannot describe costs no sort. Each becomes a vertex occurrence after the
+        // rings' and cuts both its edges (edge `e` starts at occurrence `e`).
         let occ_edges: Vec<(u32, u32)> = (rings.iter())
             .flat_map(|&(start, len)| {
                 (0..len).map(move |k| ((start + k) as u32, (start + (k + 1) % len) as u32))
             })
             .collect();
-        if any_crossing(&occ, &occ_edges, &ranges, world.boxes()) {
+        let crossed = crossings(&occ, &occ_edges, &ranges, world.boxes(), !cut);
+        if !cut && !crossed.is_empty() {
             return None;
         }
+        let mut cuts: Vec<(u32, u32)> = Vec::with_capacity(2 * crossed.len());
+        for &(e, f) in &crossed {
+            let ((a, b), (c, d)) = (occ_edges[e], occ_edges[f]);
+            let at = |v: u32| occ[v as usize];
+            let x = crossing_point(at(a), at(b), at(c), at(d))?;
+            cuts.extend([(e as u32, occ.len() as u32), (f as u32, occ.len() as u32)]);
+            occ.push(x);
+        }
+        cuts.sort_unstable();
         occ.extend([(0.0, 0.0), (w, 0.0), (w, h), (0.0, h)].map(|(x, y)| Point::new(x, y)));
         let mut order: Vec<(u64, u64, u32)> = occ
             .iter()
@@ -205,15 +266,38 @@ impl MeshInput {
             }
             id[o as usize] = points.len() as u32 - 1;
         }
-        let mut edges = Vec::with_capacity(occ.len());
+        let mut edges = Vec::with_capacity(occ.len() + cuts.len());
         let mut corners = vec![RingCorner::default(); points.len()];
+        let mut on_edge = Vec::new();
         for &(start, len) in &rings {
             for k in 0..len {
-                let c = &mut corners[id[start + k] as usize];
+                let (a, b) = (start + k, start + (k + 1) % len);
+                let c = &mut corners[id[a] as usize];
                 c.rings = c.rings.saturating_add(1);
                 c.prev = occ[start + (k + len - 1) % len];
-                c.next = occ[start + (k + 1) % len];
-                edges.push((id[start + k], id[start + (k + 1) % len]));
+                c.next = occ[b];
+                // The edge's pieces between its crossings, in order from `a` to `b`.
+                let from = cuts.partition_point(|&(e, _)| (e as usize) < a);
+                let to = cuts.partition_point(|&(e, _)| (e as usize) <= a);
+                on_edge.clear();
+                on_edge.extend(cuts[from..to].iter().map(|&(_, o)| o));
+                let dir = occ[b] - occ[a];
+                let along = |o: &u32| {
+                    let q = occ[*o as usize];
+                    if dir.x != 0.0 {
+                        q.x * dir.x.signum()
+                    } else {
+                        q.y * dir.y.signum()
+                    }
+                };
+                on_edge.sort_unstable_by(|u, v| along(u).total_cmp(&along(v)));
+                let mut last = id[a];
+                for &o in on_edge.iter().chain([b as u32].iter()) {
+                    if id[o as usize] != last {
+                        edges.push((last, id[o as usize]));
+                        last = id[o as usize];
+                    }
+                }
             }
         }
         let (starts, directed) = group_by_first(points.len(), edges.iter().copied());
@@ -233,6 +317,7 @@ impl MeshInput {
             directed,
             starts,
             corners,
+            split: !crossed.is_empty(),
         })
     }
 
@@ -267,7 +352,7 @@ mod tests {
             let mut p = GenParams::new(fam, 30, 3);
             p.queries = 0;
             let Ok(sc) = generate(&p) else { continue };
-            let Some(input) = MeshInput::new(&sc.world) else {
+            let Some(input) = MeshInput::new(&sc.world, false) else {
                 continue;
             };
             let mut want: Vec<[usize; 2]> = input
@@ -301,7 +386,7 @@ mod tests {
             ],
         )
         .unwrap();
-        let input = MeshInput::new(&world).unwrap();
+        let input = MeshInput::new(&world, false).unwrap();
         assert_eq!(input.points.len(), 7 + 4);
         assert!(
             input
@@ -345,7 +430,7 @@ mod tests {
         let meshes = |inner: Vec<Obstacle>| {
             let mut obstacles = vec![frame.clone()];
             obstacles.extend(inner);
-            MeshInput::new(&World::new(20.0, 20.0, 1.0, obstacles).unwrap()).is_some()
+            MeshInput::new(&World::new(20.0, 20.0, 1.0, obstacles).unwrap(), false).is_some()
         };
         let square = |x: f64, y: f64| Obstacle::rectangle(x, y, x + 2., y + 2.).unwrap();
         assert!(meshes(vec![square(6., 6.), square(10., 10.)]));

@@ -14,7 +14,11 @@
 //! - The graph between vertex nodes is built once in `prepare`. When the world's obstacles lie
 //!   in the workspace without crossing, it is triangulated ([`crate::visgraph::mesh`]) and each
 //!   node's visible vertices are swept through the triangles ([`crate::visgraph::tea`],
-//!   triangular expansion: work in proportion to what a node sees). Otherwise the pairwise
+//!   triangular expansion: work in proportion to what a node sees; the exact checks of
+//!   vertices near a cone's boundary share the pairwise build's passage memo). The mesh can
+//!   also describe overlapping obstacles whose crossings have exact points, cutting the edges
+//!   there ([`Build::Expansion`]), but on such fields the pairwise build measured faster, so
+//!   `prepare` ([`Build::Auto`]) keeps it for them. Otherwise the pairwise
 //!   build of [`crate::visgraph::build`] runs: all pairs, culled by a vectorised bitangent test,
 //!   visited in angular order per node with caches of recent blocking edges tried before the
 //!   segment predicate of [`crate::visgraph::visibility`] (its fast path for bitangent node ends;
@@ -77,6 +81,21 @@ impl Planner for VisGraph {
     }
 }
 
+/// Which graph build [`VisGraphPrepared::with_build`] runs; every one gives the same graph.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Build {
+    /// The planner's own choice: triangular expansion when no two obstacle edges cross,
+    /// pairwise otherwise (on overlapping fields the pairwise build measured faster: see
+    /// docs/design.md, "Baselines").
+    #[default]
+    Auto,
+    /// Triangular expansion wherever the mesh can describe the world, crossings with exact
+    /// points cut ([`Mesh::cutting_crossings`]); pairwise elsewhere.
+    Expansion,
+    /// Pairwise on every world.
+    Pairwise,
+}
+
 /// The visibility graph of one world, ready for queries.
 #[derive(Debug, Clone)]
 pub struct VisGraphPrepared {
@@ -89,8 +108,17 @@ pub struct VisGraphPrepared {
 impl VisGraphPrepared {
     /// Builds the node set and the bitangent visibility graph of `world`.
     pub fn new(world: &World) -> Self {
+        Self::with_build(world, Build::Auto)
+    }
+
+    /// [`VisGraphPrepared::new`] through the graph build `build`.
+    pub fn with_build(world: &World, build: Build) -> Self {
         let mut vis = Visibility::new(world);
-        let mesh = Mesh::new(world);
+        let mesh = match build {
+            Build::Auto => Mesh::new(world),
+            Build::Expansion => Mesh::cutting_crossings(world),
+            Build::Pairwise => None,
+        };
         let nodes = match &mesh {
             Some(mesh) if !mesh.split => mesh_nodes(world, mesh, &mut vis),
             _ => convex_nodes(world, &mut vis),

@@ -491,12 +491,16 @@ fn expand_all(nodes: &[Node], mesh: &Mesh, vis: &mut Visibility) -> Option<Found
     // Sort keys: the sector of the direction, then the node index.
     let mut row: Vec<u64> = Vec::new();
     let mut sectors = Vec::new();
+    // The exact checks of unsure vertices remember passage verdicts along axes, as the
+    // pairwise build's do (rows of collinear shelf edges repeat them).
+    vis.record_passages(true);
     for (i, node) in nodes.iter().enumerate() {
         if cancel::requested() {
             break;
         }
         edge_sectors(node, &mut sectors);
         if !x.run(vertex_of[i], &sectors, limit) {
+            vis.record_passages(false);
             return None;
         }
         row.clear();
@@ -520,6 +524,7 @@ fn expand_all(nodes: &[Node], mesh: &Mesh, vis: &mut Visibility) -> Option<Found
         higher.extend(row.iter().map(|&key| key as u32));
         starts.push(higher.len() as u32);
     }
+    vis.record_passages(false);
     starts.resize(nodes.len() + 1, higher.len() as u32);
     Some(Found { starts, higher })
 }

@@ -1,7 +1,8 @@
 //! The triangular-expansion build (`visgraph_tea`) against the pairwise build
-//! (`visgraph_build`): the same nodes and the same graph rows, neighbour for neighbour and bit for bit, on seeded
-//! rectangle worlds (float and integer-snapped, touching), the peers' separated rectangles,
-//! every generator family and small degenerate integer worlds.
+//! (`visgraph_build`): the same nodes and the same graph rows, neighbour for neighbour and bit
+//! for bit, on seeded rectangle worlds (float and integer-snapped, touching), the peers'
+//! separated rectangles, every generator family, small degenerate integer worlds and
+//! overlapping fields, whose crossing edges the mesh cuts where the crossing point is exact.
 
 use planners::reference_support::Mesh;
 use planners::reference_support::Visibility;
@@ -12,14 +13,16 @@ use proptest::prelude::*;
 use scenarios::World;
 use scenarios::generators::{Family, GenParams, generate};
 
+use super::overlapping::warehouse;
 use super::reference::{obstacle, rectangles};
 
-/// `Ok(true)` when the triangular expansion ran and gave the pairwise build's rows,
-/// `Ok(false)` when the world needs the pairwise build, `Err` on any difference.
+/// `Ok(true)` when the triangular expansion ran (on the mesh with its exact crossings cut) and
+/// gave the pairwise build's rows, `Ok(false)` when the world needs the pairwise build, `Err`
+/// on any difference.
 pub fn same_rows(world: &World) -> Result<bool, String> {
     let mut vis = Visibility::new(world);
     let nodes = convex_nodes(world, &mut vis);
-    let Some(mesh) = Mesh::new(world) else {
+    let Some(mesh) = Mesh::cutting_crossings(world) else {
         return Ok(false);
     };
     if !mesh.split {
@@ -172,6 +175,51 @@ fn prepared_rows_on_the_peers_maps_are_the_pairwise_rows() {
         for k in 0..nodes.len() {
             let want = &rows.1[rows.0[k] as usize..rows.0[k + 1] as usize];
             assert_eq!(prepared.neighbours(k), want, "seed {seed}: row {k}");
+        }
+    }
+}
+
+/// Overlapping fields whose crossings are all exact (axis-parallel rectangles: warehouse-like
+/// shelf blocks, the `rectangles` family, integer rectangles): meshed with their crossings cut,
+/// with the pairwise build's rows; and the planner's expansion build gives the pairwise graph.
+#[test]
+fn overlapping_rectangle_fields_are_meshed_with_the_pairwise_rows() {
+    use planners::visgraph::{Build, VisGraphPrepared};
+    let mut worlds = vec![warehouse(4, 6), warehouse(10, 20)];
+    for (count, seed) in [(40, 1), (100, 2), (100, 3)] {
+        let mut p = GenParams::new(Family::Rectangles, count, seed);
+        p.queries = 0;
+        worlds.push(generate(&p).expect("rectangles").world);
+    }
+    for seed in 0..4u64 {
+        // Integer rectangles on 60 x 60, overlapping freely.
+        let mut st = seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1;
+        let mut r = |n: u64| {
+            st ^= st << 13;
+            st ^= st >> 7;
+            st ^= st << 17;
+            (st % n) as f64
+        };
+        let obstacles = (0..50)
+            .map(|_| {
+                let (x, y) = (r(55), r(55));
+                scenarios::Obstacle::rectangle(x, y, x + 1. + r(5), y + 1. + r(5)).unwrap()
+            })
+            .collect();
+        worlds.push(World::new(60.0, 60.0, 1.0, obstacles).unwrap());
+    }
+    for (k, world) in worlds.iter().enumerate() {
+        assert!(Mesh::new(world).is_none(), "world {k} has no crossing");
+        assert_eq!(same_rows(world), Ok(true), "world {k}");
+        let fast = VisGraphPrepared::with_build(world, Build::Expansion);
+        let plain = VisGraphPrepared::with_build(world, Build::Pairwise);
+        assert_eq!(fast.nodes(), plain.nodes(), "world {k}");
+        for n in 0..plain.nodes().len() {
+            assert_eq!(
+                fast.neighbours(n),
+                plain.neighbours(n),
+                "world {k}: row {n}"
+            );
         }
     }
 }
