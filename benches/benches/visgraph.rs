@@ -5,8 +5,8 @@
 //! `visgraph/overlapping` times `visgraph`'s prepare and one query on two worlds of overlapping
 //! obstacles: a warehouse-like map of 801 rectangles on 321 x 123 and fig14's densest map (100
 //! `mixed` obstacles on 100 x 100); `prepare-expansion/...` and `prepare-pairwise/...` time each
-//! graph build on them (the warehouse's crossings are exact, so the mesh can describe it;
-//! fig14's are not, and its expansion build is the pairwise one).
+//! graph build on them (the mesh cuts their crossing edges: at exact points on the warehouse,
+//! mostly at rounded ones on fig14).
 
 use std::hint::black_box;
 

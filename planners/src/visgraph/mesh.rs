@@ -10,13 +10,18 @@
 //! when one of its triangles lies left of an obstacle edge (inside that obstacle); any other
 //! is decided by one point-in-obstacle test.
 //!
-//! The mesh is only built when it describes the world exactly: every obstacle vertex lies in
-//! the closed workspace (so the triangulation's hull is the workspace rectangle), and no two
-//! obstacle edges cross properly ([`Mesh::new`], decided exactly before triangulating) or
-//! every proper crossing has a point with exact `f64` coordinates, where both edges are cut
-//! ([`Mesh::cutting_crossings`]: the crossings of axis-parallel edges, as on warehouse-like
-//! maps, always have one; a crossing point is a new vertex, a reflex corner of the material,
-//! and the parts of edges inside other obstacles are constraints between material triangles).
+//! The mesh is only built when every obstacle vertex lies in the closed workspace (so the
+//! triangulation's hull is the workspace rectangle). [`Mesh::new`] describes the world exactly
+//! and refuses one where two obstacle edges cross properly (decided exactly, before
+//! triangulating). [`Mesh::cutting_crossings`] cuts both edges at each proper crossing, a new
+//! vertex (a reflex corner of the material; the parts of edges inside other obstacles become
+//! constraints between material triangles): at the exact point when a pair of `f64`
+//! coordinates is one (always so for axis-parallel edges, as on warehouse-like maps), else at
+//! the rounded point, which moves the material boundary by up to a bounded slack
+//! ([`crate::visgraph::mesh_input`]). It refuses a world where another vertex lies so near a
+//! rounded point that the slack, seen from that vertex, is not far below the expansion's
+//! angular margin: then every sight line the rounding could misjudge passes within the margin
+//! of a cone boundary, and the expansion checks it exactly ([`crate::visgraph::tea`]).
 //! Edges that touch, run along each other or pass through another vertex are split at the
 //! shared points; the mesh then says [`Mesh::split`], as it does when crossings were cut.
 //! Nested obstacles are fine. Otherwise both return `None` and `visgraph` builds its graph
@@ -77,8 +82,8 @@ impl Mesh {
         Self::build(world, false)
     }
 
-    /// [`Mesh::new`], but edges that cross properly are cut at their crossing point when it
-    /// has exact `f64` coordinates (`None` when one has not).
+    /// [`Mesh::new`], but edges that cross properly are cut at their crossing point, exact or
+    /// rounded (`None` when another vertex lies near a rounded one, see the module doc).
     pub fn cutting_crossings(world: &World) -> Option<Mesh> {
         Self::build(world, true)
     }
@@ -317,10 +322,11 @@ mod tests {
     }
 
     /// Two overlapping squares: their edges cross at (6, 4) and (4, 6), where both are cut;
-    /// the material is the union (28 square units), the two crossing points are vertices, and
-    /// a diagonal crossing with no exact point is refused.
+    /// the material is the union (28 square units) and the two crossing points are vertices.
+    /// A crossing with no exact point is cut at its rounded point, unless another vertex lies
+    /// near it.
     #[test]
-    fn crossings_with_exact_points_are_cut_and_the_union_is_material() {
+    fn crossings_are_cut_and_the_union_is_material() {
         let overlap = world(vec![
             Obstacle::rectangle(2., 2., 6., 6.).unwrap(),
             Obstacle::rectangle(4., 4., 8., 8.).unwrap(),
@@ -338,13 +344,21 @@ mod tests {
             .sum();
         assert_eq!(material, 28.0);
         let p = Point::new;
-        let skew = world(vec![
-            Obstacle::rectangle(2., 2., 6., 6.).unwrap(),
-            Obstacle::new(vec![p(5., 1.), p(9., 2.), p(8., 5.)]).unwrap(),
-        ]);
+        let skew = |extra: Vec<Obstacle>| {
+            let mut obstacles = vec![
+                Obstacle::rectangle(2., 2., 6., 6.).unwrap(),
+                Obstacle::new(vec![p(5., 1.), p(9., 2.), p(8., 5.)]).unwrap(),
+            ];
+            obstacles.extend(extra);
+            world(obstacles)
+        };
+        let m = Mesh::cutting_crossings(&skew(vec![])).expect("a rounded crossing at (6, 7/3)");
         assert!(
-            Mesh::cutting_crossings(&skew).is_none(),
-            "(6, 7/3) has no f64 pair"
+            m.points
+                .iter()
+                .any(|q| q.x == 6.0 && (q.y - 7.0 / 3.0).abs() < 1e-12)
         );
+        let near = Obstacle::new(vec![p(6.5, 9.), p(6.000001, 2.3333334), p(7.5, 9.)]).unwrap();
+        assert!(Mesh::cutting_crossings(&skew(vec![near])).is_none());
     }
 }

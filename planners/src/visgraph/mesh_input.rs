@@ -1,15 +1,22 @@
 //! The input of the free-space triangulation ([`crate::visgraph::mesh`]): the distinct obstacle
-//! vertices and workspace corners sorted by `(x, y)`, the obstacle edges as constraints between
-//! them, and the directed obstacle edges (interior on the left) that tell material triangles
-//! from free ones.
+//! vertices, crossing points and workspace corners sorted by `(x, y)`, the obstacle edges (cut
+//! at their crossings) as constraints between them, and the directed obstacle edges (interior
+//! on the left) that tell material triangles from free ones.
+//!
+//! A crossing point without exact `f64` coordinates is rounded. Its slack (the bound of
+//! [`crossing_point`] on its distance from the true point) bounds how far the mesh's material
+//! boundary moves near it: the boundary pieces from it run to exact vertices, so they leave
+//! the true edges only in thin triangles whose short side joins the true and the rounded
+//! point, and a segment can cross such a triangle only through both of the true and rounded
+//! edges (blocked in either world) or by passing within the slack of the rounded point.
 
 use scenarios::{Point, World};
 
 /// Where the obstacle rings pass through one vertex.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct RingCorner {
-    /// How many ring positions lie at the vertex (`0` for a workspace corner that is no
-    /// obstacle vertex; saturates).
+    /// How many ring positions lie at the vertex (`0` for a workspace corner or a crossing
+    /// point that is no obstacle vertex; saturates).
     pub rings: u8,
     /// The previous vertex along the (last such) ring.
     pub prev: Point,
@@ -121,47 +128,60 @@ fn edges_cross(
     }
 }
 
-/// The point where the segments `a b` and `c d` (crossing properly) meet, when a pair of
-/// `f64` coordinates lies exactly on both lines (exact orientation signs); `None` otherwise.
-/// An axis-parallel segment gives its constant coordinate exactly, which is what makes the
-/// crossings of axis-parallel edges (warehouse shelves, grid maps) exact.
-fn crossing_point(a: Point, b: Point, c: Point, d: Point) -> Option<Point> {
-    let along = |p: Point, q: Point, x: Option<f64>, y: Option<f64>| {
-        // The point of line `p q` at the given `x` (or `y`).
-        match (x, y) {
-            (Some(x), _) => Point::new(x, p.y + (x - p.x) * (q.y - p.y) / (q.x - p.x)),
-            (_, Some(y)) => Point::new(p.x + (y - p.y) * (q.x - p.x) / (q.y - p.y), y),
-            _ => p,
-        }
+/// The point where the segments `a b` and `c d` (crossing properly) meet, with a bound of its
+/// distance from the true crossing: `0` when the pair of `f64` coordinates lies exactly on both
+/// lines (exact orientation signs), as an axis-parallel segment's constant coordinate makes it
+/// for the crossings of axis-parallel edges (warehouse shelves, grid maps). Otherwise the
+/// rounded intersection and `2 (d1 + d2) / sin(angle)` (`d1`, `d2` its distances from the two
+/// lines, the angle between them), padded. `None` when that point is not finite or lies
+/// outside either segment's box.
+fn crossing_point(a: Point, b: Point, c: Point, d: Point) -> Option<(Point, f64)> {
+    let (r, s) = (b - a, d - c);
+    let x = if r.x == 0.0 && s.y == 0.0 {
+        Point::new(a.x, c.y)
+    } else if r.y == 0.0 && s.x == 0.0 {
+        Point::new(c.x, a.y)
+    } else if r.x == 0.0 {
+        Point::new(a.x, c.y + (a.x - c.x) * s.y / s.x)
+    } else if r.y == 0.0 {
+        Point::new(c.x + (a.y - c.y) * s.x / s.y, a.y)
+    } else if s.x == 0.0 {
+        Point::new(c.x, a.y + (c.x - a.x) * r.y / r.x)
+    } else if s.y == 0.0 {
+        Point::new(a.x + (c.y - a.y) * r.x / r.y, c.y)
+    } else {
+        a + r * ((c - a).perp(&s) / r.perp(&s))
     };
-    let fixed = |p: Point, q: Point| ((p.x == q.x).then_some(p.x), (p.y == q.y).then_some(p.y));
-    let ((ex, ey), (fx, fy)) = (fixed(a, b), fixed(c, d));
-    let x = match (ex.or(fx), ey.or(fy)) {
-        (Some(x), Some(y)) => Point::new(x, y),
-        (Some(x), None) => along(
-            if ex.is_some() { c } else { a },
-            if ex.is_some() { d } else { b },
-            Some(x),
-            None,
-        ),
-        (None, Some(y)) => along(
-            if ey.is_some() { c } else { a },
-            if ey.is_some() { d } else { b },
-            None,
-            Some(y),
-        ),
-        (None, None) => {
-            let (r, s) = (b - a, d - c);
-            let t = (c - a).perp(&s) / r.perp(&s);
-            a + r * t
-        }
+    let in_box = |p: Point, q: Point| {
+        x.x >= p.x.min(q.x) && x.x <= p.x.max(q.x) && x.y >= p.y.min(q.y) && x.y <= p.y.max(q.y)
     };
-    (x.x.is_finite()
-        && x.y.is_finite()
-        && exact_orient(a, b, x) == 0.0
-        && exact_orient(c, d, x) == 0.0)
-        .then_some(x)
+    if !(x.x.is_finite() && x.y.is_finite() && in_box(a, b) && in_box(c, d)) {
+        return None;
+    }
+    let (o1, o2) = (exact_orient(a, b, x), exact_orient(c, d, x));
+    if o1 == 0.0 && o2 == 0.0 {
+        return Some((x, 0.0));
+    }
+    let (lr, ls) = (r.norm(), s.norm());
+    let sin = (r.perp(&s) / (lr * ls)).abs();
+    let off = o1.abs() / lr + o2.abs() / ls;
+    let slack = 2.0 * off / sin * (1.0 + 1e-6) + 4.0 * f64::EPSILON * x.x.abs().max(x.y.abs());
+    slack.is_finite().then_some((x, slack))
 }
+
+/// True when no point of `points` (sorted by `(x, y)`) other than `x` itself lies within
+/// `radius` of `x`.
+fn alone(points: &[Point], x: Point, radius: f64) -> bool {
+    let from = points.partition_point(|p| p.x < x.x - radius);
+    points[from..]
+        .iter()
+        .take_while(|p| p.x <= x.x + radius)
+        .all(|&p| p == x || (p - x).norm() >= radius)
+}
+
+/// How far, in slacks of a rounded crossing point ([`crossing_point`]), every other vertex
+/// must be from it: 16 over the expansion's margin ([`crate::visgraph::tea::MARGIN`]).
+const ROUNDED_REACH: f64 = 16.0 / crate::visgraph::tea::MARGIN;
 
 /// The exact sign of `orient(a, b, c)` (adaptive arithmetic).
 fn exact_orient(a: Point, b: Point, c: Point) -> f64 {
@@ -208,10 +228,10 @@ fn key(v: f64) -> u64 {
 }
 
 impl MeshInput {
-    /// The input of `world`, or `None` when an obstacle vertex lies outside the workspace or
-    /// two obstacle edges cross (decided exactly) and either `cut` is false or their crossing
-    /// point has no exact `f64` coordinates ([`crossing_point`]). With `cut`, each crossing
-    /// edge is cut at its exact crossing points.
+    /// The input of `world`, or `None` when an obstacle vertex lies outside the workspace, or
+    /// two obstacle edges cross (decided exactly) and `cut` is false. With `cut`, each
+    /// crossing edge is cut at its crossing points ([`crossing_point`]: exact where a pair of
+    /// `f64` coordinates is, else rounded, and then `None` when another vertex lies near one).
     pub fn new(world: &World, cut: bool) -> Option<MeshInput> {
         let (w, h) = (world.width(), world.height());
         let mut occ: Vec<Point> = Vec::new();
@@ -243,10 +263,14 @@ impl MeshInput {
             return None;
         }
         let mut cuts: Vec<(u32, u32)> = Vec::with_capacity(2 * crossed.len());
+        let mut rounded: Vec<(Point, f64)> = Vec::new();
         for &(e, f) in &crossed {
             let ((a, b), (c, d)) = (occ_edges[e], occ_edges[f]);
             let at = |v: u32| occ[v as usize];
-            let x = crossing_point(at(a), at(b), at(c), at(d))?;
+            let (x, slack) = crossing_point(at(a), at(b), at(c), at(d))?;
+            if slack > 0.0 {
+                rounded.push((x, slack));
+            }
             cuts.extend([(e as u32, occ.len() as u32), (f as u32, occ.len() as u32)]);
             occ.push(x);
         }
@@ -265,6 +289,14 @@ impl MeshInput {
                 points.push(occ[o as usize]);
             }
             id[o as usize] = points.len() as u32 - 1;
+        }
+        // A rounded crossing point moves the mesh's material boundary by up to its slack. Seen
+        // from any other vertex that is far below the expansion's angular margin when no
+        // vertex lies within `ROUNDED_REACH` slacks of it; a sight line that passes within the
+        // slack of it then lies within the margin of the cone boundary through it, and the
+        // expansion checks it exactly.
+        if !(rounded.iter()).all(|&(x, slack)| alone(&points, x, ROUNDED_REACH * slack)) {
+            return None;
         }
         let mut edges = Vec::with_capacity(occ.len() + cuts.len());
         let mut corners = vec![RingCorner::default(); points.len()];
@@ -437,5 +469,21 @@ mod tests {
         assert!(meshes(vec![square(4., 6.), square(14., 14.)]));
         assert!(!meshes(vec![square(6., 6.), square(15., 8.)]));
         assert!(!meshes(vec![square(3., 8.)]));
+    }
+
+    #[test]
+    fn crossing_points_are_exact_or_rounded_with_their_slack() {
+        let p = Point::new;
+        let (x, slack) = crossing_point(p(2., 4.), p(6., 4.), p(5., 1.), p(5., 9.)).unwrap();
+        assert_eq!((x, slack), (p(5., 4.), 0.0));
+        let (x, slack) = crossing_point(p(5., 1.), p(8., 5.), p(6., 0.), p(6., 6.)).unwrap();
+        assert_eq!(x.x, 6.0);
+        assert!(slack > 0.0 && slack < 1e-13, "{slack}");
+        assert!((x.y - 7.0 / 3.0).abs() <= slack);
+        let (_, slack) = crossing_point(p(0., 0.), p(3., 1.), p(0., 1.), p(7., 0.)).unwrap();
+        assert!(slack > 0.0 && slack < 1e-13, "{slack}");
+        let pts = [p(0., 0.), p(1., 1.), p(1., 1.5), p(3., 0.)];
+        assert!(alone(&pts, p(1., 1.), 0.4));
+        assert!(!alone(&pts, p(1., 1.), 0.6));
     }
 }

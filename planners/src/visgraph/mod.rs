@@ -16,8 +16,8 @@
 //!   node's visible vertices are swept through the triangles ([`crate::visgraph::tea`],
 //!   triangular expansion: work in proportion to what a node sees; the exact checks of
 //!   vertices near a cone's boundary share the pairwise build's passage memo). The mesh can
-//!   also describe overlapping obstacles whose crossings have exact points, cutting the edges
-//!   there ([`Build::Expansion`]), but on such fields the pairwise build measured faster, so
+//!   also describe overlapping obstacles, cutting crossing edges at their crossing points
+//!   ([`Build::Expansion`]), but on such fields the pairwise build measured faster, so
 //!   `prepare` ([`Build::Auto`]) keeps it for them. Otherwise the pairwise
 //!   build of [`crate::visgraph::build`] runs: all pairs, culled by a vectorised bitangent test,
 //!   visited in angular order per node with caches of recent blocking edges tried before the
@@ -89,8 +89,8 @@ pub enum Build {
     /// docs/design.md, "Baselines").
     #[default]
     Auto,
-    /// Triangular expansion wherever the mesh can describe the world, crossings with exact
-    /// points cut ([`Mesh::cutting_crossings`]); pairwise elsewhere.
+    /// Triangular expansion wherever the mesh can describe the world, crossing edges cut at
+    /// their crossing points ([`Mesh::cutting_crossings`]); pairwise elsewhere.
     Expansion,
     /// Pairwise on every world.
     Pairwise,

@@ -183,7 +183,7 @@ fn prepared_rows_on_the_peers_maps_are_the_pairwise_rows() {
 /// shelf blocks, the `rectangles` family, integer rectangles): meshed with their crossings cut,
 /// with the pairwise build's rows; and the planner's expansion build gives the pairwise graph.
 #[test]
-fn overlapping_rectangle_fields_are_meshed_with_the_pairwise_rows() {
+fn overlapping_rectangle_fields_are_meshed_at_exact_crossings_with_the_pairwise_rows() {
     use planners::visgraph::{Build, VisGraphPrepared};
     let mut worlds = vec![warehouse(4, 6), warehouse(10, 20)];
     for (count, seed) in [(40, 1), (100, 2), (100, 3)] {
@@ -220,6 +220,46 @@ fn overlapping_rectangle_fields_are_meshed_with_the_pairwise_rows() {
                 plain.neighbours(n),
                 "world {k}: row {n}"
             );
+        }
+    }
+}
+
+/// Fields of overlapping `mixed` obstacles (fig14's family: rotated polygons and circles, whose
+/// crossings mostly have no exact point): meshed with the crossings cut at their rounded
+/// points, with the pairwise build's rows; a world with a vertex near a rounded crossing point
+/// is left to the pairwise build.
+#[test]
+fn overlapping_mixed_fields_are_meshed_at_rounded_crossings_with_the_pairwise_rows() {
+    let mut meshed = 0;
+    for (count, seed) in [(100, 1), (100, 2), (100, 3), (100, 4), (60, 5), (30, 6)] {
+        let mut p = GenParams::new(Family::Mixed, count, seed);
+        p.queries = 0;
+        let world = generate(&p).expect("mixed").world;
+        assert!(
+            Mesh::new(&world).is_none(),
+            "mixed {count}, seed {seed} has a crossing"
+        );
+        meshed += same_rows(&world).unwrap_or_else(|e| panic!("mixed {count}, seed {seed}: {e}"))
+            as usize;
+    }
+    assert!(meshed >= 4, "only {meshed} worlds meshed");
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(400))]
+
+    /// Random overlapping fields of every family, their crossings cut exactly or at rounded
+    /// points: whenever the expansion runs, its rows are the pairwise build's.
+    #[test]
+    fn random_overlapping_families_give_the_pairwise_rows(
+        fam in 0..Family::ALL.len(), count in 5usize..=80, seed in any::<u64>()
+    ) {
+        let mut p = GenParams::new(Family::ALL[fam], count, seed);
+        p.queries = 0;
+        if let Ok(sc) = generate(&p)
+            && let Err(e) = same_rows(&sc.world)
+        {
+            prop_assert!(false, "{}: {e}", sc.id);
         }
     }
 }
