@@ -20,8 +20,10 @@
 //! the rounded point, which moves the material boundary by up to a bounded slack
 //! ([`crate::visgraph::mesh_input`]). It refuses a world where another vertex lies so near a
 //! rounded point that the slack, seen from that vertex, is not far below the expansion's
-//! angular margin: then every sight line the rounding could misjudge passes within the margin
-//! of a cone boundary, and the expansion checks it exactly ([`crate::visgraph::tea`]).
+//! angular margin, where a vertex coincides with one, or where a vertex lies within twice the
+//! slack of an edge cut there: otherwise every sight line the rounding could misjudge passes
+//! within the margin of a cone boundary, and the expansion checks it exactly
+//! ([`crate::visgraph::tea`]).
 //! Edges that touch, run along each other or pass through another vertex are split at the
 //! shared points; the mesh then says [`Mesh::split`], as it does when crossings were cut.
 //! Nested obstacles are fine. Otherwise both return `None` and `visgraph` builds its graph
@@ -324,7 +326,7 @@ mod tests {
     /// Two overlapping squares: their edges cross at (6, 4) and (4, 6), where both are cut;
     /// the material is the union (28 square units) and the two crossing points are vertices.
     /// A crossing with no exact point is cut at its rounded point, unless another vertex lies
-    /// near it.
+    /// near it or on one of its edges.
     #[test]
     fn crossings_are_cut_and_the_union_is_material() {
         let overlap = world(vec![
@@ -360,5 +362,8 @@ mod tests {
         );
         let near = Obstacle::new(vec![p(6.5, 9.), p(6.000001, 2.3333334), p(7.5, 9.)]).unwrap();
         assert!(Mesh::cutting_crossings(&skew(vec![near])).is_none());
+        // A vertex on an edge with a rounded cut: the rounded pieces could miss it.
+        let on_edge = Obstacle::rectangle(6., 4., 7., 5.).unwrap();
+        assert!(Mesh::cutting_crossings(&skew(vec![on_edge])).is_none());
     }
 }

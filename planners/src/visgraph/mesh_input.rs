@@ -169,6 +169,35 @@ fn crossing_point(a: Point, b: Point, c: Point, d: Point) -> Option<(Point, f64)
     slack.is_finite().then_some((x, slack))
 }
 
+/// False when an obstacle vertex other than an edge's own ends lies within twice the slack of
+/// one of the `cut` edges (edge index, slack of a rounded crossing on it; sorted and deduplicated
+/// here): the rounded pieces of the edge could then pass on its other side. `vertices` are the
+/// vertex occurrences, `ranges[k]` obstacle `k`'s (and its edges') and `boxes[k]` its box.
+fn edges_clear(
+    vertices: &[Point],
+    edges: &[(u32, u32)],
+    ranges: &[(usize, usize)],
+    boxes: &[(Point, Point)],
+    cut: &mut Vec<(usize, f64)>,
+) -> bool {
+    cut.sort_unstable_by(|a, b| a.0.cmp(&b.0).then(b.1.total_cmp(&a.1)));
+    cut.dedup_by_key(|c| c.0);
+    cut.iter().all(|&(e, slack)| {
+        let (a, b) = (vertices[edges[e].0 as usize], vertices[edges[e].1 as usize]);
+        let reach = 2.0 * slack;
+        let lo = Point::new(a.x.min(b.x) - reach, a.y.min(b.y) - reach);
+        let hi = Point::new(a.x.max(b.x) + reach, a.y.max(b.y) + reach);
+        let outside = |p: Point, q: Point| p.x > hi.x || q.x < lo.x || p.y > hi.y || q.y < lo.y;
+        let len = (b - a).norm();
+        (boxes.iter().zip(ranges)).all(|(&(blo, bhi), &(from, to))| {
+            outside(blo, bhi)
+                || vertices[from..to].iter().all(|&v| {
+                    v == a || v == b || outside(v, v) || exact_orient(a, b, v).abs() / len > reach
+                })
+        })
+    })
+}
+
 /// True when no point of `points` (sorted by `(x, y)`) other than `x` itself lies within
 /// `radius` of `x`.
 fn alone(points: &[Point], x: Point, radius: f64) -> bool {
@@ -263,16 +292,26 @@ impl MeshInput {
             return None;
         }
         let mut cuts: Vec<(u32, u32)> = Vec::with_capacity(2 * crossed.len());
-        let mut rounded: Vec<(Point, f64)> = Vec::new();
+        // Rounded crossings: (occurrence, slack), and (edge, slack) for both their edges.
+        let mut rounded: Vec<(usize, f64)> = Vec::new();
+        let mut rounded_edges: Vec<(usize, f64)> = Vec::new();
+        let vertices = occ.len();
         for &(e, f) in &crossed {
             let ((a, b), (c, d)) = (occ_edges[e], occ_edges[f]);
             let at = |v: u32| occ[v as usize];
             let (x, slack) = crossing_point(at(a), at(b), at(c), at(d))?;
             if slack > 0.0 {
-                rounded.push((x, slack));
+                rounded.push((occ.len(), slack));
+                rounded_edges.extend([(e, slack), (f, slack)]);
             }
             cuts.extend([(e as u32, occ.len() as u32), (f as u32, occ.len() as u32)]);
             occ.push(x);
+        }
+        let clear = |cut: &mut Vec<(usize, f64)>| {
+            edges_clear(&occ[..vertices], &occ_edges, &ranges, world.boxes(), cut)
+        };
+        if !rounded_edges.is_empty() && !clear(&mut rounded_edges) {
+            return None;
         }
         cuts.sort_unstable();
         occ.extend([(0.0, 0.0), (w, 0.0), (w, h), (0.0, h)].map(|(x, y)| Point::new(x, y)));
@@ -295,7 +334,15 @@ impl MeshInput {
         // vertex lies within `ROUNDED_REACH` slacks of it; a sight line that passes within the
         // slack of it then lies within the margin of the cone boundary through it, and the
         // expansion checks it exactly.
-        if !(rounded.iter()).all(|&(x, slack)| alone(&points, x, ROUNDED_REACH * slack)) {
+        // No obstacle vertex may coincide with one either.
+        let mut is_vertex = vec![false; points.len()];
+        for &v in &id[..vertices] {
+            is_vertex[v as usize] = true;
+        }
+        let far = |&(o, slack): &(usize, f64)| {
+            !is_vertex[id[o] as usize] && alone(&points, occ[o], ROUNDED_REACH * slack)
+        };
+        if !rounded.iter().all(far) {
             return None;
         }
         let mut edges = Vec::with_capacity(occ.len() + cuts.len());
@@ -313,10 +360,11 @@ impl MeshInput {
                 let to = cuts.partition_point(|&(e, _)| (e as usize) <= a);
                 on_edge.clear();
                 on_edge.extend(cuts[from..to].iter().map(|&(_, o)| o));
+                // Along the edge's dominant axis, in which its points are strictly monotone.
                 let dir = occ[b] - occ[a];
                 let along = |o: &u32| {
                     let q = occ[*o as usize];
-                    if dir.x != 0.0 {
+                    if dir.x.abs() >= dir.y.abs() {
                         q.x * dir.x.signum()
                     } else {
                         q.y * dir.y.signum()
