@@ -142,7 +142,7 @@ impl<'m> Expansion<'m> {
             }
             let face = (self.pos(a), self.pos(b));
             for &s in sectors {
-                if let Some((r, l)) = intersect(face, s) {
+                if let Some((r, l)) = intersect_within_margin(face, s) {
                     self.cross(link, Dir::new(r), Dir::new(l));
                 }
             }
@@ -305,6 +305,38 @@ fn cross(u: Vector, v: Vector) -> f64 {
 /// True when `x` lies in the closed cone from `r` counter-clockwise to `l` (at most pi wide).
 fn in_cone((r, l): (Vector, Vector), x: Vector) -> bool {
     cross(r, x) >= 0.0 && cross(x, l) >= 0.0
+}
+
+/// [`intersect`] of a star triangle's face `a` and an edge sector `b`, except that a boundary
+/// of either within the margin ([`MARGIN`]) outside the other counts as inside it. The sector
+/// only prunes (every vertex reached is tested for bitangency), but a sight line along a
+/// face boundary, within the margin of the sector's boundary, must still be followed: the
+/// exact test may drop the degenerate cone round it, and with it a vertex straight beyond
+/// the face's far vertex. The cone may then be narrower than the margin, or inverted by up to
+/// it; [`Expansion::cross`] takes it (it tests its ends with the margin), and nothing in it is
+/// clearly inside, so what it finds gets the exact check.
+fn intersect_within_margin(a: (Vector, Vector), b: (Vector, Vector)) -> Option<(Vector, Vector)> {
+    let near = |u: Vector, v: Vector| cross(u, v) >= -MARGIN * u.norm() * v.norm();
+    let within = |(r, l): (Vector, Vector), x: Vector| near(r, x) && near(x, l);
+    let start = if in_cone(b, a.0) {
+        a.0
+    } else if within(a, b.0) {
+        b.0
+    } else if within(b, a.0) {
+        a.0
+    } else {
+        return None;
+    };
+    let end = if in_cone(b, a.1) {
+        a.1
+    } else if within(a, b.1) {
+        b.1
+    } else if within(b, a.1) {
+        a.1
+    } else {
+        return None;
+    };
+    Some((start, end))
 }
 
 /// The intersection of two cones, each at most pi wide and together narrower than two pi.

@@ -263,3 +263,16 @@ proptest! {
         }
     }
 }
+
+/// A `traps` world whose trap mouth runs within 1e-15 of collinear with an arm's tip edge:
+/// the sight line from one tip corner to the other leaves the first along the face boundary
+/// of its star triangle, within the margin of the edge sector's boundary, and grazes the
+/// vertex between. The expansion must follow that degenerate cone (and check the pair
+/// exactly), giving the pairwise build's edge.
+#[test]
+fn a_sight_line_along_a_star_face_within_the_margin_is_followed() {
+    let mut p = GenParams::new(Family::Traps, 6, 5431053026973087387);
+    p.queries = 0;
+    let world = generate(&p).expect("traps").world;
+    assert_eq!(same_rows(&world), Ok(true));
+}
