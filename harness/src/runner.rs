@@ -672,6 +672,11 @@ impl Context<'_> {
         unsolvable: bool,
     ) -> (Status, String, Option<Vec<Point>>) {
         let length = path_length(p);
+        // Finite waypoints in the workspace can still sum to an overflowing length.
+        if !length.is_finite() {
+            let why = format!("its length {length} is not finite");
+            return (Status::Invalid, why, Some(p.to_vec()));
+        }
         let scen = self.item.scen_optimal.get(q).copied().flatten();
         if let (Some(scen), true) = (scen, self.scen_checked)
             && (length - scen).abs() > scen_tolerance(scen)

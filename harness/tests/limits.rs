@@ -498,3 +498,41 @@ fn bad_files_name_their_problem() {
     );
     assert!(!Path::new(nothing).exists());
 }
+
+/// Coordinates whose products overflow (a 1e300 workspace, a vertex past 1e12) are refused
+/// with the field named, before any planner runs; `export` refuses a folder for its `--out`,
+/// whose per-scenario logs would land beside it.
+#[test]
+fn coordinates_beyond_the_supported_range_and_export_into_a_folder_are_refused() {
+    let tmp = tempfile::tempdir().unwrap();
+    let out = tmp.path().join("out");
+    let out = out.to_str().unwrap();
+    let huge = scenario_file(tmp.path(), "huge.json", 1e300, 1e300, "");
+    expect_error(
+        &["run", &huge, "--planners", "astar", "--out", out],
+        2,
+        &[
+            "huge.json",
+            "width: 1e300 is outside the supported range 1e-6 to 1e12",
+        ],
+    );
+    let ring = "{\"vertices\": [[1, 1], [3e12, 1], [3e12, 3e12], [1, 3e12]]}";
+    let far = scenario_file(tmp.path(), "far.json", 10.0, 10.0, ring);
+    expect_error(
+        &["run", &far, "--planners", "astar", "--out", out],
+        2,
+        &["far.json", "obstacles[0]", "vertex 1 coordinate"],
+    );
+    assert!(
+        !Path::new(out).exists(),
+        "nothing written for a refused world"
+    );
+    let folder = tmp.path().join("logs");
+    std::fs::create_dir(&folder).unwrap();
+    let folder = folder.to_str().unwrap();
+    expect_error(
+        &["export", "ompl-log", out, "--out", folder],
+        2,
+        &["--out names a folder"],
+    );
+}

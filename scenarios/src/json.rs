@@ -177,6 +177,12 @@ fn invalid_error(e: WorldError, file: &str) -> LoadError {
         | WorldError::GridTooLarge { .. }
         | WorldError::TooMuchMemory { .. } => ("cell_size".to_string(), e.to_string()),
         WorldError::Id(problem) => ("id".to_string(), problem),
+        WorldError::OutOfRange {
+            field,
+            detail,
+            value,
+            range,
+        } => (field, crate::world::out_of_range(&detail, value, range)),
         WorldError::ObstacleTooSmall { index, size, tol } => (
             format!("obstacles[{index}]"),
             format!(

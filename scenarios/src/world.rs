@@ -8,6 +8,13 @@ use crate::obstacle::{Obstacle, PolygonError};
 /// The largest grid (columns x rows) a world may ask for.
 pub const MAX_GRID_CELLS: u64 = 100_000_000;
 
+/// The range of a workspace side, `[MIN_SIDE, MAX_COORDINATE]`, and the largest magnitude of an
+/// obstacle vertex coordinate: the exact predicates, the planners' integer costs and the
+/// validator's tolerance (`1e-9 x max(W, H)`) stay far from overflow and underflow inside it.
+pub const MAX_COORDINATE: f64 = 1e12;
+/// See [`MAX_COORDINATE`].
+pub const MIN_SIDE: f64 = 1e-6;
+
 /// The default limit of [`check_memory`], MiB.
 pub const DEFAULT_MAX_MEMORY_MB: u64 = 2048;
 
@@ -84,6 +91,19 @@ pub enum WorldError {
         /// [`MAX_GRID_CELLS`].
         limit: u64,
     },
+    /// A workspace side or an obstacle vertex coordinate is outside the range the geometry
+    /// holds ([`MAX_COORDINATE`], [`MIN_SIDE`]).
+    #[error("{field}: {}", out_of_range(.detail, *.value, .range))]
+    OutOfRange {
+        /// `width`, `height` or `obstacles[K]`.
+        field: String,
+        /// What of it (`vertex J coordinate `), or empty.
+        detail: String,
+        /// The value given.
+        value: f64,
+        /// The range, as text.
+        range: &'static str,
+    },
     /// An obstacle is not a valid polygon.
     #[error("obstacle {index}: {source}")]
     Obstacle {
@@ -122,9 +142,18 @@ pub struct World {
     boxes: Vec<(Point, Point)>,
 }
 
+/// The message of [`WorldError::OutOfRange`] after its field.
+pub fn out_of_range(detail: &str, value: f64, range: &str) -> String {
+    format!(
+        "{detail}{} is outside the supported range {range}",
+        short(value)
+    )
+}
+
 impl World {
-    /// Builds a world. `width`, `height` and `cell_size` must be positive and finite, and the
-    /// grid (`ceil(W / c) x ceil(H / c)` cells) at most [`MAX_GRID_CELLS`]. Obstacles may overlap
+    /// Builds a world. `width` and `height` must lie in `[MIN_SIDE, MAX_COORDINATE]`, every
+    /// obstacle vertex coordinate within `MAX_COORDINATE` of 0, `cell_size` must be positive
+    /// and finite, and the grid (`ceil(W / c) x ceil(H / c)` cells) at most [`MAX_GRID_CELLS`]. Obstacles may overlap
     /// each other and reach past the border (files are held to more, see
     /// [`World::check_obstacle_sizes`]).
     pub fn new(
@@ -138,8 +167,39 @@ impl World {
                 return Err(WorldError::Workspace { field, value });
             }
         }
+        for (field, value) in [("width", width), ("height", height)] {
+            if !(MIN_SIDE..=MAX_COORDINATE).contains(&value) {
+                let (field, detail) = (field.to_string(), String::new());
+                let range = "1e-6 to 1e12";
+                return Err(WorldError::OutOfRange {
+                    field,
+                    detail,
+                    value,
+                    range,
+                });
+            }
+        }
         if !(cell_size.is_finite() && cell_size > 0.0) {
             return Err(WorldError::CellSize(cell_size));
+        }
+        for (index, ob) in obstacles.iter().enumerate() {
+            let far = ob
+                .rings()
+                .flatten()
+                .enumerate()
+                .find(|(_, v)| v.x.abs().max(v.y.abs()) > MAX_COORDINATE);
+            if let Some((vertex, v)) = far {
+                let field = format!("obstacles[{index}]");
+                let detail = format!("vertex {vertex} coordinate ");
+                let value = if v.x.abs() > MAX_COORDINATE { v.x } else { v.y };
+                let range = "-1e12 to 1e12";
+                return Err(WorldError::OutOfRange {
+                    field,
+                    detail,
+                    value,
+                    range,
+                });
+            }
         }
         let (cols, rows) = (
             grid_extent(width, cell_size),
@@ -454,6 +514,30 @@ mod tests {
             err.to_string().contains("limit of 100000000 cells"),
             "{err}"
         );
+    }
+
+    #[test]
+    fn sides_and_vertices_beyond_the_supported_range_are_rejected() {
+        let err = World::new(1e300, 10., 1e299, vec![])
+            .unwrap_err()
+            .to_string();
+        assert_eq!(
+            err,
+            "width: 1e300 is outside the supported range 1e-6 to 1e12"
+        );
+        let err = World::new(10., 1e-7, 1e-8, vec![]).unwrap_err().to_string();
+        assert!(err.starts_with("height: 1e-7 is outside"), "{err}");
+        let far = Obstacle::rectangle(1., 1., 2e12, 2.).unwrap();
+        let near = Obstacle::rectangle(1., 1., 2., 2.).unwrap();
+        let err = World::new(10., 10., 1., vec![near, far])
+            .unwrap_err()
+            .to_string();
+        assert_eq!(
+            err,
+            "obstacles[1]: vertex 1 coordinate 2000000000000 is outside the supported range -1e12 to \
+             1e12"
+        );
+        assert!(World::new(1e12, 1e12, 1e9, vec![]).is_ok());
     }
 
     #[test]

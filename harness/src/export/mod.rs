@@ -47,6 +47,15 @@ impl Format {
 /// name and renamed, so a reader never sees half a file; returns the files written (for
 /// `ompl-log` with several scenarios, one per scenario beside `out`, see [`ompl_log::files`]).
 pub fn export(format: Format, dir: &Path, out: &Path) -> Result<Vec<PathBuf>, Error> {
+    // A folder (or a path ending in a separator) would put the per-scenario logs beside it.
+    let text = out.as_os_str().to_string_lossy();
+    if out.is_dir() || text.ends_with(std::path::MAIN_SEPARATOR) || text.ends_with('/') {
+        return Err(Error::input(
+            out,
+            "--out names a folder; export writes a file (FILE, or FILE-<scenario>.log beside it)"
+                .to_string(),
+        ));
+    }
     let bench = Benchmark::read(dir)?;
     if bench.experiments.is_empty() {
         return Err(Error::input(

@@ -122,6 +122,10 @@ impl GenParams {
         };
         World::new(self.width, self.height, self.cell_size, Vec::new()).map_err(|e| match e {
             WorldError::Workspace { field, .. } => bad(field, e.to_string()),
+            WorldError::OutOfRange { ref field, .. } if field == "height" => {
+                bad("height", e.to_string())
+            }
+            WorldError::OutOfRange { .. } => bad("width", e.to_string()),
             _ => bad("cell_size", e.to_string()),
         })?;
         if self.obstacles > MAX_OBSTACLES {
