@@ -433,8 +433,8 @@ impl SweepConfig {
     /// `preset` starts from it (and takes its `name` unless it gives one); list items are trimmed
     /// and every field is validated, naming the line it is on.
     pub fn from_file(path: &Path) -> Result<SweepConfig, Error> {
-        let text =
-            std::fs::read_to_string(path).map_err(|e| Error::io(path, "cannot read config", e))?;
+        let text = scenarios::files::read_text_bounded(path)
+            .map_err(|e| Error::io(path, "cannot read config", e))?;
         if text.starts_with('\u{feff}') {
             return Err(Error::Input {
                 file: path.to_path_buf(),

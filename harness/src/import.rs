@@ -164,6 +164,7 @@ pub fn import(args: &ImportArgs) -> Result<(), Error> {
     let text = scenarios::json::to_json_string(&scenario);
     match &args.out {
         Some(path) => {
+            refuse_overwriting_input(path, [Some(&args.file), args.queries_file.as_ref()])?;
             scenarios::files::write_atomic(path, text.as_bytes())
                 .map_err(|e| Error::io(path, "cannot write", e))?;
             eprintln!(
@@ -180,6 +181,27 @@ pub fn import(args: &ImportArgs) -> Result<(), Error> {
         }
         None => crate::stdout::print(&text),
     }
+}
+
+/// Refuses an `--out` that is one of the command's input files (it would be replaced by the
+/// scenario made from it).
+fn refuse_overwriting_input<'a>(
+    out: &Path,
+    inputs: impl IntoIterator<Item = Option<&'a PathBuf>>,
+) -> Result<(), Error> {
+    let Ok(target) = std::fs::canonicalize(out) else {
+        return Ok(());
+    };
+    for input in inputs.into_iter().flatten() {
+        if std::fs::canonicalize(input).is_ok_and(|p| p == target) {
+            return Err(Error::usage(format!(
+                "--out {} is the input file {}: choose another --out",
+                out.display(),
+                input.display()
+            )));
+        }
+    }
+    Ok(())
 }
 
 /// A config's `maps` entry as a sweep item: `path` is its file as resolved by the caller, the

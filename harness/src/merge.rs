@@ -30,6 +30,7 @@ pub fn merge(dirs: &[PathBuf], out: &Path, allow_partial: bool) -> Result<PathBu
         eprintln!("pathbench: warning: partial merge: {}", gaps.describe());
     }
     check_disjoint_scenarios(dirs, &manifests)?;
+    check_scenario_files(dirs, &manifests)?;
     let first = &manifests[0];
     let order: HashMap<&str, usize> = first
         .config
@@ -222,6 +223,24 @@ fn check_disjoint_scenarios(dirs: &[PathBuf], manifests: &[Manifest]) -> Result<
                 return Err(Error::usage(format!(
                     "scenario {id} is in both {} and {}: the shards overlap",
                     other.display(),
+                    d.display()
+                )));
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Refuses a folder whose manifest lists a scenario without its file in `scenarios/`, before
+/// anything is written: the merged folder's reports read them.
+fn check_scenario_files(dirs: &[PathBuf], manifests: &[Manifest]) -> Result<(), Error> {
+    for (m, d) in manifests.iter().zip(dirs) {
+        for id in &m.scenarios {
+            let path = crate::output::scenario_path(d, id)?;
+            if !path.is_file() {
+                return Err(Error::usage(format!(
+                    "{}: scenario {id} is listed in {}'s manifest.json but its file is missing",
+                    path.display(),
                     d.display()
                 )));
             }

@@ -35,8 +35,7 @@ const OUTPUT_NAMES: [&str; 7] = [
 pub fn prepare_dir(dir: &Path, resume: bool, can_resume: bool) -> Result<(), Error> {
     let shown = dir.display();
     check_foreign(dir)?;
-    std::fs::create_dir_all(dir.join("scenarios"))
-        .map_err(|e| Error::io(dir, "cannot create the output folder", e))?;
+    create_dir(&dir.join("scenarios"))?;
     let probe = dir.join(".pathbench-write-test");
     File::create(&probe)
         .and_then(|_| std::fs::remove_file(&probe))
@@ -52,6 +51,27 @@ pub fn prepare_dir(dir: &Path, resume: bool, can_resume: bool) -> Result<(), Err
         )));
     }
     Ok(())
+}
+
+/// Creates the folder `dir` and its missing parents. Refuses a `..` that follows a folder that
+/// does not exist (`a/../x`): creating the path would leave that folder behind, outside the
+/// folder named.
+pub fn create_dir(dir: &Path) -> Result<(), Error> {
+    let mut prefix = PathBuf::new();
+    for part in dir.components() {
+        if part == std::path::Component::ParentDir
+            && !prefix.as_os_str().is_empty()
+            && !prefix.is_dir()
+        {
+            return Err(Error::usage(format!(
+                "{}: {} does not exist, so the `..` after it cannot be followed without creating                  it: name the folder without it",
+                dir.display(),
+                prefix.display()
+            )));
+        }
+        prefix.push(part);
+    }
+    std::fs::create_dir_all(dir).map_err(|e| Error::io(dir, "cannot create the output folder", e))
 }
 
 /// Refuses a folder with pathbench output names but no manifest, or with a corrupt manifest.

@@ -454,10 +454,12 @@ pub fn run_sweep(
     opts: &SweepOptions,
     stop: Arc<AtomicBool>,
 ) -> Result<(), Error> {
-    prepare_dir(&opts.out, opts.resume, true)?;
+    // Everything that can refuse the sweep without reading `out` (an external planner that
+    // fails its handshake, two scenarios with one id) is checked before `out` is created.
     let reply_limit = time_limit(cfg.timeout_s).saturating_add(EXTERNAL_REPLY_SLACK);
     let planners = registry::planners(&cfg.planners, &cfg.external, reply_limit)?;
     check_unique_ids(items.iter().map(|i| i.id.as_str()))?;
+    prepare_dir(&opts.out, opts.resume, true)?;
     let items: Vec<ItemSource> = items
         .into_iter()
         .enumerate()

@@ -143,6 +143,27 @@ fn a_smoke_sweep_records_the_straight_line_planner() {
 }
 
 #[test]
+fn a_planner_that_fails_its_handshake_stops_the_sweep_before_out_is_made() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("run");
+    let run = pathbench(&[
+        "sweep",
+        "--preset",
+        "smoke",
+        "--external",
+        "mute=true",
+        "--planners",
+        "mute",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let err = String::from_utf8_lossy(&run.stderr);
+    assert_eq!(run.status.code(), Some(2), "{err}");
+    assert!(err.contains("did not answer hello"), "{err}");
+    assert!(!out.exists(), "{err}");
+}
+
+#[test]
 fn misbehaving_planners_are_recorded_per_run_and_the_sweep_finishes() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("run");

@@ -536,3 +536,34 @@ fn coordinates_beyond_the_supported_range_and_export_into_a_folder_are_refused()
         &["--out names a folder"],
     );
 }
+
+/// An `--out` whose `..` follows a folder that does not exist would leave that folder behind,
+/// and an `import --out` naming its own input would replace it: both are refused, with
+/// nothing written.
+#[test]
+fn an_out_through_a_missing_folder_and_an_import_over_its_input_are_refused() {
+    let tmp = tempfile::tempdir().unwrap();
+    let stray = tmp.path().join("a");
+    let out = stray.join("../b/run");
+    let out = out.to_str().unwrap();
+    expect_error(
+        &["sweep", "--preset", "smoke", "--out", out],
+        2,
+        &["does not exist, so the `..` after it cannot be followed"],
+    );
+    assert!(!stray.exists() && !tmp.path().join("b").exists());
+    let map = tmp.path().join("rooms.geojson");
+    std::fs::copy(repo().join("fixtures/polygons/rooms.geojson"), &map).unwrap();
+    let before = std::fs::read(&map).unwrap();
+    let map = map.to_str().unwrap();
+    expect_error(
+        &["import", map, "--out", map],
+        2,
+        &["is the input file", "choose another --out"],
+    );
+    assert_eq!(
+        std::fs::read(map).unwrap(),
+        before,
+        "the input is untouched"
+    );
+}

@@ -1,6 +1,6 @@
 //! `pathbench merge` through the binary: it joins only a set of shards it can vouch for
 //! (every shard of one sweep, once, complete, same config and build), and `--allow-partial`
-//! merges the rest while the manifest says what is missing.
+//! merges the rest while the manifest says what is missing. A refused merge writes nothing.
 
 use std::path::Path;
 use std::process::{Command, Output};
@@ -149,6 +149,15 @@ fn merge_refuses_another_build_incomplete_shards_and_overlaps() {
     set_field(&t.join("stray"), "scenarios", serde_json::json!([]));
     let err = refused(t, &["merge", "s1", "s2", "stray", "--out", "m"], "m");
     assert!(err.contains("its manifest.json does not list"), "{err}");
+
+    copy("s3", "no-scenario-file");
+    let err = refused(
+        t,
+        &["merge", "s1", "s2", "no-scenario-file", "--out", "m"],
+        "m",
+    );
+    assert!(err.contains("its file is missing"), "{err}");
+    assert!(!t.join("m").exists(), "nothing written: {err}");
 }
 
 #[test]

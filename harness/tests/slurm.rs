@@ -230,7 +230,7 @@ fn slurm_submit_runs_sbatch_with_a_dependent_merge() {
         &bin,
         "sbatch",
         &format!(
-            "echo \"$@\" >> {0}\nn=$(wc -l < {0})\necho \"$((100 + n));cluster\"",
+            "{VERSION}echo \"$@\" >> {0}\nn=$(wc -l < {0})\necho \"$((100 + n));cluster\"",
             log.display()
         ),
     );
@@ -274,7 +274,7 @@ fn slurm_submit_runs_sbatch_with_a_dependent_merge() {
     script(
         &bin,
         "sbatch",
-        "echo 'sbatch: error: invalid partition' >&2; exit 1",
+        &format!("{VERSION}echo 'sbatch: error: invalid partition' >&2; exit 1"),
     );
     let args = submit_args(&["--out", "sub2"]);
     let (_, err) = checked(
@@ -283,7 +283,22 @@ fn slurm_submit_runs_sbatch_with_a_dependent_merge() {
     );
     assert!(err.contains("sbatch failed"), "{err}");
     assert!(err.contains("invalid partition"), "{err}");
+
+    script(&bin, "sbatch", "echo 'no controller' >&2; exit 1");
+    let args = submit_args(&["--out", "sub3"]);
+    let (_, err) = checked(
+        pathbench(t, &[], Some(&bin)).args(args).output().unwrap(),
+        2,
+    );
+    assert!(err.contains("sbatch --version failed"), "{err}");
+    assert!(
+        !t.join("sub3").exists(),
+        "nothing written before sbatch runs"
+    );
 }
+
+/// The start of a stand-in `sbatch` that answers `--version` as the real one does.
+const VERSION: &str = "if [ \"$1\" = --version ]; then echo 'slurm 23.11.4'; exit 0; fi\n";
 
 #[test]
 fn slurm_status_reads_shard_folders_and_the_queue() {

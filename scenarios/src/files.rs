@@ -7,9 +7,11 @@
 //!   stem is always a single plain path component.
 //! - [`write_atomic`]: writes a whole file through a temporary name and a rename, so a reader
 //!   never sees half a file.
+//! - [`read_text_bounded`]: reads a whole text input, refusing one longer than
+//!   [`MAX_INPUT_BYTES`] (a device such as `/dev/zero` would otherwise fill the memory).
 
 use std::fs::File;
-use std::io::Write;
+use std::io::{Read, Write};
 use std::path::Path;
 
 /// The longest id, in bytes, that [`check_id`] accepts (its escaped stem is at most three times
@@ -55,6 +57,31 @@ pub fn file_stem(id: &str) -> String {
     stem
 }
 
+/// The largest text input (scenario, map, config, query or polygon file) a reader accepts, in
+/// bytes: far above any real map (a 100-million-cell grid as a MovingAI file is about 100 MB).
+pub const MAX_INPUT_BYTES: u64 = 1 << 30;
+
+/// Reads `path` as UTF-8 text. Fails with [`std::io::ErrorKind::FileTooLarge`] when it holds
+/// more than [`MAX_INPUT_BYTES`] bytes, without reading past that bound.
+pub fn read_text_bounded(path: &Path) -> std::io::Result<String> {
+    read_text_within(path, MAX_INPUT_BYTES)
+}
+
+/// [`read_text_bounded`] with the bound `limit` bytes.
+fn read_text_within(path: &Path, limit: u64) -> std::io::Result<String> {
+    let mut text = String::new();
+    File::open(path)?
+        .take(limit + 1)
+        .read_to_string(&mut text)?;
+    if text.len() as u64 > limit {
+        return Err(std::io::Error::new(
+            std::io::ErrorKind::FileTooLarge,
+            format!("holds more than {limit} bytes, the limit of a text input"),
+        ));
+    }
+    Ok(text)
+}
+
 /// Writes `bytes` to `path` through a temporary file beside it (`<name>.tmp`), synced, then
 /// renamed over `path`; on error the temporary file is removed and `path` is left as it was.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
@@ -73,6 +100,19 @@ pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn a_text_input_past_the_bound_is_refused_without_reading_it_all() {
+        let dir = tempfile::tempdir().unwrap();
+        let p = dir.path().join("t.txt");
+        std::fs::write(&p, "0123456789").unwrap();
+        assert_eq!(read_text_within(&p, 10).unwrap(), "0123456789");
+        let err = read_text_within(&p, 9).unwrap_err();
+        assert_eq!(err.kind(), std::io::ErrorKind::FileTooLarge);
+        assert!(err.to_string().contains("more than 9 bytes"), "{err}");
+        let err = read_text_within(Path::new("/dev/zero"), 1 << 20).unwrap_err();
+        assert_eq!(err.kind(), std::io::ErrorKind::FileTooLarge);
+    }
 
     #[test]
     fn ids_follow_the_rules() {

@@ -81,9 +81,11 @@ impl LoadError {
     }
 }
 
-/// Reads a whole file as UTF-8 text, naming it in the error.
+/// Reads a whole file as UTF-8 text, at most [`crate::files::MAX_INPUT_BYTES`], naming it in
+/// the error.
 pub(crate) fn read_text(path: &std::path::Path) -> Result<String, LoadError> {
-    let text = std::fs::read_to_string(path).map_err(|e| LoadError::io(path.display(), &e))?;
+    let text =
+        crate::files::read_text_bounded(path).map_err(|e| LoadError::io(path.display(), &e))?;
     check_no_bom(&text, &path.display().to_string())?;
     Ok(text)
 }

@@ -86,6 +86,7 @@ fn submit(args: &SlurmSubmitArgs) -> Result<(), Error> {
         );
         return crate::stdout::print(&text);
     }
+    check_sbatch()?;
     check_fresh(&plan.dir)?;
     let mut submission = Submission {
         array_size: plan.array_size,
@@ -193,9 +194,23 @@ fn check_fresh(dir: &Path) -> Result<(), Error> {
             )));
         }
     }
-    let slurm = dir.join("slurm");
-    std::fs::create_dir_all(&slurm)
-        .map_err(|e| Error::usage(format!("{}: cannot create: {e}", slurm.display())))
+    crate::output::create_dir(&dir.join("slurm"))
+}
+
+/// Checks that `sbatch` runs (`sbatch --version`), before anything is written.
+fn check_sbatch() -> Result<(), Error> {
+    match Command::new("sbatch").arg("--version").output() {
+        Ok(out) if out.status.success() => Ok(()),
+        Ok(out) => Err(Error::usage(format!(
+            "sbatch --version failed ({}): {}",
+            out.status,
+            String::from_utf8_lossy(&out.stderr).trim()
+        ))),
+        Err(e) => Err(Error::usage(format!(
+            "sbatch: cannot run it ({e}): is this a Slurm login node? --dry-run prints the job \
+             scripts without submitting"
+        ))),
+    }
 }
 
 /// Runs `sbatch --parsable ARGS` and returns the job id it prints.
