@@ -118,8 +118,8 @@ fn dispatch(command: Option<Command>, stop: Arc<AtomicBool>, line: String) -> Re
     }
 }
 
-/// The flag the first Ctrl-C sets (runs in progress finish, then the command stops); a second
-/// Ctrl-C kills every external planner and exits 130 at once.
+/// The flag the first Ctrl-C (or SIGTERM, or SIGHUP) sets (runs in progress finish, then the
+/// command stops); a second kills every external planner and exits 130 at once.
 fn stop_on_ctrl_c() -> Arc<AtomicBool> {
     let stop = Arc::new(AtomicBool::new(false));
     let flag = stop.clone();

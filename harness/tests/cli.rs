@@ -263,29 +263,36 @@ fn killed_sweep_keeps_whole_rows_and_resume_completes_it() {
     assert_eq!(keyed(&cut), keyed(&full));
 }
 
+/// Ctrl-C (SIGINT) and SIGTERM (what Slurm and `kill` send) stop the same way: the runs in
+/// progress finish, the manifest says the run was interrupted, and the exit code is 130.
 #[test]
-fn ctrl_c_stops_cleanly_with_exit_130() {
+fn ctrl_c_and_sigterm_stop_cleanly_with_exit_130() {
     let tmp = tempfile::tempdir().unwrap();
-    let dir = tmp.path().join("int");
-    let (mut child, _) = spawn_interrupt_sweep(&dir);
-    assert!(wait_for_rows(
-        &dir.join("runs.csv"),
-        3,
-        Duration::from_secs(60)
-    ));
-    let status = Command::new("kill")
-        .args(["-INT", &child.id().to_string()])
-        .status()
-        .unwrap();
-    assert!(status.success());
-    let code = child.wait().unwrap().code();
-    let manifest = std::fs::read_to_string(dir.join("manifest.json")).unwrap();
-    if code == Some(0) {
-        return; // it finished in the meantime: nothing to check
+    for signal in ["-INT", "-TERM"] {
+        let dir = tmp.path().join(&signal[1..]);
+        let (mut child, _) = spawn_interrupt_sweep(&dir);
+        assert!(wait_for_rows(
+            &dir.join("runs.csv"),
+            3,
+            Duration::from_secs(60)
+        ));
+        let status = Command::new("kill")
+            .args([signal, &child.id().to_string()])
+            .status()
+            .unwrap();
+        assert!(status.success());
+        let code = child.wait().unwrap().code();
+        let manifest = std::fs::read_to_string(dir.join("manifest.json")).unwrap();
+        if code == Some(0) {
+            continue; // it finished in the meantime: nothing to check
+        }
+        assert_eq!(code, Some(130), "{signal}");
+        assert!(
+            manifest.contains("\"interrupted\": true"),
+            "{signal}: {manifest}"
+        );
+        read_runs(&dir.join("runs.csv")).unwrap();
     }
-    assert_eq!(code, Some(130));
-    assert!(manifest.contains("\"interrupted\": true"), "{manifest}");
-    read_runs(&dir.join("runs.csv")).unwrap();
 }
 
 #[test]
