@@ -1,7 +1,8 @@
 //! Polygon worlds: GeoJSON (a FeatureCollection, a Feature or a bare geometry) and WKT, read by
 //! the georust crates (`geojson`, `wkt`) into `geo-types` geometries.
 //!
-//! Every Polygon and MultiPolygon (also inside a GeometryCollection) becomes obstacles, holes
+//! A WKT file holds one geometry or several one after another (commonly one a line); every
+//! Polygon and MultiPolygon (also inside a GeometryCollection) becomes obstacles, holes
 //! kept; any other geometry is an error naming its feature. Each polygon is validated like a
 //! scenario file's obstacle (simple rings, holes inside and apart). The workspace is
 //! [`ImportOptions::workspace`] or the polygons' bounding box plus
@@ -144,16 +145,59 @@ fn read_geojson(text: &str, file: &str) -> Result<Vec<(String, Geometry)>, LoadE
     }
 }
 
-/// The geometry of a WKT text.
+/// The geometries of a WKT text: one or more, one after another (one a line is the common
+/// layout of a WKT file), each labelled `geometry` when it is alone and `geometry[K]` (0-based)
+/// otherwise. A geometry that does not parse, and text after the last one, is an error at its
+/// line.
 fn read_wkt(text: &str, file: &str) -> Result<Vec<(String, Geometry)>, LoadError> {
-    let invalid = |message: String| LoadError::Invalid {
-        file: file.into(),
-        path: "geometry".into(),
-        message,
+    let chunks = wkt_chunks(text);
+    let label = |k: usize| match chunks.len() {
+        1 => "geometry".to_string(),
+        _ => format!("geometry[{k}]"),
     };
-    let wkt = wkt::Wkt::<f64>::from_str(text.trim()).map_err(|e| invalid(e.to_string()))?;
-    let g = Geometry::<f64>::try_from(wkt).map_err(|e| invalid(e.to_string()))?;
-    Ok(vec![("geometry".into(), g)])
+    let mut out = Vec::with_capacity(chunks.len());
+    for (k, (line, chunk)) in chunks.iter().enumerate() {
+        let at = |message: String| LoadError::parse(file, *line, label(k), message);
+        let wkt = wkt::Wkt::<f64>::from_str(chunk).map_err(|e| at(e.to_string()))?;
+        let g = Geometry::<f64>::try_from(wkt).map_err(|e| at(e.to_string()))?;
+        out.push((label(k), g));
+    }
+    Ok(out)
+}
+
+/// Cuts a WKT text into its geometries' texts, each with its first line (1-based): a geometry
+/// ends where its outermost `)` closes, or at the word `EMPTY` before any `(`. What follows the
+/// last one, if not blank, is a chunk of its own (which then fails to parse, at its line): the
+/// `wkt` crate reads one geometry and would ignore it.
+fn wkt_chunks(text: &str) -> Vec<(usize, &str)> {
+    let mut chunks = Vec::new();
+    let (mut line, mut start, mut depth, mut opened) = (1, None::<(usize, usize)>, 0usize, false);
+    let bytes = text.as_bytes();
+    for (i, &b) in bytes.iter().enumerate() {
+        if start.is_none() && !b.is_ascii_whitespace() {
+            start = Some((i, line));
+        }
+        match b {
+            b'\n' => line += 1,
+            b'(' => (depth, opened) = (depth + 1, true),
+            b')' => depth = depth.saturating_sub(1),
+            _ => {}
+        }
+        let Some((from, first)) = start else {
+            continue;
+        };
+        let closed = opened && depth == 0 && b == b')';
+        let empty = !opened && text[from..=i].to_ascii_uppercase().ends_with("EMPTY");
+        let word_ends = bytes.get(i + 1).is_none_or(|c| !c.is_ascii_alphanumeric());
+        if closed || (empty && word_ends) {
+            chunks.push((first, &text[from..=i]));
+            (start, opened) = (None, false);
+        }
+    }
+    if let Some((from, first)) = start {
+        chunks.push((first, text[from..].trim_end()));
+    }
+    chunks
 }
 
 /// Appends the polygons of `g` to `out`, each labelled by its path; any other geometry is an
@@ -283,6 +327,24 @@ mod tests {
         let e = import_text("s.geojson", "{\"type\": ", &ImportOptions::default()).unwrap_err();
         assert!(e.starts_with("D/s.geojson:1: column"), "{e}");
         let e = import_text("x.wkt", "POLYGON((0 0,", &ImportOptions::default()).unwrap_err();
-        assert!(e.starts_with("D/x.wkt: geometry: "), "{e}");
+        assert!(e.starts_with("D/x.wkt:1: geometry: "), "{e}");
+    }
+
+    #[test]
+    fn a_wkt_file_of_several_geometries_keeps_them_all_and_refuses_trailing_text() {
+        let opts = ImportOptions::default();
+        let text = "POLYGON((1 1,3 1,3 3,1 3,1 1))\n\nMULTIPOLYGON(((5 5,6 5,6 \
+                    6,5 5)),\n((7 7,8 7,8 8,7 7)))\n";
+        let imp = import_text("m.wkt", text, &opts).unwrap();
+        assert_eq!(imp.world.obstacles().len(), 3);
+        let garbage = "POLYGON((1 1,3 1,3 3,1 3,1 1))\n\n  trailing words\n";
+        let e = import_text("g.wkt", garbage, &opts).unwrap_err();
+        assert!(e.starts_with("D/g.wkt:3: geometry[1]: "), "{e}");
+        let bad = "POLYGON((1 1,3 1,3 3,1 3,1 1))\nPOLYGON((5 5,6 5,6 6,5 5)";
+        let e = import_text("b.wkt", bad, &opts).unwrap_err();
+        assert!(e.starts_with("D/b.wkt:2: geometry[1]: "), "{e}");
+        let chunks = wkt_chunks("POINT EMPTY POLYGON((0 0,1 0,0 1,0 0))");
+        assert_eq!(chunks.len(), 2, "{chunks:?}");
+        assert_eq!(wkt_chunks("MULTIPOLYGON EMPTYX").len(), 1);
     }
 }
