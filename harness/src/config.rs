@@ -82,11 +82,32 @@ pub struct MapSpec {
 }
 
 /// A config's `maps`: the count of maps per (family, count), or a list of map files.
-#[derive(Debug, Deserialize)]
-#[serde(untagged)]
+#[derive(Debug)]
 enum MapsField {
     Count(usize),
     Files(Vec<MapSpec>),
+}
+
+impl<'de> Deserialize<'de> for MapsField {
+    /// An integer is a count, an array a list of [`MapSpec`] (whose own errors, such as an
+    /// unknown field, are passed on); anything else is refused, naming what was given.
+    fn deserialize<D: serde::Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        use serde::de::Error as _;
+        match toml::Value::deserialize(d)? {
+            toml::Value::Integer(n) => usize::try_from(n)
+                .map(MapsField::Count)
+                .map_err(|_| D::Error::custom(format!("{n} is not a count of maps"))),
+            list @ toml::Value::Array(_) => list
+                .try_into()
+                .map(MapsField::Files)
+                .map_err(|e| D::Error::custom(e.message())),
+            other => Err(D::Error::custom(format!(
+                "expected a count of maps (an integer) or a list of map tables ([[maps]] with a \
+                 `file`), got a {}",
+                other.type_str()
+            ))),
+        }
+    }
 }
 
 /// A planner run as a child process (`--external NAME=COMMAND`, or `[[external]]` in a config).
@@ -983,6 +1004,21 @@ mod tests {
             err.contains("c.toml:3: preset: unknown preset `smok` (did you mean `smoke`?)"),
             "{err}"
         );
+        for (maps, want) in [
+            (
+                "\"x\"",
+                "c.toml:2: maps: expected a count of maps (an integer) or a list",
+            ),
+            ("-1", "c.toml:2: maps: -1 is not a count of maps"),
+            (
+                "[{ fil = \"m.yaml\" }]",
+                "c.toml:2: maps: unknown field `fil`",
+            ),
+        ] {
+            std::fs::write(&path, format!("preset = \"smoke\"\nmaps = {maps}\n")).unwrap();
+            let err = SweepConfig::from_file(&path).unwrap_err().to_string();
+            assert!(err.contains(want), "{err}");
+        }
         std::fs::write(&path, "preset = \"smoke\"\nrepeats = 0\n").unwrap();
         let err = SweepConfig::from_file(&path).unwrap_err().to_string();
         assert!(err.ends_with("c.toml:2: repeats: at least 1"), "{err}");

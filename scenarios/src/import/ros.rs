@@ -74,17 +74,10 @@ struct RawYaml {
     image: Option<String>,
     resolution: Option<f64>,
     origin: Option<Vec<f64>>,
-    negate: Option<Negate>,
+    negate: Option<serde_norway::Value>,
     occupied_thresh: Option<f64>,
     free_thresh: Option<f64>,
     mode: Option<String>,
-}
-
-#[derive(Debug, Deserialize)]
-#[serde(untagged)]
-enum Negate {
-    Int(i64),
-    Bool(bool),
 }
 
 impl MapYaml {
@@ -116,10 +109,16 @@ impl MapYaml {
         if ![x, y, yaw].iter().all(|v| v.is_finite()) {
             return Err(err("origin", "holds a number that is not finite".into()));
         }
-        let negate = match raw.negate {
-            None | Some(Negate::Int(0)) | Some(Negate::Bool(false)) => false,
-            Some(Negate::Int(1)) | Some(Negate::Bool(true)) => true,
-            Some(Negate::Int(n)) => return Err(err("negate", format!("{n} is not 0 or 1"))),
+        let negate = match &raw.negate {
+            None => false,
+            Some(serde_norway::Value::Bool(b)) => *b,
+            Some(serde_norway::Value::Number(n)) if n.as_i64() == Some(0) => false,
+            Some(serde_norway::Value::Number(n)) if n.as_i64() == Some(1) => true,
+            Some(other) => {
+                let shown = serde_norway::to_string(other).unwrap_or_default();
+                let shown = shown.trim();
+                return Err(err("negate", format!("`{shown}` is not 0 or 1")));
+            }
         };
         let occupied_thresh = raw.occupied_thresh.unwrap_or(0.65);
         let free_thresh = raw.free_thresh.unwrap_or(0.196);
@@ -328,6 +327,15 @@ mod tests {
         );
         let e = parse("image: [\n").unwrap_err();
         assert!(e.starts_with("dir/m.yaml:"), "{e}");
+        for (value, shown) in [("2", "2"), ("\"x\"", "x"), ("[1]", "- 1")] {
+            let e = parse(&GOOD.replace("negate: 0", &format!("negate: {value}"))).unwrap_err();
+            assert_eq!(e, format!("dir/m.yaml:4: negate: `{shown}` is not 0 or 1"));
+        }
+        assert!(
+            parse(&GOOD.replace("negate: 0", "negate: true"))
+                .unwrap()
+                .negate
+        );
     }
 
     #[test]
