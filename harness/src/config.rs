@@ -488,7 +488,9 @@ impl SweepConfig {
             }
         }
         self.planners = join_key_lists(std::mem::take(&mut self.planners));
-        if let Some(k) = self.planners.iter().position(|p| p == ALL) {
+        // `all` twice is left as it is, for `validate` to name the repeat.
+        let alls = self.planners.iter().filter(|p| *p == ALL).count();
+        if let Some(k) = self.planners.iter().position(|p| p == ALL).filter(|_| alls == 1) {
             let listed: Vec<String> = self
                 .planners
                 .iter()
@@ -1022,6 +1024,15 @@ mod tests {
         std::fs::write(&path, "preset = \"smoke\"\nrepeats = 0\n").unwrap();
         let err = SweepConfig::from_file(&path).unwrap_err().to_string();
         assert!(err.ends_with("c.toml:2: repeats: at least 1"), "{err}");
+    }
+
+    #[test]
+    fn all_twice_is_named_as_a_repeat() {
+        let mut cfg = SweepConfig::preset("smoke").unwrap();
+        cfg.planners = vec!["all".into(), "all".into()];
+        cfg.normalise();
+        let err = cfg.validate().unwrap_err().to_string();
+        assert!(err.contains("`all` is listed twice"), "{err}");
     }
 
     #[test]
