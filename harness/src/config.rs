@@ -490,7 +490,12 @@ impl SweepConfig {
         self.planners = join_key_lists(std::mem::take(&mut self.planners));
         // `all` twice is left as it is, for `validate` to name the repeat.
         let alls = self.planners.iter().filter(|p| *p == ALL).count();
-        if let Some(k) = self.planners.iter().position(|p| p == ALL).filter(|_| alls == 1) {
+        if let Some(k) = self
+            .planners
+            .iter()
+            .position(|p| p == ALL)
+            .filter(|_| alls == 1)
+        {
             let listed: Vec<String> = self
                 .planners
                 .iter()

@@ -230,6 +230,9 @@ fn misbehaving_planners_are_recorded_per_run_and_the_sweep_finishes() {
     );
     assert!(of("astar").iter().all(|(s, _)| *s == reports::Status::Ok));
     assert_eq!(of("crash").len(), 2);
+    let err = String::from_utf8_lossy(&run.stderr);
+    let warned = "warning: external planner garbage: protocol_error: ";
+    assert_eq!(err.matches(warned).count(), 1, "the detail, once: {err}");
     std::thread::sleep(Duration::from_millis(300));
     for pid in std::fs::read_to_string(&pids).unwrap().lines() {
         assert!(!alive(pid), "process {pid} outlived the sweep");

@@ -144,9 +144,12 @@ impl Planner for ExternalPlanner {
     }
 
     fn prepare(&self, world: &World) -> Box<dyn Prepared> {
-        match Session::start(&self.argv, world, self.reply_limit) {
+        match Session::start(self.name, &self.argv, world, self.reply_limit) {
             Ok(session) => Box::new(session),
-            Err(fault) => Box::new(Broken(fault_reason(&fault))),
+            Err(fault) => {
+                warn_once(self.name, &fault);
+                Box::new(Broken(fault_reason(&fault)))
+            }
         }
     }
 
@@ -169,6 +172,8 @@ impl Planner for ExternalPlanner {
 /// A child prepared for one world. After a fault the child is gone (killed with its group),
 /// and the next query starts and prepares a fresh one, so every query is judged on its own.
 struct Session {
+    /// The planner's name, for [`warn_once`].
+    name: &'static str,
     argv: Arc<[String]>,
     world: Value,
     child: Option<ChildProcess>,
@@ -179,8 +184,14 @@ struct Session {
 }
 
 impl Session {
-    fn start(argv: &Arc<[String]>, world: &World, reply_limit: Duration) -> Result<Session, Fault> {
+    fn start(
+        name: &'static str,
+        argv: &Arc<[String]>,
+        world: &World,
+        reply_limit: Duration,
+    ) -> Result<Session, Fault> {
         let mut session = Session {
+            name,
             argv: argv.clone(),
             world: world_json(world),
             child: None,
@@ -242,6 +253,7 @@ impl Prepared for Session {
         match self.ask(start, goal) {
             Ok(result) => result,
             Err(fault) => {
+                warn_once(self.name, &fault);
                 self.child = None;
                 self.query_ns = None;
                 self.anytime = None;
@@ -285,6 +297,24 @@ fn fault_reason(fault: &Fault) -> &'static str {
         Fault::Crashed(_) => "crashed",
         Fault::Protocol(_) => "protocol_error",
         Fault::Silent => "no_reply",
+    }
+}
+
+/// Prints what went wrong the first time planner `name` has a fault of a kind (its runs keep
+/// only the reason, such as `protocol_error`): the detail a planner's author needs to fix it.
+fn warn_once(name: &'static str, fault: &Fault) {
+    static SEEN: Mutex<Option<HashSet<(&'static str, &'static str)>>> = Mutex::new(None);
+    let reason = fault_reason(fault);
+    let mut guard = SEEN.lock().unwrap_or_else(|p| p.into_inner());
+    if guard
+        .get_or_insert_with(HashSet::new)
+        .insert((name, reason))
+    {
+        eprintln!(
+            "pathbench: warning: external planner {name}: {reason}: {}; later {reason} runs of \
+             {name} are recorded without this detail",
+            describe(fault)
+        );
     }
 }
 
