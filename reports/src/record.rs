@@ -363,7 +363,8 @@ pub enum RecordError {
     },
 }
 
-/// Reads every record of a `runs.csv` file, checking the header.
+/// Reads every record of a `runs.csv` file, checking the header and that no run
+/// ([`RunRecord::key`]) is recorded twice.
 pub fn read_runs(path: &std::path::Path) -> Result<Vec<RunRecord>, RecordError> {
     let file = path.display().to_string();
     let none = csv::StringRecord::new();
@@ -380,11 +381,29 @@ pub fn read_runs(path: &std::path::Path) -> Result<Vec<RunRecord>, RecordError> 
         });
     }
     let mut out = Vec::new();
+    let mut lines = std::collections::HashMap::new();
     for row in reader.records() {
         let row = row.map_err(|e| io_or_row(&file, &header, e))?;
         let record = row
             .deserialize::<RunRecord>(Some(&header))
             .map_err(|e| locate_field(io_or_row(&file, &header, e), &header, &row))?;
+        let line = row.position().map_or(0, |p| p.line());
+        if let Some(first) = lines.insert(record.key(), line) {
+            return Err(RecordError::Row {
+                file,
+                line,
+                field: "row".into(),
+                message: format!(
+                    "run ({}, query {}, {}{}) is recorded twice, first at line {first}",
+                    record.scenario,
+                    record.query,
+                    record.planner,
+                    record
+                        .seed_run
+                        .map_or(String::new(), |s| format!(", seed {s}"))
+                ),
+            });
+        }
         out.push(record);
     }
     out.shrink_to_fit();
@@ -525,6 +544,7 @@ mod tests {
         other.status = Status::Failed;
         other.reason = "local_minimum".into();
         other.length = None;
+        other.seed_run = Some(8);
         w.serialize(sample()).unwrap();
         w.serialize(&other).unwrap();
         w.flush().unwrap();
@@ -567,6 +587,22 @@ mod tests {
         let err = read_runs(&path).unwrap_err().to_string();
         assert!(err.contains("runs.csv:2: status:"), "{err}");
         std::fs::remove_dir_all(&dir).unwrap();
+    }
+
+    #[test]
+    fn a_run_recorded_twice_is_refused_at_its_second_line() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("runs.csv");
+        let row = "s,f,5,1,1,0,astar,ok,,1,1,1,2,0,0,1,1,1,1,1,0,0,0,0,0,0,,0,,,ok,,,,,,,0,0,,,\n";
+        let other = row.replacen(",astar,", ",visgraph,", 1);
+        std::fs::write(&path, COLUMNS.join(",") + "\n" + row + &other + row).unwrap();
+        let err = read_runs(&path).unwrap_err().to_string();
+        assert!(
+            err.ends_with(
+                "runs.csv:4: row: run (s, query 0, astar) is recorded twice, first at line 2"
+            ),
+            "{err}"
+        );
     }
 
     #[test]
