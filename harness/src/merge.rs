@@ -2,7 +2,7 @@
 //! same records, paths, scenarios and reports a single run gives. Records are written in a
 //! canonical order: scenario id, query, then the config's planner order.
 
-use std::collections::{BTreeMap, HashMap};
+use std::collections::{BTreeMap, HashMap, HashSet};
 use std::path::{Path, PathBuf};
 
 use reports::{COLUMNS, RunRecord, read_runs};
@@ -71,6 +71,16 @@ pub fn merge(dirs: &[PathBuf], out: &Path, allow_partial: bool) -> Result<PathBu
             }
         }
     }
+    let recorded: HashSet<(&str, usize, &str)> = records
+        .values()
+        .map(|r| (r.scenario.as_str(), r.query, r.planner.as_str()))
+        .collect();
+    for (d, m) in dirs.iter().zip(&manifests) {
+        if m.complete {
+            check_every_run_recorded(d, m, &recorded)?;
+        }
+    }
+    check_path_lines(dirs, &manifests, records.values())?;
     prepare_dir(out, false, false)?;
     write_runs(out, records.values())
         .map_err(|e| Error::io(out.join("runs.csv"), "cannot write", e))?;
@@ -244,6 +254,92 @@ fn check_scenario_files(dirs: &[PathBuf], manifests: &[Manifest]) -> Result<(), 
                     d.display()
                 )));
             }
+        }
+    }
+    Ok(())
+}
+
+/// Refuses a folder whose manifest says it completed while a run of it has no row: every query
+/// of every scenario it lists (counted in its scenario file) must have a row of every planner of
+/// the config. `recorded` holds the (scenario, query, planner) of every folder's rows.
+fn check_every_run_recorded(
+    dir: &Path,
+    manifest: &Manifest,
+    recorded: &HashSet<(&str, usize, &str)>,
+) -> Result<(), Error> {
+    #[derive(serde::Deserialize)]
+    struct Queries {
+        queries: Vec<serde::de::IgnoredAny>,
+    }
+    for id in &manifest.scenarios {
+        let path = crate::output::scenario_path(dir, id)?;
+        let text = scenarios::files::read_text_bounded(&path)
+            .map_err(|e| Error::io(&path, "cannot read", e))?;
+        let count = serde_json::from_str::<Queries>(&text)
+            .map_err(|e| Error::input(&path, format!("its queries do not parse: {e}")))?
+            .queries
+            .len();
+        for query in 0..count {
+            for planner in &manifest.config.planners {
+                if !recorded.contains(&(id.as_str(), query, planner.as_str())) {
+                    return Err(Error::usage(format!(
+                        "{}: has no row of ({id}, query {query}, {planner}) though its \
+                         manifest.json says the run completed",
+                        dir.join("runs.csv").display()
+                    )));
+                }
+            }
+        }
+    }
+    Ok(())
+}
+
+/// Refuses a `paths.jsonl` line that does not parse, naming the file and line, and a run with a
+/// row but no path line (every run writes its path line before its row): a shard's files are
+/// whole (a partial last line is cut when a run is resumed), so either is damage the merge
+/// would otherwise pass on as a run without its path.
+fn check_path_lines<'a>(
+    dirs: &[PathBuf],
+    manifests: &[Manifest],
+    records: impl Iterator<Item = &'a RunRecord>,
+) -> Result<(), Error> {
+    let mut keys = Vec::with_capacity(dirs.len());
+    for d in dirs {
+        let path = d.join("paths.jsonl");
+        let lines = if path.exists() {
+            read_path_lines(&path).map_err(|e| Error::io(&path, "cannot read", e))?
+        } else {
+            Vec::new()
+        };
+        let mut found = HashSet::new();
+        for (k, line) in lines.iter().enumerate() {
+            let parsed = reports::PathLine::parse(line).map_err(|e| Error::Input {
+                file: path.clone(),
+                line: Some(k + 1),
+                field: None,
+                message: format!("not a path line: {e}"),
+            })?;
+            found.insert(parsed.key());
+        }
+        keys.push(found);
+    }
+    let owner: HashMap<&str, usize> = manifests
+        .iter()
+        .enumerate()
+        .flat_map(|(k, m)| m.scenarios.iter().map(move |id| (id.as_str(), k)))
+        .collect();
+    for r in records {
+        let Some(&k) = owner.get(r.scenario.as_str()) else {
+            continue;
+        };
+        if !keys[k].contains(&r.key()) {
+            return Err(Error::usage(format!(
+                "{}: run ({}, query {}, {}) has a row in runs.csv but no path line",
+                dirs[k].join("paths.jsonl").display(),
+                r.scenario,
+                r.query,
+                r.planner
+            )));
         }
     }
     Ok(())

@@ -158,6 +158,42 @@ fn merge_refuses_another_build_incomplete_shards_and_overlaps() {
     );
     assert!(err.contains("its file is missing"), "{err}");
     assert!(!t.join("m").exists(), "nothing written: {err}");
+
+    let whole_copy = |to: &str| {
+        copy("s3", to);
+        for e in std::fs::read_dir(t.join("s3/scenarios")).unwrap() {
+            let e = e.unwrap();
+            std::fs::copy(e.path(), t.join(to).join("scenarios").join(e.file_name())).unwrap();
+        }
+    };
+    whole_copy("no-rows");
+    let runs = std::fs::read_to_string(t.join("no-rows/runs.csv")).unwrap();
+    let header = runs.lines().next().unwrap();
+    std::fs::write(t.join("no-rows/runs.csv"), format!("{header}\n")).unwrap();
+    let err = refused(t, &["merge", "s1", "s2", "no-rows", "--out", "m"], "m");
+    assert!(err.contains("has no row of ("), "{err}");
+    assert!(err.contains("says the run completed"), "{err}");
+
+    whole_copy("bad-path-line");
+    let paths = t.join("bad-path-line/paths.jsonl");
+    let lines = std::fs::read_to_string(&paths).unwrap();
+    std::fs::write(&paths, format!("{lines}{{\"garbage\": 1}}\n")).unwrap();
+    let err = refused(
+        t,
+        &["merge", "s1", "s2", "bad-path-line", "--out", "m"],
+        "m",
+    );
+    let at = format!("paths.jsonl:{}: not a path line", lines.lines().count() + 1);
+    assert!(err.contains(&at), "{err}");
+    assert!(!t.join("m").exists(), "nothing written: {err}");
+
+    whole_copy("no-paths");
+    std::fs::remove_file(t.join("no-paths/paths.jsonl")).unwrap();
+    let err = refused(t, &["merge", "s1", "s2", "no-paths", "--out", "m"], "m");
+    assert!(
+        err.contains("has a row in runs.csv but no path line"),
+        "{err}"
+    );
 }
 
 #[test]
