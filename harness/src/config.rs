@@ -81,6 +81,25 @@ pub struct MapSpec {
     pub apply_yaw: bool,
 }
 
+/// The error of a config's `width`, `height` or `cell_size` that the workspace refuses, under
+/// the field it names (so the config's line is found), `cell_size` for the grid's size.
+fn world_field_error(e: scenarios::WorldError) -> Error {
+    use scenarios::WorldError;
+    match &e {
+        WorldError::Workspace { field, .. } => Error::config(*field, e.to_string()),
+        WorldError::OutOfRange {
+            field,
+            detail,
+            value,
+            range,
+        } => Error::config(
+            field.as_str(),
+            scenarios::world::out_of_range(detail, *value, range),
+        ),
+        _ => Error::config("cell_size", e.to_string()),
+    }
+}
+
 /// A config's `maps`: the count of maps per (family, count), or a list of map files.
 #[derive(Debug)]
 enum MapsField {
@@ -569,12 +588,12 @@ impl SweepConfig {
         limits::check_count("repeats", self.repeats as usize, MAX_REPEATS as usize)?;
         limits::check_timeout("timeout_s", self.timeout_s)?;
         self.check_size()?;
-        let size = |e: String| Error::config("width/height/cell_size", e);
         let world = scenarios::World::new(self.width, self.height, self.cell_size, Vec::new())
-            .map_err(|e| size(e.to_string()))?;
+            .map_err(world_field_error)?;
         check_reference_timeout(self.reference_timeout_s)?;
         check_robot_radius(self.robot_radius)?;
-        scenarios::check_memory(&world, self.max_memory_mb()).map_err(|e| size(e.to_string()))?;
+        scenarios::check_memory(&world, self.max_memory_mb())
+            .map_err(|e| Error::config("width/height/cell_size", e.to_string()))?;
         Ok(())
     }
 
@@ -1023,6 +1042,24 @@ mod tests {
             ),
         ] {
             std::fs::write(&path, format!("preset = \"smoke\"\nmaps = {maps}\n")).unwrap();
+            let err = SweepConfig::from_file(&path).unwrap_err().to_string();
+            assert!(err.contains(want), "{err}");
+        }
+        for (line, want) in [
+            (
+                "cell_size = 0.0001",
+                "c.toml:2: cell_size: cell_size 0.0001 makes a",
+            ),
+            (
+                "height = -3",
+                "c.toml:2: height: workspace height must be a positive",
+            ),
+            (
+                "width = 1e300",
+                "c.toml:2: width: 1e300 is outside the supported range",
+            ),
+        ] {
+            std::fs::write(&path, format!("preset = \"smoke\"\n{line}\n")).unwrap();
             let err = SweepConfig::from_file(&path).unwrap_err().to_string();
             assert!(err.contains(want), "{err}");
         }
