@@ -1,7 +1,7 @@
 //! External planners through the library API: the shipped Python example and deliberately
 //! broken planners, each fault recorded with its reason and no child left behind.
 
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 use harness::external::{ExternalPlanner, ExternalSpec};
@@ -103,23 +103,27 @@ fn pathbench(args: &[&str]) -> std::process::Output {
         .unwrap()
 }
 
+/// `pathbench sweep --preset smoke ARGS --out OUT`.
+fn smoke_sweep(args: &[&str], out: &Path) -> std::process::Output {
+    let out = out.to_str().unwrap();
+    pathbench(&[&["sweep", "--preset", "smoke"], args, &["--out", out]].concat())
+}
+
 #[test]
 fn a_smoke_sweep_records_the_straight_line_planner() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("run");
-    let run = pathbench(&[
-        "sweep",
-        "--preset",
-        "smoke",
-        "--families",
-        "rectangles,mixed",
-        "--external",
-        "line=python3 examples/external/straight_line.py",
-        "--planners",
-        "line,visgraph",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let run = smoke_sweep(
+        &[
+            "--families",
+            "rectangles,mixed",
+            "--external",
+            "line=python3 examples/external/straight_line.py",
+            "--planners",
+            "line,visgraph",
+        ],
+        &out,
+    );
     assert!(
         run.status.success(),
         "{}",
@@ -146,17 +150,7 @@ fn a_smoke_sweep_records_the_straight_line_planner() {
 fn a_planner_that_fails_its_handshake_stops_the_sweep_before_out_is_made() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("run");
-    let run = pathbench(&[
-        "sweep",
-        "--preset",
-        "smoke",
-        "--external",
-        "mute=true",
-        "--planners",
-        "mute",
-        "--out",
-        out.to_str().unwrap(),
-    ]);
+    let run = smoke_sweep(&["--external", "mute=true", "--planners", "mute"], &out);
     let err = String::from_utf8_lossy(&run.stderr);
     assert_eq!(run.status.code(), Some(2), "{err}");
     assert!(err.contains("did not answer hello"), "{err}");

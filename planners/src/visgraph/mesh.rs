@@ -306,13 +306,7 @@ mod tests {
             Obstacle::rectangle(3., 3., 5., 5.).unwrap(),
         ]);
         let m = Mesh::new(&nested).unwrap();
-        let material: f64 = (1..m.tris.len())
-            .filter(|&t| !m.free[t])
-            .map(|t| {
-                let [a, b, c] = m.tris[t].map(|v| m.points[v as usize]);
-                (b - a).perp(&(c - a)) / 2.0
-            })
-            .sum();
+        let material = material_area(&m);
         assert_eq!(material, 64.0, "the outer square, the inner one included");
         let outside = world(vec![Obstacle::rectangle(8., 8., 12., 9.).unwrap()]);
         assert!(Mesh::new(&outside).is_none());
@@ -321,6 +315,17 @@ mod tests {
             Obstacle::rectangle(5., 5., 8., 8.).unwrap(),
         ]);
         assert!(Mesh::new(&touching).is_some());
+    }
+
+    /// The summed area of the mesh's material (not free) triangles.
+    fn material_area(m: &Mesh) -> f64 {
+        (1..m.tris.len())
+            .filter(|&t| !m.free[t])
+            .map(|t| {
+                let [a, b, c] = m.tris[t].map(|v| m.points[v as usize]);
+                (b - a).perp(&(c - a)) / 2.0
+            })
+            .sum()
     }
 
     /// Two overlapping squares: their edges cross at (6, 4) and (4, 6), where both are cut;
@@ -337,13 +342,7 @@ mod tests {
         assert!(m.split);
         assert!(m.vertex_at(Point::new(6., 4.)).is_some());
         assert!(m.vertex_at(Point::new(4., 6.)).is_some());
-        let material: f64 = (1..m.tris.len())
-            .filter(|&t| !m.free[t])
-            .map(|t| {
-                let [a, b, c] = m.tris[t].map(|v| m.points[v as usize]);
-                (b - a).perp(&(c - a)) / 2.0
-            })
-            .sum();
+        let material = material_area(&m);
         assert_eq!(material, 28.0);
         let p = Point::new;
         let skew = |extra: Vec<Obstacle>| {
