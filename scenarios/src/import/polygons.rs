@@ -187,7 +187,8 @@ fn wkt_chunks(text: &str) -> Vec<(usize, &str)> {
             continue;
         };
         let closed = opened && depth == 0 && b == b')';
-        let empty = !opened && text[from..=i].to_ascii_uppercase().ends_with("EMPTY");
+        let empty =
+            !opened && i + 1 >= from + 5 && bytes[i + 1 - 5..=i].eq_ignore_ascii_case(b"EMPTY");
         let word_ends = bytes.get(i + 1).is_none_or(|c| !c.is_ascii_alphanumeric());
         if closed || (empty && word_ends) {
             chunks.push((first, &text[from..=i]));
@@ -346,5 +347,13 @@ mod tests {
         let chunks = wkt_chunks("POINT EMPTY POLYGON((0 0,1 0,0 1,0 0))");
         assert_eq!(chunks.len(), 2, "{chunks:?}");
         assert_eq!(wkt_chunks("MULTIPOLYGON EMPTYX").len(), 1);
+        let accented = "POLYGON((1 1,3 1,3 3,1 1))\nhé EMPTY é";
+        assert_eq!(
+            wkt_chunks(accented).len(),
+            3,
+            "byte-wise, at char boundaries"
+        );
+        let e = import_text("u.wkt", accented, &opts).unwrap_err();
+        assert!(e.starts_with("D/u.wkt:2: geometry[1]: "), "{e}");
     }
 }
