@@ -128,7 +128,10 @@ fn stop_on_ctrl_c() -> Arc<AtomicBool> {
             crate::external::kill_all();
             std::process::exit(130);
         }
-        eprintln!("\npathbench: stopping after the runs in progress (Ctrl-C again to quit now)");
+        eprintln!(
+            "\npathbench: stopping after the runs in progress (interrupt again, Ctrl-C or \
+             SIGTERM, to quit now)"
+        );
     }) {
         eprintln!("pathbench: warning: cannot install the Ctrl-C handler: {e}");
     }
