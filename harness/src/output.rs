@@ -64,7 +64,8 @@ pub fn create_dir(dir: &Path) -> Result<(), Error> {
             && !prefix.is_dir()
         {
             return Err(Error::usage(format!(
-                "{}: {} does not exist, so the `..` after it cannot be followed without creating                  it: name the folder without it",
+                "{}: {} does not exist, so the `..` after it cannot be followed without creating \
+                 it: name the folder without it",
                 dir.display(),
                 prefix.display()
             )));

@@ -153,9 +153,9 @@ pub fn out_of_range(detail: &str, value: f64, range: &str) -> String {
 impl World {
     /// Builds a world. `width` and `height` must lie in `[MIN_SIDE, MAX_COORDINATE]`, every
     /// obstacle vertex coordinate within `MAX_COORDINATE` of 0, `cell_size` must be positive
-    /// and finite, and the grid (`ceil(W / c) x ceil(H / c)` cells) at most [`MAX_GRID_CELLS`]. Obstacles may overlap
-    /// each other and reach past the border (files are held to more, see
-    /// [`World::check_obstacle_sizes`]).
+    /// and finite, and the grid (`ceil(W / c) x ceil(H / c)` cells) at most
+    /// [`MAX_GRID_CELLS`]. Obstacles may overlap each other and reach past the border (files
+    /// are held to more, see [`World::check_obstacle_sizes`]).
     pub fn new(
         width: f64,
         height: f64,
