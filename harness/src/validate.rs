@@ -714,10 +714,14 @@ fn ccw_span(from: f64, to: f64) -> f64 {
 const ARC_SLIVER: f64 = 1e-9;
 
 /// The largest angle, radians, put down to rounding in the zero-width-gap test of a path coarser
-/// than `f64`: a real pinch leaves material over a wide angle on both sides (two squares
-/// touching at a corner: 90 degrees each), and 1e-3 still covers an arm 2e-3 long whose end
-/// is off by 2e-6.
-const MAX_ROUNDING_ANGLE: f64 = 1e-3;
+/// than `f64` (about 2.9 degrees). The angle the tolerance subtends over the shorter arm reaches
+/// it only for an arm shorter than 20 tolerances: a path that turns at a corner rounded to
+/// `f32` and leaves along the next edge crosses that edge a few tolerances past the corner, off
+/// its direction by far more than the 1e-3 an earlier cap allowed (0.031 rad on a traced ROS
+/// map, where that cap recorded 8 of 20 optimal polyanya paths as passing a gap). A real pinch
+/// leaves far more material on both sides: 90 degrees for two grid cells touching at a corner,
+/// 45 for a map rotated by 45 degrees.
+const MAX_ROUNDING_ANGLE: f64 = 0.05;
 
 /// True when two arcs `(start, span)` overlap by more than `sliver` radians.
 fn arcs_overlap(a: (f64, f64), b: (f64, f64), sliver: f64) -> bool {
@@ -1266,6 +1270,28 @@ mod tests {
         assert!(err.contains("zero-width gap"), "{err}");
         let through = [p(3., 6.), p(4., 4.), p(6., 3.)];
         assert!(v32.check(&through, through[0], through[2]).is_err());
+    }
+
+    /// An `f32` path turns at a corner rounded 2e-7 into the material and leaves at 0.033 rad
+    /// to the next edge, crossing it 1.3 tolerances past the corner (as polyanya's paths do on
+    /// traced ROS maps): rounding, not a gap.
+    #[test]
+    fn f32_arm_leaving_a_rounded_corner_steeply_is_not_a_gap() {
+        let notched = Obstacle::new(vec![
+            p(2., 2.),
+            p(6., 2.),
+            p(6., 4.),
+            p(5., 4.),
+            p(5., 5.),
+            p(2., 5.),
+        ]);
+        let w = world(vec![notched.unwrap()]);
+        let v32 = Validator::with_precision(&w, Precision::F32);
+        let corner = p(5. + 1e-7, 5. - 2e-7);
+        let far = p(1., corner.y + 4. * 0.033);
+        let path = [p(6., 4.), corner, far];
+        assert_eq!(v32.check(&path, path[0], path[2]), Ok(()));
+        assert!(Validator::new(&w).check(&path, path[0], path[2]).is_err());
     }
 
     #[test]
