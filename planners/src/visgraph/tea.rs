@@ -142,8 +142,8 @@ impl<'m> Expansion<'m> {
             }
             let face = (self.pos(a), self.pos(b));
             for &s in sectors {
-                if let Some((r, l)) = intersect_within_margin(face, s) {
-                    self.cross(link, Dir::new(r), Dir::new(l));
+                if let Some((r, l, exact)) = intersect_within_margin(face, s) {
+                    self.cross(link, Dir::new(r), Dir::new(l), exact);
                 }
             }
         }
@@ -194,10 +194,13 @@ impl<'m> Expansion<'m> {
     /// bounds are no longer clean, and nothing found in them counts as visible: a chain of
     /// such boundaries could drift outwards by up to the margin each.
     ///
+    /// `clean` says whether the cone starts clean: a cone widened by the margin
+    /// ([`intersect_within_margin`]) does not, so everything found in it gets the exact check.
+    ///
     /// Not inlined, and the state it reads in locals: inlined into the per-node loop, it
     /// kept its cone and the node in memory for want of registers.
     #[inline(never)]
-    fn cross(&mut self, link: u32, r: Dir, l: Dir) {
+    fn cross(&mut self, link: u32, r: Dir, l: Dir, clean: bool) {
         if r.side(l.v, l.n2) < 0 {
             return;
         }
@@ -218,7 +221,7 @@ impl<'m> Expansion<'m> {
         let (rank, seen, reached) = (&rank[..], &mut seen[..], &mut reached[..]);
         let (cells, tris) = (&m.cells[..], &m.tris[..]);
         let (mut n, mut found) = (*visits, *count);
-        let (mut link, mut r, mut l, mut clean) = (link, r, l, true);
+        let (mut link, mut r, mut l, mut clean) = (link, r, l, clean);
         loop {
             n += 1;
             if n > limit {
@@ -312,31 +315,33 @@ fn in_cone((r, l): (Vector, Vector), x: Vector) -> bool {
 /// only prunes (every vertex reached is tested for bitangency), but a sight line along a
 /// face boundary, within the margin of the sector's boundary, must still be followed: the
 /// exact test may drop the degenerate cone round it, and with it a vertex straight beyond
-/// the face's far vertex. The cone may then be narrower than the margin, or inverted by up to
-/// it; [`Expansion::cross`] takes it (it tests its ends with the margin), and nothing in it is
-/// clearly inside, so what it finds gets the exact check.
-fn intersect_within_margin(a: (Vector, Vector), b: (Vector, Vector)) -> Option<(Vector, Vector)> {
+/// the face's far vertex. The exact intersection is taken when there is one (`true`); the
+/// widened cone otherwise (`false`), which may be narrower than the margin or inverted by up
+/// to it: [`Expansion::cross`] takes it (it tests its ends with the margin) as not clean, so
+/// what it finds gets the exact check.
+fn intersect_within_margin(
+    a: (Vector, Vector),
+    b: (Vector, Vector),
+) -> Option<(Vector, Vector, bool)> {
+    if let Some((start, end)) = intersect(a, b) {
+        return Some((start, end, true));
+    }
     let near = |u: Vector, v: Vector| cross(u, v) >= -MARGIN * u.norm() * v.norm();
     let within = |(r, l): (Vector, Vector), x: Vector| near(r, x) && near(x, l);
-    let start = if in_cone(b, a.0) {
-        a.0
-    } else if within(a, b.0) {
-        b.0
-    } else if within(b, a.0) {
-        a.0
-    } else {
-        return None;
+    // An end of the face inside the sector, else the sector's within the margin of the face,
+    // else the face's within the margin of the sector.
+    let end_of = |x: Vector, y: Vector| {
+        if in_cone(b, x) {
+            Some(x)
+        } else if within(a, y) {
+            Some(y)
+        } else if within(b, x) {
+            Some(x)
+        } else {
+            None
+        }
     };
-    let end = if in_cone(b, a.1) {
-        a.1
-    } else if within(a, b.1) {
-        b.1
-    } else if within(b, a.1) {
-        a.1
-    } else {
-        return None;
-    };
-    Some((start, end))
+    Some((end_of(a.0, b.0)?, end_of(a.1, b.1)?, false))
 }
 
 /// The intersection of two cones, each at most pi wide and together narrower than two pi.
