@@ -297,14 +297,15 @@ fn check_every_run_recorded(
 /// Refuses a `paths.jsonl` line that does not parse, naming the file and line, and a run with a
 /// row but no path line (every run writes its path line before its row): a shard's files are
 /// whole (a partial last line is cut when a run is resumed), so either is damage the merge
-/// would otherwise pass on as a run without its path.
+/// would otherwise pass on as a run without its path. The last line of a run that did not
+/// complete (merged with `--allow-partial`) may be partial: it is dropped.
 fn check_path_lines<'a>(
     dirs: &[PathBuf],
     manifests: &[Manifest],
     records: impl Iterator<Item = &'a RunRecord>,
 ) -> Result<(), Error> {
     let mut keys = Vec::with_capacity(dirs.len());
-    for d in dirs {
+    for (d, manifest) in dirs.iter().zip(manifests) {
         let path = d.join("paths.jsonl");
         let lines = if path.exists() {
             read_path_lines(&path).map_err(|e| Error::io(&path, "cannot read", e))?
@@ -313,13 +314,21 @@ fn check_path_lines<'a>(
         };
         let mut found = HashSet::new();
         for (k, line) in lines.iter().enumerate() {
-            let parsed = reports::PathLine::parse(line).map_err(|e| Error::Input {
-                file: path.clone(),
-                line: Some(k + 1),
-                field: None,
-                message: format!("not a path line: {e}"),
-            })?;
-            found.insert(parsed.key());
+            match reports::PathLine::parse(line) {
+                Ok(parsed) => {
+                    found.insert(parsed.key());
+                }
+                // A run that did not complete may have been cut in the middle of its last line.
+                Err(_) if k + 1 == lines.len() && !manifest.complete => {}
+                Err(e) => {
+                    return Err(Error::Input {
+                        file: path.clone(),
+                        line: Some(k + 1),
+                        field: None,
+                        message: format!("not a path line: {e}"),
+                    });
+                }
+            }
         }
         keys.push(found);
     }

@@ -220,6 +220,10 @@ fn allow_partial_marks_the_manifest_incomplete() {
     });
     assert_eq!(rows.len(), given.iter().sum::<usize>());
     set_field(&t.join("s3"), "complete", false.into());
+    // Killed while writing a path line: the merge drops the partial line.
+    let paths = t.join("s3/paths.jsonl");
+    let lines = std::fs::read_to_string(&paths).unwrap();
+    std::fs::write(&paths, format!("{lines}{{\"scenario\": \"mix")).unwrap();
     ok_in(
         t,
         &["merge", "s1", "s2", "s3", "--allow-partial", "--out", "m2"],
