@@ -80,12 +80,12 @@ pub fn merge(dirs: &[PathBuf], out: &Path, allow_partial: bool) -> Result<PathBu
             check_every_run_recorded(d, m, &recorded)?;
         }
     }
-    check_path_lines(dirs, &manifests, records.values())?;
+    let path_lines = check_path_lines(dirs, &manifests, records.values())?;
     prepare_dir(out, false, false)?;
     write_runs(out, records.values())
         .map_err(|e| Error::io(out.join("runs.csv"), "cannot write", e))?;
     let keys = records.values().map(RunRecord::key).collect();
-    merge_paths(dirs, out, &order, &keys)?;
+    merge_paths(path_lines, out, &order, &keys)?;
     merge_progress(dirs, out)?;
     copy_scenarios(dirs, out)?;
     let mut manifest = first.clone();
@@ -298,12 +298,14 @@ fn check_every_run_recorded(
 /// row but no path line (every run writes its path line before its row): a shard's files are
 /// whole (a partial last line is cut when a run is resumed), so either is damage the merge
 /// would otherwise pass on as a run without its path. The last line of a run that did not
-/// complete (merged with `--allow-partial`) may be partial: it is dropped.
+/// complete (merged with `--allow-partial`) may be partial: it is dropped. Returns every
+/// folder's lines, read once, for [`merge_paths`].
 fn check_path_lines<'a>(
     dirs: &[PathBuf],
     manifests: &[Manifest],
     records: impl Iterator<Item = &'a RunRecord>,
-) -> Result<(), Error> {
+) -> Result<Vec<String>, Error> {
+    let mut all = Vec::new();
     let mut keys = Vec::with_capacity(dirs.len());
     for (d, manifest) in dirs.iter().zip(manifests) {
         let path = d.join("paths.jsonl");
@@ -331,6 +333,7 @@ fn check_path_lines<'a>(
             }
         }
         keys.push(found);
+        all.extend(lines);
     }
     let owner: HashMap<&str, usize> = manifests
         .iter()
@@ -351,7 +354,7 @@ fn check_path_lines<'a>(
             )));
         }
     }
-    Ok(())
+    Ok(all)
 }
 
 /// Writes records as a whole `runs.csv`, atomically.
@@ -372,22 +375,14 @@ pub fn write_runs<'a>(
     write_atomic(&dir.join("runs.csv"), &bytes)
 }
 
-/// Joins the shards' path lines into `out/paths.jsonl`, keeping only lines whose run has a
+/// Joins the shards' path lines `all` into `out/paths.jsonl`, keeping only lines whose run has a
 /// record (`keys`), once each, sorted like the records.
 fn merge_paths(
-    dirs: &[PathBuf],
+    all: Vec<String>,
     out: &Path,
     order: &HashMap<&str, usize>,
     keys: &DoneSet,
 ) -> Result<(), Error> {
-    let mut all = Vec::new();
-    for d in dirs {
-        let path = d.join("paths.jsonl");
-        if !path.exists() {
-            continue;
-        }
-        all.extend(read_path_lines(&path).map_err(|e| Error::io(&path, "cannot read", e))?);
-    }
     type Order = (String, usize, usize, Option<u64>);
     let mut lines: Vec<(Order, String)> = committed_lines(all, keys)
         .into_iter()
